@@ -1,0 +1,66 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "ompl_hnt/geometry/RegularGrid.h"
+#include "ompl_hnt/geometry/Scene.h"
+
+namespace ompl_hnt
+{
+    /** \brief The target speed S*(q) = clip(d(q) / d_max, d_min / d_max, 1) of the H-NTFields method, where
+        d is the robot's clearance, and its gradient (1/d_max) grad d between the clips (0 outside).
+
+        Defaults, relative to the scene's longest side L (the isotropic normalisation scale):
+        d_max = 0.05 L and d_min = d_max / 10, the middle of the range prior work uses in normalised units
+        (d_max 0.03 to 0.1). A free state thus moves at full speed once 5% of the scene away from every
+        obstacle, and never slower than a tenth of it. */
+    class SpeedField
+    {
+    public:
+        static constexpr double kDefaultMaxRelative = 0.05;
+        static constexpr double kDefaultMinRatio = 0.1;
+
+        /** \brief Defaults as documented above. */
+        explicit SpeedField(std::shared_ptr<const Scene> scene);
+
+        /** \brief Throws ArgumentError unless 0 < dMin < dMax (both in world units, finite). */
+        SpeedField(std::shared_ptr<const Scene> scene, double dMin, double dMax);
+
+        const Scene &scene() const
+        {
+            return *scene_;
+        }
+        const std::shared_ptr<const Scene> &scenePtr() const
+        {
+            return scene_;
+        }
+        double dMin() const
+        {
+            return dMin_;
+        }
+        double dMax() const
+        {
+            return dMax_;
+        }
+
+        /** \brief S* as a function of clearance. */
+        double speedFromClearance(double clearance) const;
+
+        /** \brief S*(q) and, when \e gradient is given, its gradient. */
+        double speed(const Eigen::Ref<const Eigen::VectorXd> &q, Eigen::VectorXd *gradient = nullptr) const;
+
+        /** \brief Batched S* over the columns of \e points (d x N); \e gradients (d x N) when not null.
+            Parallel over the batch with OpenMP. */
+        void evaluate(const Eigen::Ref<const Eigen::MatrixXd> &points, Eigen::VectorXd &speeds,
+                      Eigen::MatrixXd *gradients = nullptr) const;
+
+        /** \brief S* at every node of \e grid, 0 at nodes in collision (parallel). */
+        std::vector<double> sample(const RegularGrid &grid) const;
+
+    private:
+        std::shared_ptr<const Scene> scene_;
+        double dMin_, dMax_;
+    };
+}  // namespace ompl_hnt

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "ompl_hnt/geometry/Obstacle.h"
+
+namespace ompl_hnt
+{
+    /** \brief The obstacles of a scene as FCL geometry in a dynamic AABB tree, for distance and collision
+        queries. 2D scenes live in the z = 0 plane with every obstacle extruded far along z, so FCL's 3D
+        distances equal the planar ones. Immutable once built; all queries are const and thread-safe. */
+    class CollisionWorld
+    {
+    public:
+        /** \brief Builds the FCL objects. \e dimension is the workspace dimension, 2 or 3. Throws
+            ArgumentError on a mesh in 2D or a degenerate shape. */
+        CollisionWorld(int dimension, std::vector<Obstacle> obstacles);
+        ~CollisionWorld();
+        CollisionWorld(const CollisionWorld &) = delete;
+        CollisionWorld &operator=(const CollisionWorld &) = delete;
+
+        int dimension() const
+        {
+            return dimension_;
+        }
+        const std::vector<Obstacle> &obstacles() const
+        {
+            return obstacles_;
+        }
+
+        /** \brief Distance from point \e p (z ignored in 2D) to the nearest obstacle: 0 inside a solid
+            obstacle, +inf in an empty world. When \e nearest is given it receives the nearest obstacle
+            point (p itself when inside). */
+        double distance(const Eigen::Vector3d &p, Eigen::Vector3d *nearest = nullptr) const;
+
+    private:
+        /** \brief \e p with z = 0 in 2D, where every query lives in the plane. */
+        Eigen::Vector3d planar(const Eigen::Vector3d &p) const;
+
+        struct Fcl;
+        int dimension_;
+        std::vector<Obstacle> obstacles_;
+        std::unique_ptr<Fcl> fcl_;
+    };
+}  // namespace ompl_hnt

@@ -1,0 +1,11 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace ompl_hnt
+{
+    /** \brief Number of connected components of the free cells of an n-dimensional lattice, neighbours
+        sharing a face (axis 0 varies fastest in \e free). */
+    int countConnectedComponents(const std::vector<int> &counts, const std::vector<std::uint8_t> &free);
+}  // namespace ompl_hnt

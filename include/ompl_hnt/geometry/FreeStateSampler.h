@@ -1,0 +1,32 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <random>
+
+#include "ompl_hnt/geometry/Scene.h"
+
+namespace ompl_hnt
+{
+    /** \brief Uniform samples of a scene's free space (rejection), seeded and reproducible: query
+        generation for tests, demos and benchmarks. One sampler per thread. */
+    class FreeStateSampler
+    {
+    public:
+        /** \brief Samples need clearance > \e minClearance. */
+        FreeStateSampler(std::shared_ptr<const Scene> scene, std::uint64_t seed, double minClearance = 0.0);
+
+        /** \brief A free state; throws ArgumentError when \e maxAttempts uniform draws find none (a scene
+            with no free space, or a clearance nothing meets). */
+        Eigen::VectorXd sample(int maxAttempts = 1000000);
+
+        /** \brief A uniform point of the bounds, valid or not. */
+        Eigen::VectorXd uniform();
+
+    private:
+        std::shared_ptr<const Scene> scene_;
+        std::mt19937_64 engine_;
+        double minClearance_;
+    };
+}  // namespace ompl_hnt

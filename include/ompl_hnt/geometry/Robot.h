@@ -1,0 +1,62 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+namespace ompl_hnt
+{
+    class CollisionWorld;
+
+    /** \brief A robot maps a configuration to its clearance against a CollisionWorld. The point robot is
+        the first; arms (URDF) implement the same interface. Implementations are immutable and their const
+        methods thread-safe. */
+    class Robot
+    {
+    public:
+        virtual ~Robot() = default;
+
+        /** \brief Configuration-space dimension. */
+        virtual std::size_t dimension() const = 0;
+
+        /** \brief Short human-readable description, e.g. "point robot, radius 0.1". */
+        virtual std::string description() const = 0;
+
+        /** \brief Distance from the robot at \e q to the nearest obstacle; <= 0 means in collision.
+            When \e gradient is given it receives d clearance / dq (zero where unknown, e.g. in collision). */
+        virtual double clearance(const CollisionWorld &world, const Eigen::Ref<const Eigen::VectorXd> &q,
+                                 Eigen::VectorXd *gradient = nullptr) const = 0;
+
+        /** \brief A radius r such that every configuration within r of \e q (Euclidean, in C-space) is
+            collision-free, given the clearance c at q. For a point robot r = c; an arm divides by a
+            Lipschitz bound of its link motion. */
+        virtual double freeRadius(double clearance) const = 0;
+    };
+
+    /** \brief A disc (2D) or ball (3D) of radius \e radius whose configuration is its centre. */
+    class PointRobot final : public Robot
+    {
+    public:
+        /** \brief Throws ArgumentError unless dimension is 2 or 3 and radius >= 0. */
+        PointRobot(std::size_t dimension, double radius);
+
+        std::size_t dimension() const override
+        {
+            return dimension_;
+        }
+        std::string description() const override;
+        double clearance(const CollisionWorld &world, const Eigen::Ref<const Eigen::VectorXd> &q,
+                         Eigen::VectorXd *gradient = nullptr) const override;
+        double freeRadius(double clearance) const override
+        {
+            return clearance;
+        }
+        double radius() const
+        {
+            return radius_;
+        }
+
+    private:
+        std::size_t dimension_;
+        double radius_;
+    };
+}  // namespace ompl_hnt

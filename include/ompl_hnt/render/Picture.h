@@ -1,0 +1,64 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ompl_hnt
+{
+    /** \brief An RGB colour, components in [0, 1]. */
+    using Colour = std::array<double, 3>;
+
+    /** \brief The viridis colour map at t in [0, 1] (clamped): dark blue = slow, yellow = fast. */
+    Colour viridis(double t);
+
+    /** \brief A PNG picture of a 2D window of a scene (cairo). World x runs right and world y down, as in
+        the map files. Draw in layers: paint() a raster, then contours, lines and dots. */
+    class Picture
+    {
+    public:
+        /** \brief The window [lo, hi] scaled so that its longer side has \e maxPixels pixels. */
+        Picture(const Eigen::Vector2d &lo, const Eigen::Vector2d &hi, int maxPixels = 800);
+        ~Picture();
+        Picture(const Picture &) = delete;
+        Picture &operator=(const Picture &) = delete;
+
+        int width() const
+        {
+            return width_;
+        }
+        int height() const
+        {
+            return height_;
+        }
+
+        /** \brief Colours every pixel by \e colourAt(world point of its centre); parallel over rows. */
+        void paint(const std::function<Colour(const Eigen::Vector2d &)> &colourAt);
+
+        /** \brief Iso-lines of \e value (sampled every \e step pixels, marching squares) at \e levels
+            evenly spaced values between its finite minimum and maximum. */
+        void contours(const std::function<double(const Eigen::Vector2d &)> &value, int levels, const Colour &colour,
+                      int step = 2);
+
+        void polyline(const std::vector<Eigen::Vector2d> &points, const Colour &colour, double widthPixels = 2.0);
+        void dot(const Eigen::Vector2d &p, const Colour &colour, double radiusPixels = 5.0);
+        /** \brief A circle of world radius \e radius, outlined. */
+        void circle(const Eigen::Vector2d &center, double radius, const Colour &colour, double widthPixels = 1.0);
+        void label(const std::string &text, const Colour &colour = {1, 1, 1});
+
+        /** \brief Writes the PNG atomically; throws FileError. */
+        void save(const std::string &path) const;
+
+    private:
+        Eigen::Vector2d toPixel(const Eigen::Vector2d &p) const;
+
+        struct Cairo;
+        Eigen::Vector2d lo_;
+        double scale_;  // pixels per world unit
+        int width_, height_;
+        std::unique_ptr<Cairo> cairo_;
+    };
+}  // namespace ompl_hnt

@@ -1,0 +1,63 @@
+#include "ompl_hnt/ompl/SceneSpace.h"
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/ompl/ClearanceMotionValidator.h"
+#include "ompl_hnt/ompl/SceneValidityChecker.h"
+
+namespace ompl_hnt
+{
+    namespace ob = ompl::base;
+
+    ob::SpaceInformationPtr makeSpaceInformation(std::shared_ptr<const Scene> scene)
+    {
+        const std::size_t d = scene->dimension();
+        auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(d));
+        ob::RealVectorBounds bounds(static_cast<unsigned>(d));
+        for (std::size_t i = 0; i < d; ++i)
+        {
+            bounds.setLow(static_cast<unsigned>(i), scene->bounds().lo()[static_cast<Eigen::Index>(i)]);
+            bounds.setHigh(static_cast<unsigned>(i), scene->bounds().hi()[static_cast<Eigen::Index>(i)]);
+        }
+        space->setBounds(bounds);
+        auto si = std::make_shared<ob::SpaceInformation>(space);
+        si->setStateValidityChecker(std::make_shared<SceneValidityChecker>(si, scene));
+        // Sphere tracing stops at clearances this small: far below any feature of a scene.
+        const double tolerance = 1e-7 * scene->bounds().maxExtent();
+        si->setMotionValidator(std::make_shared<ClearanceMotionValidator>(si, scene, tolerance));
+        si->setup();
+        return si;
+    }
+
+    Eigen::VectorXd stateToVector(const ob::State *state, std::size_t dimension)
+    {
+        const double *values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+        return Eigen::Map<const Eigen::VectorXd>(values, static_cast<Eigen::Index>(dimension));
+    }
+
+    void vectorToState(const Eigen::Ref<const Eigen::VectorXd> &q, ob::State *state)
+    {
+        double *values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+        Eigen::Map<Eigen::VectorXd>(values, q.size()) = q;
+    }
+
+    void checkSpaceMatchesScene(const ob::SpaceInformation &si, const Scene &scene, const std::string &who)
+    {
+        const auto *space = dynamic_cast<const ob::RealVectorStateSpace *>(si.getStateSpace().get());
+        if (!space)
+            throw ArgumentError(who + ": needs a RealVectorStateSpace, got " + si.getStateSpace()->getName());
+        if (space->getDimension() != scene.dimension())
+            throw ArgumentError(who + ": state space has dimension " + std::to_string(space->getDimension()) +
+                                ", the scene has " + std::to_string(scene.dimension()));
+        const double tol = 1e-9 * scene.bounds().maxExtent();
+        const auto &b = space->getBounds();
+        for (std::size_t i = 0; i < scene.dimension(); ++i)
+        {
+            const auto k = static_cast<Eigen::Index>(i);
+            if (std::abs(b.low[i] - scene.bounds().lo()[k]) > tol || std::abs(b.high[i] - scene.bounds().hi()[k]) > tol)
+                throw ArgumentError(who + ": state-space bounds on axis " + std::to_string(i) +
+                                    " differ from the scene's");
+        }
+    }
+}  // namespace ompl_hnt

@@ -1,0 +1,53 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(ompl_hnt_tests
+  SceneFilesTest.cpp
+  GeneratorsTest.cpp
+  CollisionTest.cpp
+  SpeedFieldTest.cpp
+  FastMarchingTest.cpp
+  FMMPlannerTest.cpp)
+target_compile_options(ompl_hnt_tests PRIVATE ${OMPL_HNT_WARNINGS})
+target_link_libraries(ompl_hnt_tests PRIVATE ompl_hnt GTest::gtest_main)
+gtest_discover_tests(ompl_hnt_tests DISCOVERY_TIMEOUT 60)
+
+# ---- command-line smoke tests --------------------------------------------------------------------
+set(CLI $<TARGET_FILE:ompl-hnt>)
+set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(SHARED ${PROJECT_SOURCE_DIR}/../shared/data/movingai_hog2)
+
+# Runs a command and passes only when it exits with the given code.
+function(add_exit_test name code)
+  add_test(NAME ${name} COMMAND sh -c "\"$0\" \"$@\" >/dev/null 2>&1; test $? -eq ${code}" ${ARGN})
+endfunction()
+
+add_test(NAME cli_help COMMAND ${CLI} --help)
+foreach(cmd info fmm demo)
+  add_test(NAME cli_help_${cmd} COMMAND ${CLI} ${cmd} --help)
+endforeach()
+add_test(NAME cli_info_generated COMMAND ${CLI} info "gen:rooms2d?rows=2&cols=2&seed=1" --json)
+set_tests_properties(cli_info_generated PROPERTIES PASS_REGULAR_EXPRESSION "\"components\": 1")
+add_test(NAME cli_fmm_empty COMMAND ${CLI} fmm ${DATA}/empty10.json --goal 1,1 --query 9,8 --json)
+set_tests_properties(cli_fmm_empty PROPERTIES PASS_REGULAR_EXPRESSION "\"T\": 10\\.6[0-5]")
+add_test(NAME cli_fmm_png COMMAND ${CLI} fmm "gen:rooms2d?rows=2&cols=2&seed=1" --goal 2,2 --png ${CMAKE_CURRENT_BINARY_DIR}/fmm.png)
+add_exit_test(cli_bad_map 2 ${CLI} info ${DATA}/bad_width.map)
+add_exit_test(cli_missing_scene 2 ${CLI} info ${DATA}/does_not_exist.map)
+add_exit_test(cli_unknown_generator_parameter 2 ${CLI} info "gen:rooms2d?rooms=3")
+add_exit_test(cli_goal_in_collision 2 ${CLI} fmm "gen:rooms2d?rows=2&cols=2&seed=1" --goal 0.1,0.1)
+add_exit_test(cli_goal_out_of_bounds 2 ${CLI} fmm ${DATA}/empty10.json --goal 11,5)
+add_exit_test(cli_goal_wrong_dimension 2 ${CLI} fmm ${DATA}/empty10.json --goal 1,1,1)
+add_exit_test(cli_goal_malformed 2 ${CLI} fmm ${DATA}/empty10.json --goal 1,x)
+add_exit_test(cli_unknown_option 2 ${CLI} info ${DATA}/empty10.json --colour)
+add_exit_test(cli_bad_png_folder 2 ${CLI} fmm ${DATA}/empty10.json --goal 1,1 --png /nonexistent/dir/x.png)
+add_test(NAME cli_demo_smoke COMMAND ${CLI} demo --queries 3 --out ${CMAKE_CURRENT_BINARY_DIR}/demo-smoke)
+if(EXISTS ${SHARED}/mapf/room-64-64-16.map)
+  add_test(NAME cli_info_room64 COMMAND ${CLI} info ${SHARED}/mapf/room-64-64-16.map --json)
+  set_tests_properties(cli_info_room64 PROPERTIES PASS_REGULAR_EXPRESSION "\"free_fraction\": 0\\.89013671875")
+endif()
+
+# ---- a user's find_package(ompl_hnt) against an install tree -----------------------------------
+add_test(NAME install_and_find_package
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 300)
