@@ -64,6 +64,7 @@ add_library(ompl_hnt SHARED
   src/render/FieldPictures.cpp
   src/util/AtomicFile.cpp
   src/util/Progress.cpp
+  src/util/Parse.cpp
 )
 add_library(ompl_hnt::ompl_hnt ALIAS ompl_hnt)
 set_target_properties(ompl_hnt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}

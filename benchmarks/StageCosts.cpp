@@ -24,14 +24,14 @@ using Clock = std::chrono::steady_clock;
 namespace
 {
     template <typename F>
-    double seconds(F &&f)
+    double seconds(F&& f)
     {
         const auto start = Clock::now();
         f();
         return std::chrono::duration<double>(Clock::now() - start).count();
     }
 
-    double clearanceSeconds(const SpeedField &field, const Eigen::MatrixXd &points, int threads)
+    double clearanceSeconds(const SpeedField& field, const Eigen::MatrixXd& points, int threads)
     {
         omp_set_num_threads(threads);
         Eigen::VectorXd speeds;
@@ -41,8 +41,8 @@ namespace
         return t;
     }
 
-    double fmmPlannerMedian(const std::shared_ptr<const Scene> &scene, const std::shared_ptr<const SpeedField> &field,
-                            int queries)
+    double fmmPlannerMedian(const std::shared_ptr<const Scene>& scene,
+                            const std::shared_ptr<const SpeedField>& field, int queries)
     {
         auto si = makeSpaceInformation(scene);
         auto planner = std::make_shared<FMMPlanner>(si, field, defaultFmmResolution(*scene));
@@ -65,7 +65,7 @@ namespace
         return times[times.size() / 2];
     }
 
-    nlohmann::json measure(const std::string &spec)
+    nlohmann::json measure(const std::string& spec)
     {
         std::shared_ptr<const Scene> scene;
         const double load = seconds([&] { scene = loadScene(spec); });
@@ -93,7 +93,7 @@ namespace
                 {"fmm_planner_median_s", fmmPlannerMedian(scene, field, 10)}};
     }
 
-    std::string markdown(const nlohmann::json &rows, const std::string &command)
+    std::string markdown(const nlohmann::json& rows, const std::string& command)
     {
         std::ostringstream md;
         md << "# Foundation stage costs\n\nCommand: `" << command << "`\n\n"
@@ -101,9 +101,9 @@ namespace
            << " threads [µs] | FMM grid | S* grid [s] | FMM solve [s] | FMM planner median [s] |\n"
            << "|---|---:|---:|---:|---:|---|---:|---:|---:|\n";
         md.precision(3);
-        for (const auto &r : rows)
-            md << "| " << r["scene"].get<std::string>() << " | " << r["obstacles"] << " | " << r["load_s"].get<double>()
-               << " | " << r["speed_query_us_1_thread"].get<double>() << " | "
+        for (const auto& r : rows)
+            md << "| " << r["scene"].get<std::string>() << " | " << r["obstacles"] << " | "
+               << r["load_s"].get<double>() << " | " << r["speed_query_us_1_thread"].get<double>() << " | "
                << r["speed_query_us_all_threads"].get<double>() << " | " << r["fmm_grid"].dump() << " | "
                << r["fmm_speed_sampling_s"].get<double>() << " | " << r["fmm_solve_s"].get<double>() << " | "
                << r["fmm_planner_median_s"].get<double>() << " |\n";
@@ -111,7 +111,7 @@ namespace
     }
 }  // namespace
 
-int main(int argc, char **argv)
+int main(int argc, char** argv)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     std::string data = "../shared/data", out = "benchmarks/results/foundation";
@@ -124,17 +124,17 @@ int main(int argc, char **argv)
     }
     std::vector<std::string> specs{"gen:rooms2d?rows=3&cols=3&seed=1", "gen:rooms2d?rows=6&cols=6&seed=1",
                                    "gen:building3d?floors=2&rows=2&cols=2&seed=1"};
-    for (const char *map : {"movingai_hog2/mapf/room-64-64-16.map", "movingai_hog2/mapf/den312d.map",
+    for (const char* map : {"movingai_hog2/mapf/room-64-64-16.map", "movingai_hog2/mapf/den312d.map",
                             "movingai_hog2/da2/ht_chantry.map", "movingai_hog2/mazes/maze512-4-0.map"})
         if (std::filesystem::exists(data + "/" + map))
             specs.push_back(data + "/" + map);
     nlohmann::json rows = nlohmann::json::array();
-    for (const auto &spec : specs)
+    for (const auto& spec : specs)
     {
         std::fprintf(stderr, "measuring %s\n", spec.c_str());
         rows.push_back(measure(spec));
     }
-    writeStreamAtomically(out + ".json", [&](std::ostream &o) { o << rows.dump(2) << "\n"; });
-    writeStreamAtomically(out + ".md", [&](std::ostream &o) { o << markdown(rows, command); });
+    writeStreamAtomically(out + ".json", [&](std::ostream& o) { o << rows.dump(2) << "\n"; });
+    writeStreamAtomically(out + ".md", [&](std::ostream& o) { o << markdown(rows, command); });
     std::printf("%s", markdown(rows, command).c_str());
 }

@@ -11,18 +11,21 @@
 namespace ompl_hnt::cli
 {
     /** \brief Parses "x,y[,z]"; throws ArgumentError naming \e what on anything else. */
-    Eigen::VectorXd parsePoint(const std::string &text, const std::string &what);
+    Eigen::VectorXd parsePoint(const std::string& text, const std::string& what);
 
     /** \brief A point as a JSON array. */
-    nlohmann::json toJson(const Eigen::VectorXd &q);
+    nlohmann::json toJson(const Eigen::VectorXd& q);
 
     /** \brief The scene's bounds as [[lo, hi], ...]. */
-    nlohmann::json boundsJson(const Scene &scene);
+    nlohmann::json boundsJson(const Scene& scene);
 
     /** \brief Seconds since \e start. */
     double secondsSince(std::chrono::steady_clock::time_point start);
 
-    void addInfoCommand(CLI::App &app);
-    void addFmmCommand(CLI::App &app);
-    void addDemoCommand(CLI::App &app);
+    /** \brief The positional SCENE argument every scene command takes. */
+    void addSceneArgument(CLI::App& cmd, std::string& scene);
+
+    void addInfoCommand(CLI::App& app);
+    void addFmmCommand(CLI::App& app);
+    void addDemoCommand(CLI::App& app);
 }  // namespace ompl_hnt::cli

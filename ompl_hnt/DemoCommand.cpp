@@ -48,8 +48,8 @@ namespace ompl_hnt::cli
 
         // One query through SimpleSetup, the way a user would run it; RRTConnect's path gets OMPL's default
         // simplification (its time counted), FMM's is already near-geodesic.
-        Outcome plan(const ob::SpaceInformationPtr &si, const ob::PlannerPtr &planner, const Query &q, double limit,
-                     bool simplify)
+        Outcome plan(const ob::SpaceInformationPtr& si, const ob::PlannerPtr& planner, const Query& q,
+                     double limit, bool simplify)
         {
             og::SimpleSetup ss(si);
             ob::ScopedState<> start(si), goal(si);
@@ -68,7 +68,7 @@ namespace ompl_hnt::cli
                 ss.simplifySolution();
                 o.time += ss.getLastSimplificationTime();
             }
-            const og::PathGeometric &path = ss.getSolutionPath();
+            const og::PathGeometric& path = ss.getSolutionPath();
             o.success = path.check() && o.time <= limit;
             o.length = path.length();
             for (std::size_t i = 0; i < path.getStateCount(); ++i)
@@ -76,12 +76,12 @@ namespace ompl_hnt::cli
             return o;
         }
 
-        nlohmann::json summarise(const std::vector<Outcome> &outcomes)
+        nlohmann::json summarise(const std::vector<Outcome>& outcomes)
         {
             std::vector<double> times;
             double length = 0;
             int successes = 0;
-            for (const auto &o : outcomes)
+            for (const auto& o : outcomes)
             {
                 times.push_back(o.time);
                 if (o.success)
@@ -91,20 +91,22 @@ namespace ompl_hnt::cli
                 }
             }
             std::sort(times.begin(), times.end());
-            return {{"success_rate", outcomes.empty() ? 0.0 : static_cast<double>(successes) / outcomes.size()},
-                    {"time_median_s", times.empty() ? 0.0 : times[times.size() / 2]},
-                    {"length_mean", successes ? length / successes : 0.0}};
+            return {
+                {"success_rate", outcomes.empty() ? 0.0 : static_cast<double>(successes) / outcomes.size()},
+                {"time_median_s", times.empty() ? 0.0 : times[times.size() / 2]},
+                {"length_mean", successes ? length / successes : 0.0}};
         }
 
-        void runDemo(const DemoOptions &o)
+        void runDemo(const DemoOptions& o)
         {
             const auto scene = loadScene(o.scene);
             const SceneStatistics stats = computeSceneStatistics(*scene);
             auto field = std::make_shared<const SpeedField>(scene);
             std::filesystem::create_directories(o.out);
             if (!o.json)
-                std::printf("scene %s: %zuD, %zu obstacles, %.1f %% free, %d component(s)\n", scene->name().c_str(),
-                            scene->dimension(), scene->obstacleCount(), 100 * stats.freeFraction, stats.components);
+                std::printf("scene %s: %zuD, %zu obstacles, %.1f %% free, %d component(s)\n",
+                            scene->name().c_str(), scene->dimension(), scene->obstacleCount(),
+                            100 * stats.freeFraction, stats.components);
 
             FreeStateSampler sampler(scene, o.seed, field->dMin());
             std::vector<Query> queries;
@@ -113,14 +115,14 @@ namespace ompl_hnt::cli
 
             const ob::SpaceInformationPtr si = makeSpaceInformation(scene);
             auto fmm = std::make_shared<FMMPlanner>(si, field, defaultFmmResolution(*scene));
-            const std::vector<std::pair<ob::PlannerPtr, bool>> planners{{fmm, false},
-                                                                        {std::make_shared<og::RRTConnect>(si), true}};
+            const std::vector<std::pair<ob::PlannerPtr, bool>> planners{
+                {fmm, false}, {std::make_shared<og::RRTConnect>(si), true}};
             nlohmann::json results;
             std::vector<std::vector<Outcome>> outcomes(planners.size());
             for (std::size_t p = 0; p < planners.size(); ++p)
             {
                 Progress progress(planners[p].first->getName(), queries.size());
-                for (const Query &q : queries)
+                for (const Query& q : queries)
                 {
                     outcomes[p].push_back(plan(si, planners[p].first, q, o.timeLimit, planners[p].second));
                     progress.add();
@@ -141,33 +143,44 @@ namespace ompl_hnt::cli
             picture->label("FMM (orange) and RRTConnect (cyan), T contours of the FMM field");
             picture->save(o.out + "/paths.png");
 
-            nlohmann::json summary{{"scene", scene->name()}, {"queries", o.queries}, {"time_limit_s", o.timeLimit},
-                                   {"planners", results}, {"pictures", {o.out + "/speed.png", o.out + "/paths.png"}}};
-            writeStreamAtomically(o.out + "/summary.json", [&](std::ostream &out) { out << summary.dump(2) << "\n"; });
+            nlohmann::json summary{{"scene", scene->name()},
+                                   {"queries", o.queries},
+                                   {"time_limit_s", o.timeLimit},
+                                   {"planners", results},
+                                   {"pictures", {o.out + "/speed.png", o.out + "/paths.png"}}};
+            writeStreamAtomically(o.out + "/summary.json",
+                                  [&](std::ostream& out) { out << summary.dump(2) << "\n"; });
             if (o.json)
             {
                 std::cout << summary.dump(2) << "\n";
                 return;
             }
             std::printf("\n%-12s %8s %12s %12s\n", "planner", "success", "median [s]", "mean length");
-            for (const auto &[name, r] : results.items())
-                std::printf("%-12s %7.0f%% %12.4f %12.3f\n", name.c_str(), 100 * r["success_rate"].get<double>(),
-                            r["time_median_s"].get<double>(), r["length_mean"].get<double>());
+            for (const auto& [name, r] : results.items())
+                std::printf("%-12s %7.0f%% %12.4f %12.3f\n", name.c_str(),
+                            100 * r["success_rate"].get<double>(), r["time_median_s"].get<double>(),
+                            r["length_mean"].get<double>());
             std::printf("\npictures: %s/speed.png (speed field S*), %s/paths.png (time field and paths)\n",
                         o.out.c_str(), o.out.c_str());
         }
     }  // namespace
 
-    void addDemoCommand(CLI::App &app)
+    void addDemoCommand(CLI::App& app)
     {
         auto options = std::make_shared<DemoOptions>();
-        CLI::App *cmd = app.add_subcommand("demo", "Generate a multi-room scene, plan queries with FMM and RRTConnect, "
-                                                   "compare them and draw pictures into demo-out/");
-        cmd->add_option("--scene", options->scene, "Scene (default: the 3x3-room building)")->capture_default_str();
+        CLI::App* cmd =
+            app.add_subcommand("demo",
+                               "Generate a multi-room scene, plan queries with FMM and RRTConnect, "
+                               "compare them and draw pictures into demo-out/");
+        cmd->add_option("--scene", options->scene, "Scene (default: the 3x3-room building)")
+            ->capture_default_str();
         cmd->add_option("--out", options->out, "Output folder")->capture_default_str();
-        cmd->add_option("--queries", options->queries, "Random start-goal queries")->capture_default_str()->check(CLI::Range(1, 100000));
+        cmd->add_option("--queries", options->queries, "Random start-goal queries")
+            ->capture_default_str()
+            ->check(CLI::Range(1, 100000));
         cmd->add_option("--seed", options->seed, "Seed of the queries")->capture_default_str();
-        cmd->add_option("--time-limit", options->timeLimit, "Seconds per query and planner")->capture_default_str()
+        cmd->add_option("--time-limit", options->timeLimit, "Seconds per query and planner")
+            ->capture_default_str()
             ->check(CLI::PositiveNumber);
         cmd->add_flag("--json", options->json, "Print the summary as JSON");
         cmd->callback([options] { runDemo(*options); });

@@ -18,7 +18,7 @@ namespace ompl_hnt::cli
             bool json = false;
         };
 
-        void runFmm(const FmmOptions &o)
+        void runFmm(const FmmOptions& o)
         {
             const auto scene = loadScene(o.scene);
             const Eigen::VectorXd goal = parsePoint(o.goal, "--goal");
@@ -51,14 +51,10 @@ namespace ompl_hnt::cli
             nlohmann::json grid = marching.grid().counts();
             if (o.json)
             {
-                nlohmann::json out{{"scene", scene->name()},
-                                   {"goal", toJson(goal)},
-                                   {"grid", grid},
-                                   {"resolution", resolution},
-                                   {"d_min", speed.dMin()},
-                                   {"d_max", speed.dMax()},
-                                   {"speed_time_s", speedTime},
-                                   {"time_s", fmmTime}};
+                nlohmann::json out{
+                    {"scene", scene->name()},    {"goal", toJson(goal)},  {"grid", grid},
+                    {"resolution", resolution},  {"d_min", speed.dMin()}, {"d_max", speed.dMax()},
+                    {"speed_time_s", speedTime}, {"time_s", fmmTime}};
                 if (query)
                 {
                     out["query"] = toJson(*query);
@@ -72,8 +68,10 @@ namespace ompl_hnt::cli
                 return;
             }
             std::printf("scene         %s\n", scene->name().c_str());
-            std::printf("grid          %s nodes, spacing %.4g\n", grid.dump().c_str(), marching.grid().spacing().minCoeff());
-            std::printf("speed field   d_min %.4g, d_max %.4g, sampled in %.3f s\n", speed.dMin(), speed.dMax(), speedTime);
+            std::printf("grid          %s nodes, spacing %.4g\n", grid.dump().c_str(),
+                        marching.grid().spacing().minCoeff());
+            std::printf("speed field   d_min %.4g, d_max %.4g, sampled in %.3f s\n", speed.dMin(),
+                        speed.dMax(), speedTime);
             std::printf("fast marching %.3f s\n", fmmTime);
             if (query && std::isfinite(t))
                 std::printf("T(query)      %.6g (straight line %.6g)\n", t, (*query - goal).norm());
@@ -84,18 +82,21 @@ namespace ompl_hnt::cli
         }
     }  // namespace
 
-    void addFmmCommand(CLI::App &app)
+    void addFmmCommand(CLI::App& app)
     {
         auto options = std::make_shared<FmmOptions>();
-        CLI::App *cmd = app.add_subcommand("fmm", "Ground-truth travel times by fast marching under the speed field S*");
-        cmd->add_option("scene", options->scene, "Scene: a .map or .json file, or gen:... string")->required();
+        CLI::App* cmd =
+            app.add_subcommand("fmm", "Ground-truth travel times by fast marching under the speed field S*");
+        addSceneArgument(*cmd, options->scene);
         cmd->add_option("--goal", options->goal, "Source of the time field, X,Y[,Z]")->required();
         cmd->add_option("--query", options->query, "Report T at this point, X,Y[,Z]");
         cmd->add_option("--resolution", options->resolution,
-                        "Grid cells along the longest side (default: 256 in 2D, 64 in 3D, whole nodes per cell for maps)")
+                        "Grid cells along the longest side (default: 256 in 2D, 64 in 3D, whole nodes per "
+                        "cell for maps)")
             ->check(CLI::Range(0, 4096));
-        cmd->add_option("--png", options->png, "Write a picture: speed field (colour) and T contours (for 3D, the "
-                                               "slice through the goal)");
+        cmd->add_option("--png", options->png,
+                        "Write a picture: speed field (colour) and T contours (for 3D, the "
+                        "slice through the goal)");
         cmd->add_flag("--json", options->json, "Print JSON (keys: T, grid, time_s, ...)");
         cmd->callback([options] { runFmm(*options); });
     }

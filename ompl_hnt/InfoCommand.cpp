@@ -16,7 +16,7 @@ namespace ompl_hnt::cli
             bool json = false;
         };
 
-        void runInfo(const InfoOptions &o)
+        void runInfo(const InfoOptions& o)
         {
             const auto start = std::chrono::steady_clock::now();
             const auto scene = loadScene(o.scene);
@@ -44,23 +44,26 @@ namespace ompl_hnt::cli
             std::printf("\nrobot       %s\n", scene->robot().description().c_str());
             std::printf("obstacles   %zu%s\n", scene->obstacleCount(),
                         scene->occupancyGrid() ? " (merged rectangles of blocked cells)" : "");
-            std::printf("free        %.2f %% (%s)\n", 100.0 * stats.freeFraction,
-                        stats.resolution ? ("grid " + std::to_string(stats.resolution)).c_str() : "exact, map cells");
+            std::printf(
+                "free        %.2f %% (%s)\n", 100.0 * stats.freeFraction,
+                stats.resolution ? ("grid " + std::to_string(stats.resolution)).c_str() : "exact, map cells");
             std::printf("components  %d\n", stats.components);
         }
     }  // namespace
 
-    void addInfoCommand(CLI::App &app)
+    void addInfoCommand(CLI::App& app)
     {
         auto options = std::make_shared<InfoOptions>();
-        CLI::App *cmd = app.add_subcommand("info", "Describe a scene: dimension, bounds, free space, components");
-        cmd->add_option("scene", options->scene, "Scene: a .map or .json file, or gen:... string")->required();
+        CLI::App* cmd =
+            app.add_subcommand("info", "Describe a scene: dimension, bounds, free space, components");
+        addSceneArgument(*cmd, options->scene);
         cmd->add_option("--resolution", options->resolution,
                         "Grid cells along the longest side for free space and components (0: exact for maps, "
                         "else 512 in 2D, 96 in 3D)")
             ->check(CLI::Range(0, 4096));
-        cmd->add_flag("--json", options->json, "Print JSON (keys: dimension, bounds, free_fraction, obstacles, "
-                                               "components)");
+        cmd->add_flag("--json", options->json,
+                      "Print JSON (keys: dimension, bounds, free_fraction, obstacles, "
+                      "components)");
         cmd->callback([options] { runInfo(*options); });
     }
 }  // namespace ompl_hnt::cli

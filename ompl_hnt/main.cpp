@@ -6,11 +6,12 @@
 #include "Cli.h"
 #include "ompl_hnt/Error.h"
 
-int main(int argc, char **argv)
+int main(int argc, char** argv)
 {
-    CLI::App app{"ompl-hnt: hierarchical neural time fields (H-NTFields) for OMPL.\n"
-                 "Scenes are Moving AI .map files, JSON scene files, or generators such as "
-                 "gen:rooms2d?rows=3&cols=3&seed=1 and gen:building3d?floors=2&rows=2&cols=2&seed=1."};
+    CLI::App app{
+        "ompl-hnt: hierarchical neural time fields (H-NTFields) for OMPL.\n"
+        "Scenes are Moving AI .map files, JSON scene files, or generators such as "
+        "gen:rooms2d?rows=3&cols=3&seed=1 and gen:building3d?floors=2&rows=2&cols=2&seed=1."};
     app.require_subcommand(1);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     ompl_hnt::cli::addInfoCommand(app);
@@ -20,17 +21,17 @@ int main(int argc, char **argv)
     {
         app.parse(argc, argv);
     }
-    catch (const CLI::ParseError &e)
+    catch (const CLI::ParseError& e)
     {
         const int code = app.exit(e);
         return code == 0 ? 0 : 2;
     }
-    catch (const ompl_hnt::Error &e)
+    catch (const ompl_hnt::Error& e)
     {
         std::cerr << "ompl-hnt: error: " << e.what() << "\n";
         return 2;
     }
-    catch (const std::exception &e)
+    catch (const std::exception& e)
     {
         std::cerr << "ompl-hnt: internal error: " << e.what() << "\n";
         return 1;

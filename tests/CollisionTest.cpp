@@ -10,7 +10,7 @@ using namespace ompl_hnt;
 
 namespace
 {
-    double boxDistance(const Eigen::Vector2d &p, const Eigen::Vector2d &lo, const Eigen::Vector2d &hi)
+    double boxDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi)
     {
         return (p.cwiseMax(lo).cwiseMin(hi) - p).norm();
     }
@@ -39,13 +39,15 @@ TEST(CollisionWorld, RejectsBadShapes)
     EXPECT_THROW(CollisionWorld(2, {Obstacle::box({0, 0, 0}, {1, 0, 0})}), ArgumentError);
     EXPECT_THROW(CollisionWorld(3, {Obstacle::sphere({0, 0, 0}, -1)}), ArgumentError);
     EXPECT_THROW(CollisionWorld(3, {Obstacle::cylinder({0, 0, 0}, 1, 0)}), ArgumentError);
-    EXPECT_THROW(CollisionWorld(2, {Obstacle::triangleMesh(std::make_shared<TriangleMesh>())}), ArgumentError);
+    EXPECT_THROW(CollisionWorld(2, {Obstacle::triangleMesh(std::make_shared<TriangleMesh>())}),
+                 ArgumentError);
     EXPECT_THROW(CollisionWorld(4, {}), ArgumentError);
 }
 
 TEST(PointRobot, ClearanceGradientPointsAwayFromTheNearestObstacle)
 {
-    const auto world = std::make_shared<CollisionWorld>(3, std::vector<Obstacle>{Obstacle::sphere({0, 0, 0}, 1.0)});
+    const auto world =
+        std::make_shared<CollisionWorld>(3, std::vector<Obstacle>{Obstacle::sphere({0, 0, 0}, 1.0)});
     const PointRobot robot(3, 0.25);
     Eigen::VectorXd g;
     const double c = robot.clearance(*world, Eigen::Vector3d(0, 3, 4), &g);
@@ -59,8 +61,8 @@ TEST(MapClearance, FclAgreesWithBruteForceOverCells)
     test::TempDir dir;
     std::mt19937 rng(3);
     std::vector<std::string> rows(24, std::string(24, '.'));
-    for (auto &r : rows)
-        for (auto &c : r)
+    for (auto& r : rows)
+        for (auto& c : r)
             c = rng() % 5 == 0 ? '@' : '.';
     const auto scene = loadScene(dir.file("random.map", test::mapText(rows)));
     std::uniform_real_distribution<double> u(0.0, 24.0);
@@ -71,7 +73,8 @@ TEST(MapClearance, FclAgreesWithBruteForceOverCells)
         for (int r = 0; r < 24; ++r)
             for (int c = 0; c < 24; ++c)
                 if (rows[r][c] == '@')
-                    best = std::min(best, boxDistance(p, Eigen::Vector2d(c, r), Eigen::Vector2d(c + 1, r + 1)));
+                    best =
+                        std::min(best, boxDistance(p, Eigen::Vector2d(c, r), Eigen::Vector2d(c + 1, r + 1)));
         EXPECT_NEAR(scene->clearance(p), best, 1e-6) << p.transpose();
     }
 }

@@ -26,7 +26,7 @@ namespace
         ob::SpaceInformationPtr si = makeSpaceInformation(scene);
         std::shared_ptr<FMMPlanner> planner = std::make_shared<FMMPlanner>(si, field, 200);
 
-        ob::ScopedState<> state(const Eigen::VectorXd &q) const
+        ob::ScopedState<> state(const Eigen::VectorXd& q) const
         {
             ob::ScopedState<> s(si);
             vectorToState(q, s.get());
@@ -35,7 +35,8 @@ namespace
     };
 
     // Every segment valid under exact sphere tracing, first and last states as asked.
-    void expectValidPath(const og::PathGeometric &path, const Eigen::VectorXd &start, const Eigen::VectorXd &goal)
+    void expectValidPath(const og::PathGeometric& path, const Eigen::VectorXd& start,
+                         const Eigen::VectorXd& goal)
     {
         ASSERT_GE(path.getStateCount(), 2u);
         const std::size_t d = static_cast<std::size_t>(start.size());
@@ -60,7 +61,8 @@ TEST(FMMPlanner, SolvesQueriesAcrossRoomsInSimpleSetup)
         const Eigen::VectorXd a = sampler.sample(), b = sampler.sample();
         ss.clear();
         ss.setStartAndGoalStates(f.state(a), f.state(b));
-        ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION) << a.transpose() << " -> " << b.transpose();
+        ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION)
+            << a.transpose() << " -> " << b.transpose();
         expectValidPath(ss.getSolutionPath(), a, b);
         // The descended path is close to the geodesic: never shorter than straight, not much longer than T.
         const double length = ss.getSolutionPath().length();
@@ -93,10 +95,12 @@ TEST(FMMPlanner, InvalidStartOrGoalGetTheirStatus)
     Fixture f;
     og::SimpleSetup ss(f.si);
     ss.setPlanner(f.planner);
-    ss.setStartAndGoalStates(f.state(Eigen::Vector2d(0.1, 0.1)), f.state(Eigen::Vector2d(27, 27)));  // in a wall
+    ss.setStartAndGoalStates(f.state(Eigen::Vector2d(0.1, 0.1)),
+                             f.state(Eigen::Vector2d(27, 27)));  // in a wall
     EXPECT_EQ(ss.solve(1.0), ob::PlannerStatus::INVALID_START);
     ss.clear();
-    ss.setStartAndGoalStates(f.state(Eigen::Vector2d(2, 2)), f.state(Eigen::Vector2d(10, 10)));  // wall crossing
+    ss.setStartAndGoalStates(f.state(Eigen::Vector2d(2, 2)),
+                             f.state(Eigen::Vector2d(10, 10)));  // wall crossing
     EXPECT_EQ(ss.solve(1.0), ob::PlannerStatus::INVALID_GOAL);
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
 }
@@ -152,7 +156,7 @@ TEST(FMMPlanner, ParametersAndMismatchedSpaces)
     auto space = std::make_shared<ob::RealVectorStateSpace>(3);
     space->setBounds(0, 30);
     auto si3 = std::make_shared<ob::SpaceInformation>(space);
-    si3->setStateValidityChecker([](const ob::State *) { return true; });
+    si3->setStateValidityChecker([](const ob::State*) { return true; });
     si3->setup();
     FMMPlanner wrong(si3, f.field);
     EXPECT_THROW(wrong.setup(), ArgumentError);
@@ -170,7 +174,7 @@ TEST(ClearanceMotionValidator, CatchesAThinWallThatCoarseStepsMiss)
     vectorToState(Eigen::Vector2d(9, 9.5), c.get());  // passes 0.25 above the wall
     EXPECT_FALSE(si->checkMotion(a.get(), b.get()));
     EXPECT_TRUE(si->checkMotion(a.get(), c.get()));
-    std::pair<ob::State *, double> last{si->allocState(), 0.0};
+    std::pair<ob::State*, double> last{si->allocState(), 0.0};
     EXPECT_FALSE(si->checkMotion(a.get(), b.get(), last));
     EXPECT_NEAR(last.second, (5 - 0.005 - 1) / 8.0, 1e-6);
     EXPECT_TRUE(si->isValid(last.first));

@@ -14,9 +14,9 @@ namespace
 {
     // 8-connected Dijkstra over the same nodes and speeds: a path on the lattice, hence an upper bound of
     // the continuous travel time (to within discretisation), never shorter than it by more than 1/cos(22.5).
-    std::vector<double> dijkstra8(const FastMarching &fm, std::size_t source)
+    std::vector<double> dijkstra8(const FastMarching& fm, std::size_t source)
     {
-        const RegularGrid &g = fm.grid();
+        const RegularGrid& g = fm.grid();
         std::vector<double> t(g.size(), std::numeric_limits<double>::infinity());
         using Entry = std::pair<double, std::size_t>;
         std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
@@ -28,17 +28,20 @@ namespace
             open.pop();
             if (ti > t[i])
                 continue;
-            g.forEachNeighbour(i, [&, i = i, ti = ti](std::size_t j) {
-                if (fm.speed()[j] <= 0)
-                    return;
-                const double length = (g.position(j) - g.position(i)).norm();
-                const double tj = ti + length * 0.5 * (1 / fm.speed()[i] + 1 / fm.speed()[j]);
-                if (tj < t[j])
-                {
-                    t[j] = tj;
-                    open.push({tj, j});
-                }
-            });
+            g.forEachNeighbour(i,
+                               [&, i = i, ti = ti](std::size_t j)
+                               {
+                                   if (fm.speed()[j] <= 0)
+                                       return;
+                                   const double length = (g.position(j) - g.position(i)).norm();
+                                   const double tj =
+                                       ti + length * 0.5 * (1 / fm.speed()[i] + 1 / fm.speed()[j]);
+                                   if (tj < t[j])
+                                   {
+                                       t[j] = tj;
+                                       open.push({tj, j});
+                                   }
+                               });
         }
         return t;
     }
@@ -52,8 +55,9 @@ TEST(FastMarching, EmptyDomainGivesEuclideanDistance)
     const Eigen::Vector2d source(3.3, 4.1);
     const TimeGrid t = *fm.solve(source);
     double worst = 0;
-    for (const Eigen::Vector2d &q : {Eigen::Vector2d(9, 9), Eigen::Vector2d(0.5, 9.5), Eigen::Vector2d(9.7, 0.2),
-                                    Eigen::Vector2d(3.3, 8), Eigen::Vector2d(6, 4.1)})
+    for (const Eigen::Vector2d& q :
+         {Eigen::Vector2d(9, 9), Eigen::Vector2d(0.5, 9.5), Eigen::Vector2d(9.7, 0.2),
+          Eigen::Vector2d(3.3, 8), Eigen::Vector2d(6, 4.1)})
     {
         const double exact = (q - source).norm();
         worst = std::max(worst, std::abs(t.time(q) - exact) / exact);

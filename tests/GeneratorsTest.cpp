@@ -9,10 +9,10 @@ using namespace ompl_hnt;
 
 namespace
 {
-    bool sameObstacles(const Scene &a, const Scene &b)
+    bool sameObstacles(const Scene& a, const Scene& b)
     {
-        const auto &x = a.world().obstacles();
-        const auto &y = b.world().obstacles();
+        const auto& x = a.world().obstacles();
+        const auto& y = b.world().obstacles();
         if (x.size() != y.size())
             return false;
         for (std::size_t i = 0; i < x.size(); ++i)
@@ -22,13 +22,13 @@ namespace
         return true;
     }
 
-    std::string errorOf(const std::string &spec)
+    std::string errorOf(const std::string& spec)
     {
         try
         {
             loadScene(spec);
         }
-        catch (const ArgumentError &e)
+        catch (const ArgumentError& e)
         {
             return e.what();
         }
@@ -69,7 +69,7 @@ TEST(Rooms2D, OptionsChangeTheLayout)
     // Without furniture only walls remain: 4 outer, and 4 inner walls each cut by one or two doors.
     EXPECT_GE(scene->obstacleCount(), 4u + 4u * 2u);
     EXPECT_LE(scene->obstacleCount(), 4u + 4u * 3u);
-    for (const auto &o : scene->world().obstacles())
+    for (const auto& o : scene->world().obstacles())
         EXPECT_EQ(o.type, Obstacle::Type::Box);
     EXPECT_FALSE(scene->isValid(Eigen::Vector2d(0.5, 20)));  // outer wall, 1 thick
 }
@@ -96,7 +96,8 @@ TEST(Building3D, FloorsConnectThroughSlabOpenings)
 TEST(Generators, BadParametersAreNamed)
 {
     EXPECT_NE(errorOf("gen:rooms2d?rows=3&colums=3").find("unknown parameter 'colums'"), std::string::npos);
-    EXPECT_NE(errorOf("gen:rooms2d?rows=three").find("'rows' must be a non-negative integer"), std::string::npos);
+    EXPECT_NE(errorOf("gen:rooms2d?rows=three").find("'rows' must be a non-negative integer"),
+              std::string::npos);
     EXPECT_NE(errorOf("gen:rooms2d?rows=2.5").find("'rows'"), std::string::npos);
     EXPECT_NE(errorOf("gen:rooms2d?rows=0").find("rows and cols"), std::string::npos);
     EXPECT_NE(errorOf("gen:rooms2d?rows=2&rows=3").find("given twice"), std::string::npos);

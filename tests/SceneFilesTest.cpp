@@ -11,16 +11,16 @@ namespace
 {
     // Expects loading to throw FileError whose message contains every fragment.
     template <typename F>
-    void expectFileError(F &&load, const std::vector<std::string> &fragments)
+    void expectFileError(F&& load, const std::vector<std::string>& fragments)
     {
         try
         {
             load();
             FAIL() << "no error";
         }
-        catch (const FileError &e)
+        catch (const FileError& e)
         {
-            for (const auto &f : fragments)
+            for (const auto& f : fragments)
                 EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what() << " lacks " << f;
         }
     }
@@ -46,7 +46,8 @@ TEST(MovingAIMap, ParsesCellsBoundsAndFreeFraction)
 TEST(MovingAIMap, MergesBlockedCellsIntoFewBoxes)
 {
     TempDir dir;
-    const auto scene = loadScene(dir.file("walls.map", test::mapText({"@@@@@@", "@....@", "@....@", "@@@@@@"})));
+    const auto scene =
+        loadScene(dir.file("walls.map", test::mapText({"@@@@@@", "@....@", "@....@", "@@@@@@"})));
     EXPECT_LE(scene->obstacleCount(), 4u);
     EXPECT_NEAR(scene->clearance(Eigen::Vector2d(3.0, 2.0)), 1.0, 1e-9);
 }
@@ -94,7 +95,7 @@ TEST(SceneFile, ParsesEveryShape)
 TEST(SceneFile, BadDocumentsNameTheField)
 {
     TempDir dir;
-    auto load = [&](const std::string &json) { return [&dir, json] { test::jsonScene(dir, json); }; };
+    auto load = [&](const std::string& json) { return [&dir, json] { test::jsonScene(dir, json); }; };
     expectFileError(load("{\"dimension\": 2,"), {"scene.json", "malformed JSON"});
     expectFileError(load(R"({"dimension": 4, "bounds": []})"), {"dimension", "2 or 3"});
     expectFileError(load(R"({"dimension": 2})"), {"bounds", "missing"});
@@ -102,18 +103,28 @@ TEST(SceneFile, BadDocumentsNameTheField)
     expectFileError(load(R"({"dimension": 2, "bounds": [[0,1],[3,2]]})"), {"bounds[1]", "inverted"});
     expectFileError(load(R"({"dimension": 2, "bounds": [[0,1],[0,1]], "obstacles": [{"type": "cone"}]})"),
                     {"obstacles[0].type", "unknown obstacle type"});
-    expectFileError(load(R"({"dimension": 2, "bounds": [[0,1],[0,1]], "obstacles": [{"type": "box", "center": [0,0,0], "size": [1,1]}]})"),
-                    {"obstacles[0].center", "2 numbers"});
-    expectFileError(load(R"({"dimension": 2, "bounds": [[0,1],[0,1]], "obstacles": [{"type": "box", "center": [0,0], "size": [1,-1]}]})"),
-                    {"obstacles[0].size", "> 0"});
-    expectFileError(load(R"({"dimension": 2, "bounds": [[0,1],[0,1]], "obstacles": [{"type": "sphere", "center": [0,0], "radius": 1, "colour": 3}]})"),
-                    {"obstacles[0].colour", "unknown field"});
+    expectFileError(
+        load(
+            R"({"dimension": 2, "bounds": [[0,1],[0,1]], "obstacles": [{"type": "box", "center": [0,0,0], "size": [1,1]}]})"),
+        {"obstacles[0].center", "2 numbers"});
+    expectFileError(
+        load(
+            R"({"dimension": 2, "bounds": [[0,1],[0,1]], "obstacles": [{"type": "box", "center": [0,0], "size": [1,-1]}]})"),
+        {"obstacles[0].size", "> 0"});
+    expectFileError(
+        load(
+            R"({"dimension": 2, "bounds": [[0,1],[0,1]], "obstacles": [{"type": "sphere", "center": [0,0], "radius": 1, "colour": 3}]})"),
+        {"obstacles[0].colour", "unknown field"});
     expectFileError(load(R"({"dimension": 2, "bounds": [[0,1],[0,1]], "robot": {"type": "arm"}})"),
                     {"robot.type"});
-    expectFileError(load(R"({"dimension": 2, "bounds": [[0,1],[0,1]], "obstacles": [{"type": "mesh", "path": "x.stl"}]})"),
-                    {"obstacles[0].type", "dimension 3"});
-    expectFileError(load(R"({"dimension": 3, "bounds": [[0,1],[0,1],[0,1]], "obstacles": [{"type": "mesh", "path": "nowhere.stl"}]})"),
-                    {"nowhere.stl", "not found"});
+    expectFileError(
+        load(
+            R"({"dimension": 2, "bounds": [[0,1],[0,1]], "obstacles": [{"type": "mesh", "path": "x.stl"}]})"),
+        {"obstacles[0].type", "dimension 3"});
+    expectFileError(
+        load(
+            R"({"dimension": 3, "bounds": [[0,1],[0,1],[0,1]], "obstacles": [{"type": "mesh", "path": "nowhere.stl"}]})"),
+        {"nowhere.stl", "not found"});
 }
 
 TEST(SceneFile, LoadsStlMeshRelativeToTheSceneFile)
@@ -142,8 +153,12 @@ endsolid plate
     EXPECT_NEAR(scene->clearance(Eigen::Vector3d(2, 2, 8)), 3.0, 1e-6);
     EXPECT_NEAR(scene->clearance(Eigen::Vector3d(2, 2, 4)), 1.0, 1e-6);
     EXPECT_NEAR(scene->clearance(Eigen::Vector3d(7, 2, 5)), 3.0, 1e-6);
-    expectFileError([&] { loadMesh(dir.file("junk.stl", "this is not a mesh"), Eigen::Vector3d::Ones(), Eigen::Vector3d::Zero()); },
-                    {"junk.stl"});
+    expectFileError(
+        [&] {
+            loadMesh(dir.file("junk.stl", "this is not a mesh"), Eigen::Vector3d::Ones(),
+                     Eigen::Vector3d::Zero());
+        },
+        {"junk.stl"});
 }
 
 TEST(SceneLoader, RejectsUnknownSpecs)

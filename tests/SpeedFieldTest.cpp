@@ -8,7 +8,7 @@ using namespace ompl_hnt;
 
 namespace
 {
-    std::shared_ptr<const Scene> wallScene(test::TempDir &dir)
+    std::shared_ptr<const Scene> wallScene(test::TempDir& dir)
     {
         // A wall along x = 5 over the whole height of a 20 x 10 box.
         return test::jsonScene(dir, R"({"dimension": 2, "bounds": [[0,20],[0,10]],
@@ -32,7 +32,8 @@ TEST(SpeedField, GradientMatchesFiniteDifferences)
 {
     test::TempDir dir;
     const SpeedField field(wallScene(dir));
-    for (const Eigen::Vector2d &q : {Eigen::Vector2d(6.2, 3), Eigen::Vector2d(4.1, 7), Eigen::Vector2d(6.4, 9.3)})
+    for (const Eigen::Vector2d& q :
+         {Eigen::Vector2d(6.2, 3), Eigen::Vector2d(4.1, 7), Eigen::Vector2d(6.4, 9.3)})
     {
         Eigen::VectorXd g;
         field.speed(q, &g);

@@ -12,7 +12,7 @@ namespace ompl_hnt::test
     /** A fresh directory under the system temp folder, removed with everything in it at scope end. */
     class TempDir
     {
-    public:
+      public:
         TempDir()
         {
             std::random_device rd;
@@ -24,37 +24,31 @@ namespace ompl_hnt::test
             std::error_code ec;
             std::filesystem::remove_all(path_, ec);
         }
-        std::string file(const std::string &name, const std::string &contents) const
+        std::string file(const std::string& name, const std::string& contents) const
         {
             const std::string p = (path_ / name).string();
             std::ofstream(p, std::ios::binary) << contents;
             return p;
         }
-        std::string path(const std::string &name) const
-        {
-            return (path_ / name).string();
-        }
-        const std::filesystem::path &root() const
-        {
-            return path_;
-        }
+        std::string path(const std::string& name) const { return (path_ / name).string(); }
+        const std::filesystem::path& root() const { return path_; }
 
-    private:
+      private:
         std::filesystem::path path_;
     };
 
     /** A Moving AI map file from rows of cells. */
-    inline std::string mapText(const std::vector<std::string> &rows)
+    inline std::string mapText(const std::vector<std::string>& rows)
     {
         std::string text = "type octile\nheight " + std::to_string(rows.size()) + "\nwidth " +
                            std::to_string(rows.front().size()) + "\nmap\n";
-        for (const auto &r : rows)
+        for (const auto& r : rows)
             text += r + "\n";
         return text;
     }
 
     /** A scene from JSON text, written to \e dir. */
-    inline std::shared_ptr<const Scene> jsonScene(const TempDir &dir, const std::string &json)
+    inline std::shared_ptr<const Scene> jsonScene(const TempDir& dir, const std::string& json)
     {
         return loadSceneFile(dir.file("scene.json", json));
     }

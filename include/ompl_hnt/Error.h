@@ -9,7 +9,7 @@ namespace ompl_hnt
         Catch this to handle all of them; the message always names what was wrong. */
     class Error : public std::runtime_error
     {
-    public:
+      public:
         using std::runtime_error::runtime_error;
     };
 
@@ -17,27 +17,21 @@ namespace ompl_hnt
         The message reads "path[:line]: what is wrong". */
     class FileError : public Error
     {
-    public:
-        FileError(const std::string &path, const std::string &what, int line = 0)
-          : Error(path + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + what)
-          , path_(path)
-          , line_(line)
+      public:
+        FileError(const std::string& path, const std::string& what, int line = 0)
+            : Error(path + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + what),
+              path_(path),
+              line_(line)
         {
         }
 
         /** \brief The offending file. */
-        const std::string &path() const
-        {
-            return path_;
-        }
+        const std::string& path() const { return path_; }
 
         /** \brief The 1-based line of the problem, or 0 when it is not tied to a line. */
-        int line() const
-        {
-            return line_;
-        }
+        int line() const { return line_; }
 
-    private:
+      private:
         std::string path_;
         int line_;
     };
@@ -46,7 +40,7 @@ namespace ompl_hnt
         (a start in collision, inverted bounds, an unknown generator parameter ...). */
     class ArgumentError : public Error
     {
-    public:
+      public:
         using Error::Error;
     };
 }  // namespace ompl_hnt

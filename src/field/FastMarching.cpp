@@ -21,9 +21,9 @@ namespace ompl_hnt
 
         // Solves sum_k alpha_k^2 (T - c_k)^2 = 1 / F^2, adding axes in increasing c while the solution stays
         // above the next c (the usual upwind causality); NaN when the quadratic has no real root.
-        double solveTerms(std::vector<Term> &terms, double speed)
+        double solveTerms(std::vector<Term>& terms, double speed)
         {
-            std::sort(terms.begin(), terms.end(), [](const Term &a, const Term &b) { return a.c < b.c; });
+            std::sort(terms.begin(), terms.end(), [](const Term& a, const Term& b) { return a.c < b.c; });
             double a = 0, b = 0, c = -1.0 / (speed * speed), t = kInf;
             for (std::size_t k = 0; k < terms.size(); ++k)
             {
@@ -43,20 +43,22 @@ namespace ompl_hnt
     }  // namespace
 
     TimeGrid::TimeGrid(RegularGrid grid, std::vector<double> times, Eigen::VectorXd source)
-      : grid_(std::move(grid)), times_(std::move(times)), source_(std::move(source))
+        : grid_(std::move(grid)), times_(std::move(times)), source_(std::move(source))
     {
     }
 
-    double TimeGrid::time(const Eigen::Ref<const Eigen::VectorXd> &q) const
+    double TimeGrid::time(const Eigen::Ref<const Eigen::VectorXd>& q) const
     {
         double sum = 0, weights = 0;
-        grid_.forEachCorner(q, [&](std::size_t i, double w) {
-            if (std::isfinite(times_[i]) && w > 0)
-            {
-                sum += w * times_[i];
-                weights += w;
-            }
-        });
+        grid_.forEachCorner(q,
+                            [&](std::size_t i, double w)
+                            {
+                                if (std::isfinite(times_[i]) && w > 0)
+                                {
+                                    sum += w * times_[i];
+                                    weights += w;
+                                }
+                            });
         return weights > 0 ? sum / weights : kInf;
     }
 
@@ -72,7 +74,7 @@ namespace ompl_hnt
             const double lo = i > 0 ? times_[index - s] : kInf;
             const double hi = i + 1 < grid_.counts()[a] ? times_[index + s] : kInf;
             const double t = times_[index];
-            double &ga = g[static_cast<Eigen::Index>(a)];
+            double& ga = g[static_cast<Eigen::Index>(a)];
             if (std::isfinite(lo) && std::isfinite(hi))
                 ga = (hi - lo) / (2.0 * h);
             else if (std::isfinite(hi))
@@ -83,22 +85,24 @@ namespace ompl_hnt
         return g;
     }
 
-    Eigen::VectorXd TimeGrid::gradient(const Eigen::Ref<const Eigen::VectorXd> &q) const
+    Eigen::VectorXd TimeGrid::gradient(const Eigen::Ref<const Eigen::VectorXd>& q) const
     {
         Eigen::VectorXd sum = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(grid_.dimension()));
         double weights = 0;
-        grid_.forEachCorner(q, [&](std::size_t i, double w) {
-            if (std::isfinite(times_[i]) && w > 0)
-            {
-                sum += w * nodeGradient(i);
-                weights += w;
-            }
-        });
+        grid_.forEachCorner(q,
+                            [&](std::size_t i, double w)
+                            {
+                                if (std::isfinite(times_[i]) && w > 0)
+                                {
+                                    sum += w * nodeGradient(i);
+                                    weights += w;
+                                }
+                            });
         return weights > 0 ? Eigen::VectorXd(sum / weights) : sum;
     }
 
     FastMarching::FastMarching(RegularGrid grid, std::vector<double> speed)
-      : grid_(std::move(grid)), speed_(std::move(speed))
+        : grid_(std::move(grid)), speed_(std::move(speed))
     {
         if (speed_.size() != grid_.size())
             throw ArgumentError("fast marching: " + std::to_string(speed_.size()) + " speeds for " +
@@ -108,13 +112,14 @@ namespace ompl_hnt
                 throw ArgumentError("fast marching: speeds must be finite and >= 0");
     }
 
-    FastMarching::FastMarching(const SpeedField &field, int resolution)
-      : FastMarching(RegularGrid(field.scene().bounds(), resolution), field.sample(RegularGrid(field.scene().bounds(), resolution)))
+    FastMarching::FastMarching(const SpeedField& field, int resolution)
+        : FastMarching(RegularGrid(field.scene().bounds(), resolution),
+                       field.sample(RegularGrid(field.scene().bounds(), resolution)))
     {
     }
 
-    double FastMarching::update(std::size_t index, const std::vector<double> &times,
-                                const std::vector<std::uint8_t> &known) const
+    double FastMarching::update(std::size_t index, const std::vector<double>& times,
+                                const std::vector<std::uint8_t>& known) const
     {
         std::vector<Term> second, first;
         for (std::size_t a = 0; a < grid_.dimension(); ++a)
@@ -148,8 +153,8 @@ namespace ompl_hnt
         return std::isnan(t) ? solveTerms(first, speed_[index]) : t;
     }
 
-    std::optional<TimeGrid> FastMarching::solve(const Eigen::Ref<const Eigen::VectorXd> &source,
-                                                const std::function<bool()> &stop) const
+    std::optional<TimeGrid> FastMarching::solve(const Eigen::Ref<const Eigen::VectorXd>& source,
+                                                const std::function<bool()>& stop) const
     {
         grid_.bounds().checkPoint(source, "fast marching source");
         std::vector<double> times(grid_.size(), kInf);
@@ -176,7 +181,8 @@ namespace ompl_hnt
             if (known[i])
                 trial.push({times[i], i});
         if (trial.empty())
-            throw ArgumentError("fast marching source (" + formatPoint(source) + ") has no free grid node near it");
+            throw ArgumentError("fast marching source (" + formatPoint(source) +
+                                ") has no free grid node near it");
         std::fill(known.begin(), known.end(), 0);
 
         std::size_t popped = 0;
@@ -209,9 +215,9 @@ namespace ompl_hnt
         return TimeGrid(grid_, std::move(times), source);
     }
 
-    int defaultFmmResolution(const Scene &scene)
+    int defaultFmmResolution(const Scene& scene)
     {
-        if (const OccupancyGrid *map = scene.occupancyGrid())
+        if (const OccupancyGrid* map = scene.occupancyGrid())
         {
             const int cells = std::max(map->width(), map->height());
             return cells * std::max(1, (256 + cells - 1) / cells);

@@ -8,13 +8,13 @@
 namespace ompl_hnt
 {
     SpeedField::SpeedField(std::shared_ptr<const Scene> scene)
-      : SpeedField(scene, kDefaultMinRatio * kDefaultMaxRelative * scene->bounds().maxExtent(),
-                   kDefaultMaxRelative * scene->bounds().maxExtent())
+        : SpeedField(scene, kDefaultMinRatio * kDefaultMaxRelative * scene->bounds().maxExtent(),
+                     kDefaultMaxRelative * scene->bounds().maxExtent())
     {
     }
 
     SpeedField::SpeedField(std::shared_ptr<const Scene> scene, double dMin, double dMax)
-      : scene_(std::move(scene)), dMin_(dMin), dMax_(dMax)
+        : scene_(std::move(scene)), dMin_(dMin), dMax_(dMax)
     {
         if (!scene_)
             throw ArgumentError("speed field: no scene");
@@ -28,7 +28,7 @@ namespace ompl_hnt
         return std::clamp(clearance, dMin_, dMax_) / dMax_;
     }
 
-    double SpeedField::speed(const Eigen::Ref<const Eigen::VectorXd> &q, Eigen::VectorXd *gradient) const
+    double SpeedField::speed(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::VectorXd* gradient) const
     {
         const double d = scene_->clearance(q, gradient);
         if (gradient)
@@ -41,8 +41,8 @@ namespace ompl_hnt
         return speedFromClearance(d);
     }
 
-    void SpeedField::evaluate(const Eigen::Ref<const Eigen::MatrixXd> &points, Eigen::VectorXd &speeds,
-                              Eigen::MatrixXd *gradients) const
+    void SpeedField::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& points, Eigen::VectorXd& speeds,
+                              Eigen::MatrixXd* gradients) const
     {
         if (static_cast<std::size_t>(points.rows()) != scene_->dimension())
             throw ArgumentError("speed field: points have " + std::to_string(points.rows()) +
@@ -61,7 +61,7 @@ namespace ompl_hnt
         }
     }
 
-    std::vector<double> SpeedField::sample(const RegularGrid &grid) const
+    std::vector<double> SpeedField::sample(const RegularGrid& grid) const
     {
         std::vector<double> speeds(grid.size());
         const auto n = static_cast<std::ptrdiff_t>(grid.size());

@@ -24,12 +24,12 @@ namespace ompl_hnt
         }
     }
 
-    bool Bounds::contains(const Eigen::Ref<const Eigen::VectorXd> &q) const
+    bool Bounds::contains(const Eigen::Ref<const Eigen::VectorXd>& q) const
     {
         return q.size() == lo_.size() && (q.array() >= lo_.array()).all() && (q.array() <= hi_.array()).all();
     }
 
-    void Bounds::checkPoint(const Eigen::Ref<const Eigen::VectorXd> &q, const std::string &what) const
+    void Bounds::checkPoint(const Eigen::Ref<const Eigen::VectorXd>& q, const std::string& what) const
     {
         if (static_cast<std::size_t>(q.size()) != dimension())
             throw ArgumentError(what + " has " + std::to_string(q.size()) + " coordinates, the scene has " +
@@ -40,7 +40,7 @@ namespace ompl_hnt
             throw ArgumentError(what + " (" + formatPoint(q) + ") is outside the bounds");
     }
 
-    std::string formatPoint(const Eigen::Ref<const Eigen::VectorXd> &q)
+    std::string formatPoint(const Eigen::Ref<const Eigen::VectorXd>& q)
     {
         std::ostringstream out;
         out.precision(4);

@@ -16,7 +16,7 @@ namespace ompl_hnt
         // FCL distances need a shape on both sides; a vanishing sphere stands in for a query point.
         constexpr double kPointRadius = 1e-9;
 
-        std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(int dimension, const Obstacle &o)
+        std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(int dimension, const Obstacle& o)
         {
             const bool planar = dimension == 2;
             switch (o.type)
@@ -24,7 +24,8 @@ namespace ompl_hnt
                 case Obstacle::Type::Box:
                     if ((o.size.head(dimension).array() <= 0).any() || !o.size.allFinite())
                         throw ArgumentError("box obstacle with a non-positive size");
-                    return std::make_shared<fcl::Boxd>(o.size.x(), o.size.y(), planar ? kExtrusion : o.size.z());
+                    return std::make_shared<fcl::Boxd>(o.size.x(), o.size.y(),
+                                                       planar ? kExtrusion : o.size.z());
                 case Obstacle::Type::Sphere:
                 case Obstacle::Type::Cylinder:
                     if (!(o.radius > 0) || !std::isfinite(o.radius))
@@ -44,8 +45,9 @@ namespace ompl_hnt
                         throw ArgumentError("mesh obstacle without triangles");
                     auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
                     model->beginModel();
-                    for (const auto &t : o.mesh->triangles)
-                        model->addTriangle(o.mesh->vertices[t[0]], o.mesh->vertices[t[1]], o.mesh->vertices[t[2]]);
+                    for (const auto& t : o.mesh->triangles)
+                        model->addTriangle(o.mesh->vertices[t[0]], o.mesh->vertices[t[1]],
+                                           o.mesh->vertices[t[2]]);
                     model->endModel();
                     return model;
                 }
@@ -61,20 +63,20 @@ namespace ompl_hnt
     };
 
     CollisionWorld::CollisionWorld(int dimension, std::vector<Obstacle> obstacles)
-      : dimension_(dimension), obstacles_(std::move(obstacles)), fcl_(std::make_unique<Fcl>())
+        : dimension_(dimension), obstacles_(std::move(obstacles)), fcl_(std::make_unique<Fcl>())
     {
         if (dimension != 2 && dimension != 3)
             throw ArgumentError("workspace dimension must be 2 or 3, not " + std::to_string(dimension));
-        std::vector<fcl::CollisionObjectd *> raw;
+        std::vector<fcl::CollisionObjectd*> raw;
         for (std::size_t i = 0; i < obstacles_.size(); ++i)
         {
-            const Obstacle &o = obstacles_[i];
+            const Obstacle& o = obstacles_[i];
             std::shared_ptr<fcl::CollisionGeometryd> geometry;
             try
             {
                 geometry = makeGeometry(dimension, o);
             }
-            catch (const ArgumentError &e)
+            catch (const ArgumentError& e)
             {
                 throw ArgumentError("obstacle " + std::to_string(i) + ": " + e.what());
             }
@@ -91,12 +93,12 @@ namespace ompl_hnt
 
     CollisionWorld::~CollisionWorld() = default;
 
-    Eigen::Vector3d CollisionWorld::planar(const Eigen::Vector3d &p) const
+    Eigen::Vector3d CollisionWorld::planar(const Eigen::Vector3d& p) const
     {
         return dimension_ == 2 ? Eigen::Vector3d(p.x(), p.y(), 0.0) : p;
     }
 
-    double CollisionWorld::distance(const Eigen::Vector3d &p, Eigen::Vector3d *nearest) const
+    double CollisionWorld::distance(const Eigen::Vector3d& p, Eigen::Vector3d* nearest) const
     {
         if (fcl_->objects.empty())
             return std::numeric_limits<double>::infinity();
@@ -116,7 +118,8 @@ namespace ompl_hnt
             return 0.0;
         }
         if (nearest)
-            *nearest = data.result.o1 == point.get() ? data.result.nearest_points[1] : data.result.nearest_points[0];
+            *nearest =
+                data.result.o1 == point.get() ? data.result.nearest_points[1] : data.result.nearest_points[0];
         return d + kPointRadius;
     }
 }  // namespace ompl_hnt

@@ -4,11 +4,12 @@
 
 namespace ompl_hnt
 {
-    int countConnectedComponents(const std::vector<int> &counts, const std::vector<std::uint8_t> &free)
+    int countConnectedComponents(const std::vector<int>& counts, const std::vector<std::uint8_t>& free)
     {
         std::vector<std::size_t> parent(free.size());
         std::iota(parent.begin(), parent.end(), std::size_t{0});
-        auto find = [&](std::size_t i) {
+        auto find = [&](std::size_t i)
+        {
             while (parent[i] != i)
                 i = parent[i] = parent[parent[i]];
             return i;
@@ -18,7 +19,8 @@ namespace ompl_hnt
         {
             for (std::size_t i = 0; i < free.size(); ++i)
             {
-                const bool hasNext = (i / stride) % static_cast<std::size_t>(count) + 1 < static_cast<std::size_t>(count);
+                const bool hasNext =
+                    (i / stride) % static_cast<std::size_t>(count) + 1 < static_cast<std::size_t>(count);
                 if (free[i] && hasNext && free[i + stride])
                     parent[find(i)] = find(i + stride);
             }

@@ -4,14 +4,15 @@
 
 namespace ompl_hnt
 {
-    FreeStateSampler::FreeStateSampler(std::shared_ptr<const Scene> scene, std::uint64_t seed, double minClearance)
-      : scene_(std::move(scene)), engine_(seed), minClearance_(minClearance)
+    FreeStateSampler::FreeStateSampler(std::shared_ptr<const Scene> scene, std::uint64_t seed,
+                                       double minClearance)
+        : scene_(std::move(scene)), engine_(seed), minClearance_(minClearance)
     {
     }
 
     Eigen::VectorXd FreeStateSampler::uniform()
     {
-        const Bounds &b = scene_->bounds();
+        const Bounds& b = scene_->bounds();
         Eigen::VectorXd q(static_cast<Eigen::Index>(b.dimension()));
         for (Eigen::Index i = 0; i < q.size(); ++i)
         {
@@ -30,6 +31,7 @@ namespace ompl_hnt
                 return q;
         }
         throw ArgumentError("scene '" + scene_->name() + "': no free state with clearance above " +
-                            std::to_string(minClearance_) + " in " + std::to_string(maxAttempts) + " samples");
+                            std::to_string(minClearance_) + " in " + std::to_string(maxAttempts) +
+                            " samples");
     }
 }  // namespace ompl_hnt

@@ -5,10 +5,12 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <random>
 #include <type_traits>
 
 #include "ompl_hnt/Error.h"
+#include "ompl_hnt/util/Parse.h"
 
 namespace ompl_hnt
 {
@@ -18,10 +20,8 @@ namespace ompl_hnt
         // scene" true everywhere.
         class Random
         {
-        public:
-            explicit Random(std::uint32_t seed) : engine_(seed)
-            {
-            }
+          public:
+            explicit Random(std::uint32_t seed) : engine_(seed) {}
             double uniform(double lo, double hi)
             {
                 return lo + (hi - lo) * (static_cast<double>(engine_()) / 4294967296.0);
@@ -30,12 +30,9 @@ namespace ompl_hnt
             {
                 return lo + static_cast<int>(engine_() % static_cast<std::uint32_t>(hi - lo + 1));
             }
-            bool chance(double p)
-            {
-                return uniform(0.0, 1.0) < p;
-            }
+            bool chance(double p) { return uniform(0.0, 1.0) < p; }
 
-        private:
+          private:
             std::mt19937 engine_;
         };
 
@@ -43,18 +40,12 @@ namespace ompl_hnt
         {
             double x0, y0, x1, y1;
 
-            bool near(const Rect &o, double gap) const
+            bool near(const Rect& o, double gap) const
             {
                 return x0 - gap < o.x1 && o.x0 - gap < x1 && y0 - gap < o.y1 && o.y0 - gap < y1;
             }
-            Eigen::Vector2d center() const
-            {
-                return {0.5 * (x0 + x1), 0.5 * (y0 + y1)};
-            }
-            Eigen::Vector2d size() const
-            {
-                return {x1 - x0, y1 - y0};
-            }
+            Eigen::Vector2d center() const { return {0.5 * (x0 + x1), 0.5 * (y0 + y1)}; }
+            Eigen::Vector2d size() const { return {x1 - x0, y1 - y0}; }
         };
 
         struct Layout
@@ -62,20 +53,15 @@ namespace ompl_hnt
             int rows, cols;
             double room, door, wall;
 
-            double width() const
-            {
-                return cols * room;
-            }
-            double height() const
-            {
-                return rows * room;
-            }
+            double width() const { return cols * room; }
+            double height() const { return rows * room; }
             // A room's free interior, shrunk by the walls and by a door's width so that furniture always
             // leaves a free ring along the walls that joins all the doors.
             Rect interior(int row, int col) const
             {
                 const double inset = wall + door;
-                return {col * room + inset, row * room + inset, (col + 1) * room - inset, (row + 1) * room - inset};
+                return {col * room + inset, row * room + inset, (col + 1) * room - inset,
+                        (row + 1) * room - inset};
             }
         };
 
@@ -93,8 +79,8 @@ namespace ompl_hnt
 
         // One inner wall between two rooms, along x (horizontal) or y, centred on the line `at`,
         // spanning [from, to]; one door, a second with probability 0.3.
-        void planInnerWall(const Layout &l, bool horizontal, double at, double from, double to, Random &rng,
-                           WallPlan &plan)
+        void planInnerWall(const Layout& l, bool horizontal, double at, double from, double to, Random& rng,
+                           WallPlan& plan)
         {
             const double lo = from + 0.5 * l.wall + l.door, hi = to - 0.5 * l.wall - l.door;
             std::vector<double> centers{rng.uniform(lo, hi)};
@@ -105,7 +91,8 @@ namespace ompl_hnt
                     centers.push_back(second);
             }
             std::sort(centers.begin(), centers.end());
-            auto span = [&](double a, double b) {
+            auto span = [&](double a, double b)
+            {
                 const double h = 0.5 * l.wall;
                 return horizontal ? Rect{a, at - h, b, at + h} : Rect{at - h, a, at + h, b};
             };
@@ -119,7 +106,7 @@ namespace ompl_hnt
             plan.solid.push_back(span(start, to));
         }
 
-        WallPlan planWalls(const Layout &l, Random &rng)
+        WallPlan planWalls(const Layout& l, Random& rng)
         {
             WallPlan plan;
             const double w = l.width(), h = l.height(), t = l.wall;
@@ -135,7 +122,8 @@ namespace ompl_hnt
 
         // Up to `maxPieces` boxes and discs per room, each a door's width from the walls and from the
         // others (and from `keepOut`), so the free space stays one component.
-        std::vector<Piece> planFurniture(const Layout &l, int maxPieces, Random &rng, const std::vector<Rect> &keepOut)
+        std::vector<Piece> planFurniture(const Layout& l, int maxPieces, Random& rng,
+                                         const std::vector<Rect>& keepOut)
         {
             std::vector<Piece> pieces;
             for (int r = 0; r < l.rows; ++r)
@@ -147,14 +135,16 @@ namespace ompl_hnt
                     for (int k = 0, placed = 0; k < 20 * count && placed < count; ++k)
                     {
                         const bool disc = rng.chance(0.5);
-                        const double hx = disc ? rng.uniform(0.05, 0.12) * l.room : rng.uniform(0.05, 0.15) * l.room;
+                        const double hx =
+                            disc ? rng.uniform(0.05, 0.12) * l.room : rng.uniform(0.05, 0.15) * l.room;
                         const double hy = disc ? hx : rng.uniform(0.05, 0.15) * l.room;
                         if (in.x1 - in.x0 <= 2 * hx || in.y1 - in.y0 <= 2 * hy)
                             continue;
-                        const double x = rng.uniform(in.x0 + hx, in.x1 - hx), y = rng.uniform(in.y0 + hy, in.y1 - hy);
+                        const double x = rng.uniform(in.x0 + hx, in.x1 - hx),
+                                     y = rng.uniform(in.y0 + hy, in.y1 - hy);
                         const Rect footprint{x - hx, y - hy, x + hx, y + hy};
                         if (std::any_of(taken.begin(), taken.end(),
-                                        [&](const Rect &o) { return footprint.near(o, l.door); }))
+                                        [&](const Rect& o) { return footprint.near(o, l.door); }))
                             continue;
                         taken.push_back(footprint);
                         pieces.push_back({footprint, disc});
@@ -164,13 +154,15 @@ namespace ompl_hnt
             return pieces;
         }
 
-        void checkLayout(const Layout &l, int furniture, double radius, const std::string &name)
+        void checkLayout(const Layout& l, int furniture, double radius, const std::string& name)
         {
-            auto require = [&](bool ok, const std::string &what) {
+            auto require = [&](bool ok, const std::string& what)
+            {
                 if (!ok)
                     throw ArgumentError(name + ": " + what);
             };
-            require(l.rows >= 1 && l.rows <= 64 && l.cols >= 1 && l.cols <= 64, "rows and cols must be in [1, 64]");
+            require(l.rows >= 1 && l.rows <= 64 && l.cols >= 1 && l.cols <= 64,
+                    "rows and cols must be in [1, 64]");
             require(l.wall > 0 && std::isfinite(l.wall), "wall must be > 0");
             require(l.door > 0 && std::isfinite(l.door), "door must be > 0");
             require(std::isfinite(l.room) && l.room >= l.wall + 3.0 * l.door,
@@ -181,46 +173,51 @@ namespace ompl_hnt
                     "radius must be >= 0 and leave the doors passable (2 x radius < door)");
         }
 
-        Obstacle box2d(const Rect &r)
+        Obstacle box2d(const Rect& r)
         {
             return Obstacle::box({r.center().x(), r.center().y(), 0.0}, {r.size().x(), r.size().y(), 0.0});
         }
 
-        Obstacle box3d(const Rect &r, double z0, double z1)
+        Obstacle box3d(const Rect& r, double z0, double z1)
         {
-            return Obstacle::box({r.center().x(), r.center().y(), 0.5 * (z0 + z1)}, {r.size().x(), r.size().y(), z1 - z0});
+            return Obstacle::box({r.center().x(), r.center().y(), 0.5 * (z0 + z1)},
+                                 {r.size().x(), r.size().y(), z1 - z0});
         }
 
         // ---- spec parsing -------------------------------------------------------------------------
 
-        using Setter = std::function<void(const std::string &)>;
+        using Setter = std::function<void(const std::string&)>;
 
         template <typename T>
-        Setter field(T &target, const std::string &generator, const std::string &key)
+        Setter field(T& target, const std::string& generator, const std::string& key)
         {
-            return [&target, generator, key](const std::string &text) {
-                std::size_t used = 0;
-                double value = 0;
-                try
-                {
-                    value = std::stod(text, &used);
-                }
-                catch (const std::exception &)
-                {
-                    used = 0;
-                }
+            return [&target, generator, key](const std::string& text)
+            {
+                const std::optional<double> value = parseNumber(text);
                 const bool integral = !std::is_floating_point<T>::value;
-                if (used != text.size() || text.empty() || !std::isfinite(value) ||
-                    (integral && (value != std::floor(value) || value < 0 ||
-                                  value > static_cast<double>(std::numeric_limits<T>::max()))))
+                if (!value || (integral && (*value != std::floor(*value) || *value < 0 ||
+                                            *value > static_cast<double>(std::numeric_limits<T>::max()))))
                     throw ArgumentError(generator + ": parameter '" + key + "' must be " +
-                                        (integral ? "a non-negative integer" : "a number") + ", got '" + text + "'");
-                target = static_cast<T>(value);
+                                        (integral ? "a non-negative integer" : "a number") + ", got '" +
+                                        text + "'");
+                target = static_cast<T>(*value);
             };
         }
 
-        void applyParameters(const std::string &generator, const std::string &query,
-                             const std::map<std::string, Setter> &setters)
+        std::map<std::string, Setter> layoutFields(LayoutOptions& o, const std::string& generator)
+        {
+            return {{"rows", field(o.rows, generator, "rows")},
+                    {"cols", field(o.cols, generator, "cols")},
+                    {"seed", field(o.seed, generator, "seed")},
+                    {"room", field(o.room, generator, "room")},
+                    {"door", field(o.door, generator, "door")},
+                    {"wall", field(o.wall, generator, "wall")},
+                    {"furniture", field(o.furniture, generator, "furniture")},
+                    {"radius", field(o.radius, generator, "radius")}};
+        }
+
+        void applyParameters(const std::string& generator, const std::string& query,
+                             const std::map<std::string, Setter>& setters)
         {
             std::map<std::string, bool> seen;
             std::size_t start = 0;
@@ -237,12 +234,14 @@ namespace ompl_hnt
                 if (it == setters.end())
                 {
                     std::string known;
-                    for (const auto &s : setters)
+                    for (const auto& s : setters)
                         known += (known.empty() ? "" : ", ") + s.first;
-                    throw ArgumentError(generator + ": unknown parameter '" + key + "' (known: " + known + ")");
+                    throw ArgumentError(generator + ": unknown parameter '" + key + "' (known: " + known +
+                                        ")");
                 }
                 if (eq == std::string::npos)
-                    throw ArgumentError(generator + ": parameter '" + key + "' needs a value (" + key + "=...)");
+                    throw ArgumentError(generator + ": parameter '" + key + "' needs a value (" + key +
+                                        "=...)");
                 if (seen[key])
                     throw ArgumentError(generator + ": parameter '" + key + "' given twice");
                 seen[key] = true;
@@ -251,25 +250,27 @@ namespace ompl_hnt
         }
     }  // namespace
 
-    std::shared_ptr<const Scene> generateRooms2D(const Rooms2DOptions &o, const std::string &name)
+    std::shared_ptr<const Scene> generateRooms2D(const Rooms2DOptions& o, const std::string& name)
     {
         const Layout layout{o.rows, o.cols, o.room, o.door, o.wall};
         checkLayout(layout, o.furniture, o.radius, name);
         Random rng(o.seed);
         const WallPlan walls = planWalls(layout, rng);
         std::vector<Obstacle> obstacles;
-        for (const Rect &r : walls.solid)
+        for (const Rect& r : walls.solid)
             obstacles.push_back(box2d(r));
-        for (const Piece &p : planFurniture(layout, o.furniture, rng, {}))
-            obstacles.push_back(p.disc ? Obstacle::sphere({p.footprint.center().x(), p.footprint.center().y(), 0.0},
-                                                          0.5 * p.footprint.size().x())
-                                       : box2d(p.footprint));
+        for (const Piece& p : planFurniture(layout, o.furniture, rng, {}))
+            obstacles.push_back(
+                p.disc ? Obstacle::sphere({p.footprint.center().x(), p.footprint.center().y(), 0.0},
+                                          0.5 * p.footprint.size().x())
+                       : box2d(p.footprint));
         Bounds bounds(Eigen::Vector2d::Zero(), Eigen::Vector2d(layout.width(), layout.height()));
-        return std::make_shared<Scene>(name, std::move(bounds), std::make_shared<CollisionWorld>(2, std::move(obstacles)),
+        return std::make_shared<Scene>(name, std::move(bounds),
+                                       std::make_shared<CollisionWorld>(2, std::move(obstacles)),
                                        std::make_shared<PointRobot>(2, o.radius));
     }
 
-    std::shared_ptr<const Scene> generateBuilding3D(const Building3DOptions &o, const std::string &name)
+    std::shared_ptr<const Scene> generateBuilding3D(const Building3DOptions& o, const std::string& name)
     {
         const Layout layout{o.rows, o.cols, o.room, o.door, o.wall};
         checkLayout(layout, o.furniture, o.radius, name);
@@ -289,8 +290,8 @@ namespace ompl_hnt
             holeBelow[static_cast<std::size_t>(f)] = hole;
             const double z0 = f * o.storey - 0.5 * o.slab, z1 = f * o.storey + 0.5 * o.slab;
             const double w = layout.width(), h = layout.height();
-            for (const Rect &piece : {Rect{0, 0, hole.x0, h}, Rect{hole.x1, 0, w, h}, Rect{hole.x0, 0, hole.x1, hole.y0},
-                                      Rect{hole.x0, hole.y1, hole.x1, h}})
+            for (const Rect& piece : {Rect{0, 0, hole.x0, h}, Rect{hole.x1, 0, w, h},
+                                      Rect{hole.x0, 0, hole.x1, hole.y0}, Rect{hole.x0, hole.y1, hole.x1, h}})
                 obstacles.push_back(box3d(piece, z0, z1));
         }
         for (int f = 0; f < o.floors; ++f)
@@ -299,13 +300,13 @@ namespace ompl_hnt
             const double ceiling = (f + 1) * o.storey - (f + 1 < o.floors ? 0.5 * o.slab : 0.0);
             const double doorTop = floorTop + 0.75 * (ceiling - floorTop);
             const WallPlan walls = planWalls(layout, rng);
-            for (const Rect &r : walls.solid)
+            for (const Rect& r : walls.solid)
                 obstacles.push_back(box3d(r, floorTop, ceiling));
-            for (const Rect &r : walls.doors)
+            for (const Rect& r : walls.doors)
                 obstacles.push_back(box3d(r, doorTop, ceiling));
             const std::vector<Rect> keepOut =
                 f > 0 ? std::vector<Rect>{holeBelow[static_cast<std::size_t>(f)]} : std::vector<Rect>{};
-            for (const Piece &p : planFurniture(layout, o.furniture, rng, keepOut))
+            for (const Piece& p : planFurniture(layout, o.furniture, rng, keepOut))
             {
                 const double top = floorTop + rng.uniform(0.15, 0.45) * o.storey;
                 const Eigen::Vector2d c = p.footprint.center();
@@ -314,12 +315,14 @@ namespace ompl_hnt
                                            : box3d(p.footprint, floorTop, top));
             }
         }
-        Bounds bounds(Eigen::Vector3d::Zero(), Eigen::Vector3d(layout.width(), layout.height(), o.floors * o.storey));
-        return std::make_shared<Scene>(name, std::move(bounds), std::make_shared<CollisionWorld>(3, std::move(obstacles)),
+        Bounds bounds(Eigen::Vector3d::Zero(),
+                      Eigen::Vector3d(layout.width(), layout.height(), o.floors * o.storey));
+        return std::make_shared<Scene>(name, std::move(bounds),
+                                       std::make_shared<CollisionWorld>(3, std::move(obstacles)),
                                        std::make_shared<PointRobot>(3, o.radius));
     }
 
-    std::shared_ptr<const Scene> generateScene(const std::string &spec)
+    std::shared_ptr<const Scene> generateScene(const std::string& spec)
     {
         const std::string body = spec.rfind("gen:", 0) == 0 ? spec.substr(4) : spec;
         const std::size_t q = body.find('?');
@@ -328,25 +331,17 @@ namespace ompl_hnt
         if (generator == "gen:rooms2d")
         {
             Rooms2DOptions o;
-            applyParameters(generator, query,
-                            {{"rows", field(o.rows, generator, "rows")}, {"cols", field(o.cols, generator, "cols")},
-                             {"seed", field(o.seed, generator, "seed")}, {"room", field(o.room, generator, "room")},
-                             {"door", field(o.door, generator, "door")}, {"wall", field(o.wall, generator, "wall")},
-                             {"furniture", field(o.furniture, generator, "furniture")},
-                             {"radius", field(o.radius, generator, "radius")}});
+            applyParameters(generator, query, layoutFields(o, generator));
             return generateRooms2D(o, spec);
         }
         if (generator == "gen:building3d")
         {
             Building3DOptions o;
-            applyParameters(generator, query,
-                            {{"floors", field(o.floors, generator, "floors")}, {"rows", field(o.rows, generator, "rows")},
-                             {"cols", field(o.cols, generator, "cols")}, {"seed", field(o.seed, generator, "seed")},
-                             {"room", field(o.room, generator, "room")}, {"door", field(o.door, generator, "door")},
-                             {"wall", field(o.wall, generator, "wall")}, {"storey", field(o.storey, generator, "storey")},
-                             {"slab", field(o.slab, generator, "slab")},
-                             {"furniture", field(o.furniture, generator, "furniture")},
-                             {"radius", field(o.radius, generator, "radius")}});
+            auto fields = layoutFields(o, generator);
+            fields.emplace("floors", field(o.floors, generator, "floors"));
+            fields.emplace("storey", field(o.storey, generator, "storey"));
+            fields.emplace("slab", field(o.slab, generator, "slab"));
+            applyParameters(generator, query, fields);
             return generateBuilding3D(o, spec);
         }
         throw ArgumentError("unknown generator '" + generator + "' (known: gen:rooms2d, gen:building3d)");

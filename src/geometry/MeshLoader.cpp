@@ -11,12 +11,13 @@ namespace ompl_hnt
 {
     namespace
     {
-        void appendNode(const aiScene &scene, const aiNode &node, const aiMatrix4x4 &parent, TriangleMesh &out)
+        void appendNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
+                        TriangleMesh& out)
         {
             const aiMatrix4x4 transform = parent * node.mTransformation;
             for (unsigned m = 0; m < node.mNumMeshes; ++m)
             {
-                const aiMesh &mesh = *scene.mMeshes[node.mMeshes[m]];
+                const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
                 const int base = static_cast<int>(out.vertices.size());
                 for (unsigned v = 0; v < mesh.mNumVertices; ++v)
                 {
@@ -25,7 +26,7 @@ namespace ompl_hnt
                 }
                 for (unsigned f = 0; f < mesh.mNumFaces; ++f)
                 {
-                    const aiFace &face = mesh.mFaces[f];
+                    const aiFace& face = mesh.mFaces[f];
                     if (face.mNumIndices == 3)
                         out.triangles.push_back({base + static_cast<int>(face.mIndices[0]),
                                                  base + static_cast<int>(face.mIndices[1]),
@@ -37,21 +38,23 @@ namespace ompl_hnt
         }
     }  // namespace
 
-    TriangleMesh loadMesh(const std::string &path, const Eigen::Vector3d &scale, const Eigen::Vector3d &position)
+    TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale,
+                          const Eigen::Vector3d& position)
     {
         if (!std::filesystem::is_regular_file(path))
             throw FileError(path, "mesh file not found");
         Assimp::Importer importer;
-        const aiScene *scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+        const aiScene* scene =
+            importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
         if (!scene || !scene->mRootNode)
             throw FileError(path, std::string("cannot read mesh: ") + importer.GetErrorString());
         TriangleMesh mesh;
         appendNode(*scene, *scene->mRootNode, aiMatrix4x4(), mesh);
         if (mesh.triangles.empty())
             throw FileError(path, "mesh has no triangles");
-        for (auto &v : mesh.vertices)
+        for (auto& v : mesh.vertices)
             v = v.cwiseProduct(scale) + position;
-        for (const auto &v : mesh.vertices)
+        for (const auto& v : mesh.vertices)
             if (!v.allFinite())
                 throw FileError(path, "mesh has non-finite vertices");
         return mesh;

@@ -15,11 +15,11 @@ namespace ompl_hnt
 
         struct LineReader
         {
-            std::istream &in;
-            const std::string &path;
+            std::istream& in;
+            const std::string& path;
             int number = 0;
 
-            bool next(std::string &line)
+            bool next(std::string& line)
             {
                 if (!std::getline(in, line))
                     return false;
@@ -29,7 +29,7 @@ namespace ompl_hnt
                 return true;
             }
 
-            std::string expect(const std::string &what)
+            std::string expect(const std::string& what)
             {
                 std::string line;
                 if (!next(line))
@@ -38,7 +38,7 @@ namespace ompl_hnt
             }
         };
 
-        int headerValue(LineReader &reader, const std::string &key)
+        int headerValue(LineReader& reader, const std::string& key)
         {
             const std::string line = reader.expect("'" + key + " N'");
             std::istringstream fields(line);
@@ -51,7 +51,7 @@ namespace ompl_hnt
             return static_cast<int>(value);
         }
 
-        std::shared_ptr<const OccupancyGrid> readGrid(const std::string &path)
+        std::shared_ptr<const OccupancyGrid> readGrid(const std::string& path)
         {
             std::ifstream in(path);
             if (!in)
@@ -69,26 +69,30 @@ namespace ompl_hnt
             {
                 const std::string line = reader.expect(std::to_string(height) + " map rows");
                 if (static_cast<int>(line.size()) != width)
-                    throw FileError(path, "map row has " + std::to_string(line.size()) + " cells, width is " +
-                                              std::to_string(width), reader.number);
+                    throw FileError(path,
+                                    "map row has " + std::to_string(line.size()) + " cells, width is " +
+                                        std::to_string(width),
+                                    reader.number);
                 for (int col = 0; col < width; ++col)
                     blocked[static_cast<std::size_t>(row) * width + col] = !isFreeCell(line[col]);
             }
             std::string rest;
             while (reader.next(rest))
                 if (rest.find_first_not_of(" \t") != std::string::npos)
-                    throw FileError(path, "more map rows than height " + std::to_string(height), reader.number);
+                    throw FileError(path, "more map rows than height " + std::to_string(height),
+                                    reader.number);
             return std::make_shared<OccupancyGrid>(width, height, std::move(blocked));
         }
     }  // namespace
 
-    std::shared_ptr<const Scene> loadMovingAIMap(const std::string &path, double robotRadius)
+    std::shared_ptr<const Scene> loadMovingAIMap(const std::string& path, double robotRadius)
     {
         auto grid = readGrid(path);
         std::vector<Obstacle> obstacles;
-        for (const auto &r : grid->mergeBlocked())
-            obstacles.push_back(Obstacle::box(Eigen::Vector3d(r.col + 0.5 * r.width, r.row + 0.5 * r.height, 0.0),
-                                              Eigen::Vector3d(r.width, r.height, 0.0)));
+        for (const auto& r : grid->mergeBlocked())
+            obstacles.push_back(
+                Obstacle::box(Eigen::Vector3d(r.col + 0.5 * r.width, r.row + 0.5 * r.height, 0.0),
+                              Eigen::Vector3d(r.width, r.height, 0.0)));
         Bounds bounds(Eigen::Vector2d::Zero(), Eigen::Vector2d(grid->width(), grid->height()));
         return std::make_shared<Scene>(path, std::move(bounds),
                                        std::make_shared<CollisionWorld>(2, std::move(obstacles)),

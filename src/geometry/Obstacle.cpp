@@ -4,7 +4,7 @@
 
 namespace ompl_hnt
 {
-    Obstacle Obstacle::box(const Eigen::Vector3d &center, const Eigen::Vector3d &size)
+    Obstacle Obstacle::box(const Eigen::Vector3d& center, const Eigen::Vector3d& size)
     {
         Obstacle o;
         o.type = Type::Box;
@@ -13,7 +13,7 @@ namespace ompl_hnt
         return o;
     }
 
-    Obstacle Obstacle::sphere(const Eigen::Vector3d &center, double radius)
+    Obstacle Obstacle::sphere(const Eigen::Vector3d& center, double radius)
     {
         Obstacle o;
         o.type = Type::Sphere;
@@ -22,7 +22,7 @@ namespace ompl_hnt
         return o;
     }
 
-    Obstacle Obstacle::cylinder(const Eigen::Vector3d &center, double radius, double height)
+    Obstacle Obstacle::cylinder(const Eigen::Vector3d& center, double radius, double height)
     {
         Obstacle o;
         o.type = Type::Cylinder;
@@ -57,7 +57,7 @@ namespace ompl_hnt
             {
                 Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
                 Eigen::Vector3d hi = -lo;
-                for (const auto &v : mesh->vertices)
+                for (const auto& v : mesh->vertices)
                 {
                     lo = lo.cwiseMin(v);
                     hi = hi.cwiseMax(v);

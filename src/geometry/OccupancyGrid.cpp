@@ -8,7 +8,7 @@
 namespace ompl_hnt
 {
     OccupancyGrid::OccupancyGrid(int width, int height, std::vector<std::uint8_t> blocked)
-      : width_(width), height_(height), blocked_(std::move(blocked))
+        : width_(width), height_(height), blocked_(std::move(blocked))
     {
         if (width <= 0 || height <= 0)
             throw ArgumentError("occupancy grid: width and height must be positive");
@@ -25,7 +25,8 @@ namespace ompl_hnt
     std::vector<OccupancyGrid::Rectangle> OccupancyGrid::mergeBlocked() const
     {
         std::vector<std::uint8_t> covered(blocked_.size(), 0);
-        auto open = [&](int c, int r) { return blocked(c, r) && !covered[static_cast<std::size_t>(r) * width_ + c]; };
+        auto open = [&](int c, int r)
+        { return blocked(c, r) && !covered[static_cast<std::size_t>(r) * width_ + c]; };
         std::vector<Rectangle> rectangles;
         for (int r = 0; r < height_; ++r)
             for (int c = 0; c < width_; ++c)
@@ -36,7 +37,8 @@ namespace ompl_hnt
                 while (c + w < width_ && open(c + w, r))
                     ++w;
                 int h = 1;
-                auto rowOpen = [&](int row) {
+                auto rowOpen = [&](int row)
+                {
                     for (int k = 0; k < w; ++k)
                         if (!open(c + k, row))
                             return false;

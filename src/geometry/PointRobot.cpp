@@ -22,8 +22,8 @@ namespace ompl_hnt
         return out.str();
     }
 
-    double PointRobot::clearance(const CollisionWorld &world, const Eigen::Ref<const Eigen::VectorXd> &q,
-                                 Eigen::VectorXd *gradient) const
+    double PointRobot::clearance(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                 Eigen::VectorXd* gradient) const
     {
         // Element-wise copies: GCC 12 warns (wrongly) on dynamic head() views of fixed 3-vectors.
         const auto n = static_cast<Eigen::Index>(dimension_);

@@ -7,7 +7,7 @@
 
 namespace ompl_hnt
 {
-    RegularGrid::RegularGrid(const Bounds &bounds, int resolution) : bounds_(bounds)
+    RegularGrid::RegularGrid(const Bounds& bounds, int resolution) : bounds_(bounds)
     {
         const std::size_t d = bounds.dimension();
         if (d < 1 || d > 3)
@@ -26,7 +26,8 @@ namespace ompl_hnt
             spacing_[static_cast<Eigen::Index>(a)] = extent / n;
             size_ *= static_cast<std::size_t>(n);
             if (size_ > (std::size_t{1} << 26))
-                throw ArgumentError("grid: resolution " + std::to_string(resolution) + " gives over 64 M nodes");
+                throw ArgumentError("grid: resolution " + std::to_string(resolution) +
+                                    " gives over 64 M nodes");
         }
     }
 
@@ -41,7 +42,7 @@ namespace ompl_hnt
         return p;
     }
 
-    Eigen::VectorXd RegularGrid::latticeCoordinates(const Eigen::Ref<const Eigen::VectorXd> &q) const
+    Eigen::VectorXd RegularGrid::latticeCoordinates(const Eigen::Ref<const Eigen::VectorXd>& q) const
     {
         Eigen::VectorXd u = (q - bounds_.lo()).cwiseQuotient(spacing_).array() - 0.5;
         for (std::size_t a = 0; a < dimension(); ++a)
@@ -52,7 +53,7 @@ namespace ompl_hnt
         return u;
     }
 
-    std::size_t RegularGrid::nearestNode(const Eigen::Ref<const Eigen::VectorXd> &q) const
+    std::size_t RegularGrid::nearestNode(const Eigen::Ref<const Eigen::VectorXd>& q) const
     {
         const Eigen::VectorXd u = latticeCoordinates(q);
         std::size_t index = 0;

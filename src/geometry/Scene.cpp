@@ -6,25 +6,26 @@ namespace ompl_hnt
 {
     Scene::Scene(std::string name, Bounds bounds, std::shared_ptr<const CollisionWorld> world,
                  std::shared_ptr<const Robot> robot, std::shared_ptr<const OccupancyGrid> grid)
-      : name_(std::move(name))
-      , bounds_(std::move(bounds))
-      , world_(std::move(world))
-      , robot_(std::move(robot))
-      , grid_(std::move(grid))
+        : name_(std::move(name)),
+          bounds_(std::move(bounds)),
+          world_(std::move(world)),
+          robot_(std::move(robot)),
+          grid_(std::move(grid))
     {
         if (!world_ || !robot_)
             throw ArgumentError("scene '" + name_ + "': needs a collision world and a robot");
         if (robot_->dimension() != bounds_.dimension())
-            throw ArgumentError("scene '" + name_ + "': robot has dimension " + std::to_string(robot_->dimension()) +
-                                " but the bounds have " + std::to_string(bounds_.dimension()));
+            throw ArgumentError("scene '" + name_ + "': robot has dimension " +
+                                std::to_string(robot_->dimension()) + " but the bounds have " +
+                                std::to_string(bounds_.dimension()));
     }
 
-    bool Scene::isValid(const Eigen::Ref<const Eigen::VectorXd> &q) const
+    bool Scene::isValid(const Eigen::Ref<const Eigen::VectorXd>& q) const
     {
         return q.allFinite() && bounds_.contains(q) && clearance(q) > 0.0;
     }
 
-    void Scene::checkFreeState(const Eigen::Ref<const Eigen::VectorXd> &q, const std::string &what) const
+    void Scene::checkFreeState(const Eigen::Ref<const Eigen::VectorXd>& q, const std::string& what) const
     {
         bounds_.checkPoint(q, what);
         if (!(clearance(q) > 0.0))

@@ -15,24 +15,22 @@ namespace ompl_hnt
         // Every check names the field by its path in the document, e.g. "obstacles[2].size".
         class Fields
         {
-        public:
-            explicit Fields(std::string path) : path_(std::move(path))
-            {
-            }
+          public:
+            explicit Fields(std::string path) : path_(std::move(path)) {}
 
-            [[noreturn]] void fail(const std::string &field, const std::string &what) const
+            [[noreturn]] void fail(const std::string& field, const std::string& what) const
             {
                 throw FileError(path_, field + ": " + what);
             }
 
-            const json &member(const json &object, const std::string &key, const std::string &field) const
+            const json& member(const json& object, const std::string& key, const std::string& field) const
             {
                 if (!object.contains(key))
                     fail(field, "missing");
                 return object.at(key);
             }
 
-            double number(const json &value, const std::string &field) const
+            double number(const json& value, const std::string& field) const
             {
                 if (!value.is_number())
                     fail(field, "expected a number");
@@ -42,7 +40,7 @@ namespace ompl_hnt
                 return v;
             }
 
-            double positive(const json &value, const std::string &field) const
+            double positive(const json& value, const std::string& field) const
             {
                 const double v = number(value, field);
                 if (!(v > 0))
@@ -50,7 +48,7 @@ namespace ompl_hnt
                 return v;
             }
 
-            Eigen::Vector3d vector(const json &value, std::size_t n, const std::string &field) const
+            Eigen::Vector3d vector(const json& value, std::size_t n, const std::string& field) const
             {
                 if (!value.is_array() || value.size() != n)
                     fail(field, "expected an array of " + std::to_string(n) + " numbers");
@@ -60,23 +58,21 @@ namespace ompl_hnt
                 return v;
             }
 
-            void onlyKeys(const json &object, const std::set<std::string> &known, const std::string &field) const
+            void onlyKeys(const json& object, const std::set<std::string>& known,
+                          const std::string& field) const
             {
-                for (const auto &item : object.items())
+                for (const auto& item : object.items())
                     if (!known.count(item.key()))
                         fail(field + "." + item.key(), "unknown field");
             }
 
-            const std::string &path() const
-            {
-                return path_;
-            }
+            const std::string& path() const { return path_; }
 
-        private:
+          private:
             std::string path_;
         };
 
-        json parseDocument(const std::string &path)
+        json parseDocument(const std::string& path)
         {
             std::ifstream in(path);
             if (!in)
@@ -85,13 +81,13 @@ namespace ompl_hnt
             {
                 return json::parse(in);
             }
-            catch (const json::parse_error &e)
+            catch (const json::parse_error& e)
             {
                 throw FileError(path, std::string("malformed JSON: ") + e.what());
             }
         }
 
-        Bounds parseBounds(const Fields &f, const json &value, std::size_t dim)
+        Bounds parseBounds(const Fields& f, const json& value, std::size_t dim)
         {
             if (!value.is_array() || value.size() != dim)
                 f.fail("bounds", "expected " + std::to_string(dim) + " [lo, hi] pairs");
@@ -108,11 +104,11 @@ namespace ompl_hnt
             return Bounds(lo, hi);
         }
 
-        double parseRobotRadius(const Fields &f, const json &doc)
+        double parseRobotRadius(const Fields& f, const json& doc)
         {
             if (!doc.contains("robot"))
                 return 0.0;
-            const json &robot = doc.at("robot");
+            const json& robot = doc.at("robot");
             if (!robot.is_object())
                 f.fail("robot", "expected an object");
             f.onlyKeys(robot, {"type", "radius"}, "robot");
@@ -126,12 +122,12 @@ namespace ompl_hnt
             return r;
         }
 
-        Obstacle parseMesh(const Fields &f, const json &o, const std::string &field, std::size_t dim)
+        Obstacle parseMesh(const Fields& f, const json& o, const std::string& field, std::size_t dim)
         {
             if (dim != 3)
                 f.fail(field + ".type", "mesh obstacles need dimension 3");
             f.onlyKeys(o, {"type", "path", "scale", "position"}, field);
-            const json &pathValue = f.member(o, "path", field + ".path");
+            const json& pathValue = f.member(o, "path", field + ".path");
             if (!pathValue.is_string())
                 f.fail(field + ".path", "expected a string");
             std::filesystem::path meshPath = pathValue.get<std::string>();
@@ -139,58 +135,66 @@ namespace ompl_hnt
                 meshPath = std::filesystem::path(f.path()).parent_path() / meshPath;
             Eigen::Vector3d scale = Eigen::Vector3d::Ones();
             if (o.contains("scale"))
-                scale = o.at("scale").is_array() ? f.vector(o.at("scale"), 3, field + ".scale")
-                                                 : Eigen::Vector3d::Constant(f.positive(o.at("scale"), field + ".scale"));
-            const Eigen::Vector3d position =
-                o.contains("position") ? f.vector(o.at("position"), 3, field + ".position") : Eigen::Vector3d::Zero();
+                scale = o.at("scale").is_array()
+                            ? f.vector(o.at("scale"), 3, field + ".scale")
+                            : Eigen::Vector3d::Constant(f.positive(o.at("scale"), field + ".scale"));
+            const Eigen::Vector3d position = o.contains("position")
+                                                 ? f.vector(o.at("position"), 3, field + ".position")
+                                                 : Eigen::Vector3d::Zero();
             return Obstacle::triangleMesh(
                 std::make_shared<const TriangleMesh>(loadMesh(meshPath.string(), scale, position)));
         }
 
-        Obstacle parseObstacle(const Fields &f, const json &o, const std::string &field, std::size_t dim)
+        Obstacle parseObstacle(const Fields& f, const json& o, const std::string& field, std::size_t dim)
         {
             if (!o.is_object())
                 f.fail(field, "expected an object");
-            const json &typeValue = f.member(o, "type", field + ".type");
+            const json& typeValue = f.member(o, "type", field + ".type");
             const std::string type = typeValue.is_string() ? typeValue.get<std::string>() : "";
             if (type == "box")
             {
                 f.onlyKeys(o, {"type", "center", "size"}, field);
-                const Eigen::Vector3d size = f.vector(f.member(o, "size", field + ".size"), dim, field + ".size");
+                const Eigen::Vector3d size =
+                    f.vector(f.member(o, "size", field + ".size"), dim, field + ".size");
                 if ((size.head(dim).array() <= 0).any())
                     f.fail(field + ".size", "every side must be > 0");
-                return Obstacle::box(f.vector(f.member(o, "center", field + ".center"), dim, field + ".center"), size);
+                return Obstacle::box(
+                    f.vector(f.member(o, "center", field + ".center"), dim, field + ".center"), size);
             }
             if (type == "sphere" || type == "cylinder")
             {
                 const bool cylinder = type == "cylinder";
-                f.onlyKeys(o, cylinder ? std::set<std::string>{"type", "center", "radius", "height"}
-                                       : std::set<std::string>{"type", "center", "radius"},
+                f.onlyKeys(o,
+                           cylinder ? std::set<std::string>{"type", "center", "radius", "height"}
+                                    : std::set<std::string>{"type", "center", "radius"},
                            field);
-                const Eigen::Vector3d center = f.vector(f.member(o, "center", field + ".center"), dim, field + ".center");
+                const Eigen::Vector3d center =
+                    f.vector(f.member(o, "center", field + ".center"), dim, field + ".center");
                 const double radius = f.positive(f.member(o, "radius", field + ".radius"), field + ".radius");
                 if (!cylinder)
                     return Obstacle::sphere(center, radius);
                 const bool needsHeight = dim == 3;
-                const double height = needsHeight || o.contains("height")
-                                          ? f.positive(f.member(o, "height", field + ".height"), field + ".height")
-                                          : 1.0;
+                const double height =
+                    needsHeight || o.contains("height")
+                        ? f.positive(f.member(o, "height", field + ".height"), field + ".height")
+                        : 1.0;
                 return Obstacle::cylinder(center, radius, height);
             }
             if (type == "mesh")
                 return parseMesh(f, o, field, dim);
-            f.fail(field + ".type", "unknown obstacle type '" + typeValue.dump() + "' (box, sphere, cylinder, mesh)");
+            f.fail(field + ".type",
+                   "unknown obstacle type '" + typeValue.dump() + "' (box, sphere, cylinder, mesh)");
         }
     }  // namespace
 
-    std::shared_ptr<const Scene> loadSceneFile(const std::string &path)
+    std::shared_ptr<const Scene> loadSceneFile(const std::string& path)
     {
         const json doc = parseDocument(path);
         const Fields f(path);
         if (!doc.is_object())
             f.fail("(document)", "expected a JSON object");
         f.onlyKeys(doc, {"dimension", "bounds", "robot", "obstacles"}, "(document)");
-        const json &dimValue = f.member(doc, "dimension", "dimension");
+        const json& dimValue = f.member(doc, "dimension", "dimension");
         if (!dimValue.is_number_integer() || (dimValue != 2 && dimValue != 3))
             f.fail("dimension", "must be 2 or 3");
         const auto dim = dimValue.get<std::size_t>();
@@ -199,14 +203,15 @@ namespace ompl_hnt
         std::vector<Obstacle> obstacles;
         if (doc.contains("obstacles"))
         {
-            const json &list = doc.at("obstacles");
+            const json& list = doc.at("obstacles");
             if (!list.is_array())
                 f.fail("obstacles", "expected an array");
             for (std::size_t i = 0; i < list.size(); ++i)
                 obstacles.push_back(parseObstacle(f, list[i], "obstacles[" + std::to_string(i) + "]", dim));
         }
-        return std::make_shared<Scene>(path, std::move(bounds),
-                                       std::make_shared<CollisionWorld>(static_cast<int>(dim), std::move(obstacles)),
-                                       std::make_shared<PointRobot>(dim, radius));
+        return std::make_shared<Scene>(
+            path, std::move(bounds),
+            std::make_shared<CollisionWorld>(static_cast<int>(dim), std::move(obstacles)),
+            std::make_shared<PointRobot>(dim, radius));
     }
 }  // namespace ompl_hnt

@@ -7,13 +7,14 @@ namespace ompl_hnt
 {
     namespace
     {
-        bool endsWith(const std::string &s, const std::string &suffix)
+        bool endsWith(const std::string& s, const std::string& suffix)
         {
-            return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+            return s.size() >= suffix.size() &&
+                   s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
         }
     }  // namespace
 
-    std::shared_ptr<const Scene> loadScene(const std::string &spec)
+    std::shared_ptr<const Scene> loadScene(const std::string& spec)
     {
         if (spec.rfind("gen:", 0) == 0)
             return generateScene(spec);
@@ -21,6 +22,7 @@ namespace ompl_hnt
             return loadMovingAIMap(spec);
         if (endsWith(spec, ".json"))
             return loadSceneFile(spec);
-        throw ArgumentError("scene '" + spec + "': expected a .map or .json file, or a gen:... generator string");
+        throw ArgumentError("scene '" + spec +
+                            "': expected a .map or .json file, or a gen:... generator string");
     }
 }  // namespace ompl_hnt

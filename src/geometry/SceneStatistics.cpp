@@ -9,18 +9,18 @@ namespace ompl_hnt
 {
     namespace
     {
-        bool isPlainMap(const Scene &scene)
+        bool isPlainMap(const Scene& scene)
         {
-            const auto *point = dynamic_cast<const PointRobot *>(&scene.robot());
+            const auto* point = dynamic_cast<const PointRobot*>(&scene.robot());
             return scene.occupancyGrid() && point && point->radius() == 0.0;
         }
     }  // namespace
 
-    SceneStatistics computeSceneStatistics(const Scene &scene, int resolution)
+    SceneStatistics computeSceneStatistics(const Scene& scene, int resolution)
     {
         if (isPlainMap(scene) && resolution == 0)
         {
-            const OccupancyGrid &map = *scene.occupancyGrid();
+            const OccupancyGrid& map = *scene.occupancyGrid();
             return {map.freeFraction(), map.countFreeComponents(), 0};
         }
         if (resolution == 0)

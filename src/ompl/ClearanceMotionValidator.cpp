@@ -6,13 +6,13 @@
 
 namespace ompl_hnt
 {
-    ClearanceMotionValidator::ClearanceMotionValidator(const ompl::base::SpaceInformationPtr &si,
+    ClearanceMotionValidator::ClearanceMotionValidator(const ompl::base::SpaceInformationPtr& si,
                                                        std::shared_ptr<const Scene> scene, double tolerance)
-      : ompl::base::MotionValidator(si), scene_(std::move(scene)), tolerance_(tolerance)
+        : ompl::base::MotionValidator(si), scene_(std::move(scene)), tolerance_(tolerance)
     {
     }
 
-    double ClearanceMotionValidator::validFraction(const Eigen::VectorXd &a, const Eigen::VectorXd &b) const
+    double ClearanceMotionValidator::validFraction(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const
     {
         const double length = (b - a).norm();
         double s = 0.0;  // arc length reached so far; everything before it is free
@@ -30,7 +30,7 @@ namespace ompl_hnt
         }
     }
 
-    bool ClearanceMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const
+    bool ClearanceMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const
     {
         const std::size_t d = scene_->dimension();
         const bool ok = validFraction(stateToVector(s1, d), stateToVector(s2, d)) >= 1.0;
@@ -38,8 +38,8 @@ namespace ompl_hnt
         return ok;
     }
 
-    bool ClearanceMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
-                                               std::pair<ompl::base::State *, double> &lastValid) const
+    bool ClearanceMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
+                                               std::pair<ompl::base::State*, double>& lastValid) const
     {
         const std::size_t d = scene_->dimension();
         const double fraction = validFraction(stateToVector(s1, d), stateToVector(s2, d));

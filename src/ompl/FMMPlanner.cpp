@@ -13,14 +13,16 @@ namespace ompl_hnt
 {
     namespace ob = ompl::base;
 
-    FMMPlanner::FMMPlanner(const ob::SpaceInformationPtr &si, std::shared_ptr<const SpeedField> field, int resolution)
-      : ob::Planner(si, "FMM"), field_(std::move(field)), resolution_(resolution)
+    FMMPlanner::FMMPlanner(const ob::SpaceInformationPtr& si, std::shared_ptr<const SpeedField> field,
+                           int resolution)
+        : ob::Planner(si, "FMM"), field_(std::move(field)), resolution_(resolution)
     {
         if (!field_)
             throw ArgumentError("FMM planner: no speed field");
         specs_.approximateSolutions = true;
         specs_.optimizingPaths = false;
-        declareParam<int>("resolution", this, &FMMPlanner::setResolution, &FMMPlanner::getResolution, "16:1:2048");
+        declareParam<int>("resolution", this, &FMMPlanner::setResolution, &FMMPlanner::getResolution,
+                          "16:1:2048");
         setResolution(resolution);
     }
 
@@ -29,7 +31,8 @@ namespace ompl_hnt
     void FMMPlanner::setResolution(int resolution)
     {
         if (resolution < 16 || resolution > 2048)
-            throw ArgumentError("FMM planner: resolution must be in [16, 2048], got " + std::to_string(resolution));
+            throw ArgumentError("FMM planner: resolution must be in [16, 2048], got " +
+                                std::to_string(resolution));
         if (resolution != resolution_)
             marching_.reset();
         resolution_ = resolution;
@@ -50,7 +53,7 @@ namespace ompl_hnt
         lastPath_.reset();
     }
 
-    bool FMMPlanner::motionValid(const Eigen::VectorXd &a, const Eigen::VectorXd &b) const
+    bool FMMPlanner::motionValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const
     {
         ob::ScopedState<> sa(si_), sb(si_);
         vectorToState(a, sa.get());
@@ -58,11 +61,12 @@ namespace ompl_hnt
         return si_->checkMotion(sa.get(), sb.get());
     }
 
-    std::vector<Eigen::VectorXd> FMMPlanner::descend(const Eigen::VectorXd &start, const Eigen::VectorXd &goal,
-                                                     const ob::PlannerTerminationCondition &ptc) const
+    std::vector<Eigen::VectorXd> FMMPlanner::descend(const Eigen::VectorXd& start,
+                                                     const Eigen::VectorXd& goal,
+                                                     const ob::PlannerTerminationCondition& ptc) const
     {
-        const TimeGrid &field = *times_;
-        const RegularGrid &grid = field.grid();
+        const TimeGrid& field = *times_;
+        const RegularGrid& grid = field.grid();
         const double h = grid.spacing().minCoeff();
         std::vector<Eigen::VectorXd> path{start};
         Eigen::VectorXd x = start;
@@ -88,14 +92,16 @@ namespace ompl_hnt
             // ... or, where interpolation flattens out next to walls, the best neighbouring node.
             if (!next)
             {
-                grid.forEachNeighbour(grid.nearestNode(x), [&](std::size_t j) {
-                    const double tj = field.times()[j];
-                    if (tj < t && motionValid(x, grid.position(j)))
-                    {
-                        t = tj;
-                        next = grid.position(j);
-                    }
-                });
+                grid.forEachNeighbour(grid.nearestNode(x),
+                                      [&](std::size_t j)
+                                      {
+                                          const double tj = field.times()[j];
+                                          if (tj < t && motionValid(x, grid.position(j)))
+                                          {
+                                              t = tj;
+                                              next = grid.position(j);
+                                          }
+                                      });
             }
             if (!next)
                 break;
@@ -106,20 +112,20 @@ namespace ompl_hnt
         return path;
     }
 
-    ob::PlannerStatus FMMPlanner::solve(const ob::PlannerTerminationCondition &ptc)
+    ob::PlannerStatus FMMPlanner::solve(const ob::PlannerTerminationCondition& ptc)
     {
         checkValidity();
         pis_.restart();
-        auto *goal = dynamic_cast<ob::GoalSampleableRegion *>(pdef_->getGoal().get());
+        auto* goal = dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get());
         if (!goal)
             return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
-        if (auto *single = dynamic_cast<ob::GoalState *>(goal); single && !si_->isValid(single->getState()))
+        if (auto* single = dynamic_cast<ob::GoalState*>(goal); single && !si_->isValid(single->getState()))
             return ob::PlannerStatus::INVALID_GOAL;
-        const ob::State *goalState = pis_.nextGoal(ptc);
+        const ob::State* goalState = pis_.nextGoal(ptc);
         if (!goalState)
             return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::INVALID_GOAL;
         std::vector<Eigen::VectorXd> starts;
-        while (const ob::State *s = pis_.nextStart())
+        while (const ob::State* s = pis_.nextStart())
             starts.push_back(stateToVector(s, field_->scene().dimension()));
         if (starts.empty())
             return ob::PlannerStatus::INVALID_START;
@@ -135,14 +141,14 @@ namespace ompl_hnt
 
         // The start the field says is nearest in time goes first.
         std::sort(starts.begin(), starts.end(),
-                  [&](const auto &a, const auto &b) { return times_->time(a) < times_->time(b); });
+                  [&](const auto& a, const auto& b) { return times_->time(a) < times_->time(b); });
         if (!std::isfinite(times_->time(starts.front())))
         {
             OMPL_WARN("%s: no start is connected to the goal on the grid", getName().c_str());
             return ob::PlannerStatus::ABORT;
         }
         auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
-        for (const auto &q : descend(starts.front(), target, ptc))
+        for (const auto& q : descend(starts.front(), target, ptc))
         {
             ob::ScopedState<> s(si_);
             vectorToState(q, s.get());
@@ -161,7 +167,7 @@ namespace ompl_hnt
         return exact ? ob::PlannerStatus::EXACT_SOLUTION : ob::PlannerStatus::APPROXIMATE_SOLUTION;
     }
 
-    void FMMPlanner::getPlannerData(ob::PlannerData &data) const
+    void FMMPlanner::getPlannerData(ob::PlannerData& data) const
     {
         ob::Planner::getPlannerData(data);
         if (!lastPath_)

@@ -30,32 +30,33 @@ namespace ompl_hnt
         return si;
     }
 
-    Eigen::VectorXd stateToVector(const ob::State *state, std::size_t dimension)
+    Eigen::VectorXd stateToVector(const ob::State* state, std::size_t dimension)
     {
-        const double *values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+        const double* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
         return Eigen::Map<const Eigen::VectorXd>(values, static_cast<Eigen::Index>(dimension));
     }
 
-    void vectorToState(const Eigen::Ref<const Eigen::VectorXd> &q, ob::State *state)
+    void vectorToState(const Eigen::Ref<const Eigen::VectorXd>& q, ob::State* state)
     {
-        double *values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+        double* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
         Eigen::Map<Eigen::VectorXd>(values, q.size()) = q;
     }
 
-    void checkSpaceMatchesScene(const ob::SpaceInformation &si, const Scene &scene, const std::string &who)
+    void checkSpaceMatchesScene(const ob::SpaceInformation& si, const Scene& scene, const std::string& who)
     {
-        const auto *space = dynamic_cast<const ob::RealVectorStateSpace *>(si.getStateSpace().get());
+        const auto* space = dynamic_cast<const ob::RealVectorStateSpace*>(si.getStateSpace().get());
         if (!space)
             throw ArgumentError(who + ": needs a RealVectorStateSpace, got " + si.getStateSpace()->getName());
         if (space->getDimension() != scene.dimension())
             throw ArgumentError(who + ": state space has dimension " + std::to_string(space->getDimension()) +
                                 ", the scene has " + std::to_string(scene.dimension()));
         const double tol = 1e-9 * scene.bounds().maxExtent();
-        const auto &b = space->getBounds();
+        const auto& b = space->getBounds();
         for (std::size_t i = 0; i < scene.dimension(); ++i)
         {
             const auto k = static_cast<Eigen::Index>(i);
-            if (std::abs(b.low[i] - scene.bounds().lo()[k]) > tol || std::abs(b.high[i] - scene.bounds().hi()[k]) > tol)
+            if (std::abs(b.low[i] - scene.bounds().lo()[k]) > tol ||
+                std::abs(b.high[i] - scene.bounds().hi()[k]) > tol)
                 throw ArgumentError(who + ": state-space bounds on axis " + std::to_string(i) +
                                     " differ from the scene's");
         }

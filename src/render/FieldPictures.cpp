@@ -2,7 +2,7 @@
 
 namespace ompl_hnt
 {
-    Eigen::VectorXd liftToScene(const Eigen::Vector2d &q2, std::size_t dimension, double z)
+    Eigen::VectorXd liftToScene(const Eigen::Vector2d& q2, std::size_t dimension, double z)
     {
         Eigen::VectorXd q(static_cast<Eigen::Index>(dimension));
         q.head<2>() = q2;
@@ -11,33 +11,36 @@ namespace ompl_hnt
         return q;
     }
 
-    std::unique_ptr<Picture> drawSpeedField(const SpeedField &field, double z, int maxPixels)
+    std::unique_ptr<Picture> drawSpeedField(const SpeedField& field, double z, int maxPixels)
     {
-        const Scene &scene = field.scene();
-        auto picture = std::make_unique<Picture>(scene.bounds().lo().head<2>(), scene.bounds().hi().head<2>(), maxPixels);
+        const Scene& scene = field.scene();
+        auto picture = std::make_unique<Picture>(scene.bounds().lo().head<2>(), scene.bounds().hi().head<2>(),
+                                                 maxPixels);
         const std::size_t d = scene.dimension();
-        picture->paint([&](const Eigen::Vector2d &p) {
-            const Eigen::VectorXd q = liftToScene(p, d, z);
-            const double c = scene.clearance(q);
-            return c > 0 ? viridis(field.speedFromClearance(c)) : Colour{0.18, 0.18, 0.2};
-        });
+        picture->paint(
+            [&](const Eigen::Vector2d& p)
+            {
+                const Eigen::VectorXd q = liftToScene(p, d, z);
+                const double c = scene.clearance(q);
+                return c > 0 ? viridis(field.speedFromClearance(c)) : Colour{0.18, 0.18, 0.2};
+            });
         return picture;
     }
 
-    void drawTimeContours(Picture &picture, const TimeGrid &times, double z, int levels)
+    void drawTimeContours(Picture& picture, const TimeGrid& times, double z, int levels)
     {
         const std::size_t d = times.grid().dimension();
-        picture.contours([&](const Eigen::Vector2d &p) { return times.time(liftToScene(p, d, z)); }, levels,
+        picture.contours([&](const Eigen::Vector2d& p) { return times.time(liftToScene(p, d, z)); }, levels,
                          {1.0, 1.0, 1.0});
         picture.dot(times.source().head<2>(), {0.9, 0.1, 0.1}, 6.0);
     }
 
-    void drawPath(Picture &picture, const std::vector<Eigen::VectorXd> &path, const Colour &colour)
+    void drawPath(Picture& picture, const std::vector<Eigen::VectorXd>& path, const Colour& colour)
     {
         if (path.empty())
             return;
         std::vector<Eigen::Vector2d> points;
-        for (const auto &q : path)
+        for (const auto& q : path)
             points.emplace_back(q.head<2>());
         picture.polyline(points, colour, 2.5);
         picture.dot(points.front(), colour, 5.0);

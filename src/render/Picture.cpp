@@ -30,12 +30,12 @@ namespace ompl_hnt
 
     struct Picture::Cairo
     {
-        cairo_surface_t *surface = nullptr;
-        cairo_t *context = nullptr;
+        cairo_surface_t* surface = nullptr;
+        cairo_t* context = nullptr;
     };
 
-    Picture::Picture(const Eigen::Vector2d &lo, const Eigen::Vector2d &hi, int maxPixels)
-      : lo_(lo), cairo_(std::make_unique<Cairo>())
+    Picture::Picture(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int maxPixels)
+        : lo_(lo), cairo_(std::make_unique<Cairo>())
     {
         const Eigen::Vector2d extent = hi - lo;
         if (!(extent.minCoeff() > 0) || maxPixels < 16 || maxPixels > 8192)
@@ -53,39 +53,41 @@ namespace ompl_hnt
         cairo_surface_destroy(cairo_->surface);
     }
 
-    Eigen::Vector2d Picture::toPixel(const Eigen::Vector2d &p) const
+    Eigen::Vector2d Picture::toPixel(const Eigen::Vector2d& p) const
     {
         return (p - lo_) * scale_;
     }
 
-    void Picture::paint(const std::function<Colour(const Eigen::Vector2d &)> &colourAt)
+    void Picture::paint(const std::function<Colour(const Eigen::Vector2d&)>& colourAt)
     {
         cairo_surface_flush(cairo_->surface);
-        unsigned char *data = cairo_image_surface_get_data(cairo_->surface);
+        unsigned char* data = cairo_image_surface_get_data(cairo_->surface);
         const int stride = cairo_image_surface_get_stride(cairo_->surface);
 #pragma omp parallel for schedule(dynamic, 8)
         for (int y = 0; y < height_; ++y)
         {
-            auto *row = reinterpret_cast<std::uint32_t *>(data + static_cast<std::ptrdiff_t>(y) * stride);
+            auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
             for (int x = 0; x < width_; ++x)
             {
                 const Colour c = colourAt(lo_ + Eigen::Vector2d(x + 0.5, y + 0.5) / scale_);
-                auto byte = [](double v) { return static_cast<std::uint32_t>(std::clamp(v, 0.0, 1.0) * 255.0 + 0.5); };
+                auto byte = [](double v)
+                { return static_cast<std::uint32_t>(std::clamp(v, 0.0, 1.0) * 255.0 + 0.5); };
                 row[x] = (byte(c[0]) << 16) | (byte(c[1]) << 8) | byte(c[2]);
             }
         }
         cairo_surface_mark_dirty(cairo_->surface);
     }
 
-    void Picture::contours(const std::function<double(const Eigen::Vector2d &)> &value, int levels,
-                           const Colour &colour, int step)
+    void Picture::contours(const std::function<double(const Eigen::Vector2d&)>& value, int levels,
+                           const Colour& colour, int step)
     {
         const int nx = width_ / step + 1, ny = height_ / step + 1;
         std::vector<double> v(static_cast<std::size_t>(nx) * ny);
 #pragma omp parallel for schedule(dynamic, 4)
         for (int j = 0; j < ny; ++j)
             for (int i = 0; i < nx; ++i)
-                v[static_cast<std::size_t>(j) * nx + i] = value(lo_ + Eigen::Vector2d(i * step, j * step) / scale_);
+                v[static_cast<std::size_t>(j) * nx + i] =
+                    value(lo_ + Eigen::Vector2d(i * step, j * step) / scale_);
         double lo = std::numeric_limits<double>::infinity(), hi = -lo;
         for (double x : v)
             if (std::isfinite(x))
@@ -95,7 +97,7 @@ namespace ompl_hnt
             }
         if (!(hi > lo) || levels < 1)
             return;
-        cairo_t *cr = cairo_->context;
+        cairo_t* cr = cairo_->context;
         cairo_set_source_rgb(cr, colour[0], colour[1], colour[2]);
         cairo_set_line_width(cr, 1.0);
         auto at = [&](int i, int j) { return v[static_cast<std::size_t>(j) * nx + i]; };
@@ -106,17 +108,19 @@ namespace ompl_hnt
                 for (int i = 0; i + 1 < nx; ++i)
                 {
                     // Corners counter-clockwise; each edge crossed by the level gives one end point.
-                    const std::array<std::array<int, 2>, 4> corner{{{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}}};
+                    const std::array<std::array<int, 2>, 4> corner{
+                        {{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}}};
                     std::vector<Eigen::Vector2d> ends;
                     for (int e = 0; e < 4; ++e)
                     {
-                        const auto &a = corner[e];
-                        const auto &b = corner[(e + 1) % 4];
+                        const auto& a = corner[e];
+                        const auto& b = corner[(e + 1) % 4];
                         const double va = at(a[0], a[1]), vb = at(b[0], b[1]);
                         if (!std::isfinite(va) || !std::isfinite(vb) || (va < level) == (vb < level))
                             continue;
                         const double f = (level - va) / (vb - va);
-                        ends.emplace_back((a[0] + f * (b[0] - a[0])) * step, (a[1] + f * (b[1] - a[1])) * step);
+                        ends.emplace_back((a[0] + f * (b[0] - a[0])) * step,
+                                          (a[1] + f * (b[1] - a[1])) * step);
                     }
                     for (std::size_t e = 0; e + 1 < ends.size(); e += 2)
                     {
@@ -128,11 +132,12 @@ namespace ompl_hnt
         }
     }
 
-    void Picture::polyline(const std::vector<Eigen::Vector2d> &points, const Colour &colour, double widthPixels)
+    void Picture::polyline(const std::vector<Eigen::Vector2d>& points, const Colour& colour,
+                           double widthPixels)
     {
         if (points.size() < 2)
             return;
-        cairo_t *cr = cairo_->context;
+        cairo_t* cr = cairo_->context;
         cairo_set_source_rgb(cr, colour[0], colour[1], colour[2]);
         cairo_set_line_width(cr, widthPixels);
         cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
@@ -146,18 +151,19 @@ namespace ompl_hnt
         cairo_stroke(cr);
     }
 
-    void Picture::dot(const Eigen::Vector2d &p, const Colour &colour, double radiusPixels)
+    void Picture::dot(const Eigen::Vector2d& p, const Colour& colour, double radiusPixels)
     {
-        cairo_t *cr = cairo_->context;
+        cairo_t* cr = cairo_->context;
         const Eigen::Vector2d c = toPixel(p);
         cairo_set_source_rgb(cr, colour[0], colour[1], colour[2]);
         cairo_arc(cr, c.x(), c.y(), radiusPixels, 0, 2 * M_PI);
         cairo_fill(cr);
     }
 
-    void Picture::circle(const Eigen::Vector2d &center, double radius, const Colour &colour, double widthPixels)
+    void Picture::circle(const Eigen::Vector2d& center, double radius, const Colour& colour,
+                         double widthPixels)
     {
-        cairo_t *cr = cairo_->context;
+        cairo_t* cr = cairo_->context;
         const Eigen::Vector2d c = toPixel(center);
         cairo_new_sub_path(cr);
         cairo_set_source_rgb(cr, colour[0], colour[1], colour[2]);
@@ -166,9 +172,9 @@ namespace ompl_hnt
         cairo_stroke(cr);
     }
 
-    void Picture::label(const std::string &text, const Colour &colour)
+    void Picture::label(const std::string& text, const Colour& colour)
     {
-        cairo_t *cr = cairo_->context;
+        cairo_t* cr = cairo_->context;
         cairo_set_source_rgb(cr, colour[0], colour[1], colour[2]);
         cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
         cairo_set_font_size(cr, std::max(12.0, width_ / 40.0));
@@ -176,12 +182,15 @@ namespace ompl_hnt
         cairo_show_text(cr, text.c_str());
     }
 
-    void Picture::save(const std::string &path) const
+    void Picture::save(const std::string& path) const
     {
-        writeFileAtomically(path, [&](const std::string &temp) {
-            cairo_surface_flush(cairo_->surface);
-            if (cairo_surface_write_to_png(cairo_->surface, temp.c_str()) != CAIRO_STATUS_SUCCESS)
-                throw FileError(path, "cannot write PNG");
-        });
+        writeFileAtomically(
+            path,
+            [&](const std::string& temp)
+            {
+                cairo_surface_flush(cairo_->surface);
+                if (cairo_surface_write_to_png(cairo_->surface, temp.c_str()) != CAIRO_STATUS_SUCCESS)
+                    throw FileError(path, "cannot write PNG");
+            });
     }
 }  // namespace ompl_hnt

@@ -13,14 +13,14 @@ namespace ompl_hnt
 {
     namespace
     {
-        std::string temporaryName(const std::string &path)
+        std::string temporaryName(const std::string& path)
         {
             static std::atomic<unsigned> counter{0};
             return path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
         }
     }  // namespace
 
-    void writeFileAtomically(const std::string &path, const std::function<void(const std::string &)> &write)
+    void writeFileAtomically(const std::string& path, const std::function<void(const std::string&)>& write)
     {
         const std::string temp = temporaryName(path);
         try
@@ -38,16 +38,18 @@ namespace ompl_hnt
         }
     }
 
-    void writeStreamAtomically(const std::string &path, const std::function<void(std::ostream &)> &write)
+    void writeStreamAtomically(const std::string& path, const std::function<void(std::ostream&)>& write)
     {
-        writeFileAtomically(path, [&](const std::string &temp) {
-            std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-            if (!out)
-                throw FileError(path, "cannot open for writing");
-            write(out);
-            out.flush();
-            if (!out)
-                throw FileError(path, "write failed");
-        });
+        writeFileAtomically(path,
+                            [&](const std::string& temp)
+                            {
+                                std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+                                if (!out)
+                                    throw FileError(path, "cannot open for writing");
+                                write(out);
+                                out.flush();
+                                if (!out)
+                                    throw FileError(path, "write failed");
+                            });
     }
 }  // namespace ompl_hnt

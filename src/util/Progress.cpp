@@ -6,12 +6,13 @@
 
 namespace ompl_hnt
 {
-    Progress::Progress(std::string label, std::size_t total) : Progress(std::move(label), total, stderrIsTerminal())
+    Progress::Progress(std::string label, std::size_t total)
+        : Progress(std::move(label), total, stderrIsTerminal())
     {
     }
 
     Progress::Progress(std::string label, std::size_t total, bool enabled)
-      : label_(std::move(label)), total_(total), enabled_(enabled), start_(std::chrono::steady_clock::now())
+        : label_(std::move(label)), total_(total), enabled_(enabled), start_(std::chrono::steady_clock::now())
     {
         lastDraw_ = start_;
     }
@@ -40,7 +41,7 @@ namespace ompl_hnt
         }
     }
 
-    void Progress::setStatus(const std::string &status)
+    void Progress::setStatus(const std::string& status)
     {
         std::lock_guard<std::mutex> lock(mutex_);
         status_ = status;
@@ -59,7 +60,8 @@ namespace ompl_hnt
     {
         const std::size_t done = std::min(done_.load(), total_);
         const double fraction = total_ ? static_cast<double>(done) / static_cast<double>(total_) : 1.0;
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
         const double eta = fraction > 0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
         constexpr int kWidth = 30;
         const int filled = static_cast<int>(fraction * kWidth);

@@ -18,7 +18,7 @@ namespace ompl_hnt
         obstacle, and never slower than a tenth of it. */
     class SpeedField
     {
-    public:
+      public:
         static constexpr double kDefaultMaxRelative = 0.05;
         static constexpr double kDefaultMinRatio = 0.1;
 
@@ -28,38 +28,26 @@ namespace ompl_hnt
         /** \brief Throws ArgumentError unless 0 < dMin < dMax (both in world units, finite). */
         SpeedField(std::shared_ptr<const Scene> scene, double dMin, double dMax);
 
-        const Scene &scene() const
-        {
-            return *scene_;
-        }
-        const std::shared_ptr<const Scene> &scenePtr() const
-        {
-            return scene_;
-        }
-        double dMin() const
-        {
-            return dMin_;
-        }
-        double dMax() const
-        {
-            return dMax_;
-        }
+        const Scene& scene() const { return *scene_; }
+        const std::shared_ptr<const Scene>& scenePtr() const { return scene_; }
+        double dMin() const { return dMin_; }
+        double dMax() const { return dMax_; }
 
         /** \brief S* as a function of clearance. */
         double speedFromClearance(double clearance) const;
 
         /** \brief S*(q) and, when \e gradient is given, its gradient. */
-        double speed(const Eigen::Ref<const Eigen::VectorXd> &q, Eigen::VectorXd *gradient = nullptr) const;
+        double speed(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::VectorXd* gradient = nullptr) const;
 
         /** \brief Batched S* over the columns of \e points (d x N); \e gradients (d x N) when not null.
             Parallel over the batch with OpenMP. */
-        void evaluate(const Eigen::Ref<const Eigen::MatrixXd> &points, Eigen::VectorXd &speeds,
-                      Eigen::MatrixXd *gradients = nullptr) const;
+        void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& points, Eigen::VectorXd& speeds,
+                      Eigen::MatrixXd* gradients = nullptr) const;
 
         /** \brief S* at every node of \e grid, 0 at nodes in collision (parallel). */
-        std::vector<double> sample(const RegularGrid &grid) const;
+        std::vector<double> sample(const RegularGrid& grid) const;
 
-    private:
+      private:
         std::shared_ptr<const Scene> scene_;
         double dMin_, dMax_;
     };

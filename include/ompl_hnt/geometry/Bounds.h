@@ -8,56 +8,36 @@ namespace ompl_hnt
     /** \brief An axis-aligned box [lo, hi] in R^d: the configuration-space bounds of a scene. */
     class Bounds
     {
-    public:
+      public:
         Bounds() = default;
 
         /** \brief Throws ArgumentError unless lo and hi have the same size, are finite and lo < hi. */
         Bounds(Eigen::VectorXd lo, Eigen::VectorXd hi);
 
-        std::size_t dimension() const
-        {
-            return static_cast<std::size_t>(lo_.size());
-        }
-        const Eigen::VectorXd &lo() const
-        {
-            return lo_;
-        }
-        const Eigen::VectorXd &hi() const
-        {
-            return hi_;
-        }
-        Eigen::VectorXd extents() const
-        {
-            return hi_ - lo_;
-        }
+        std::size_t dimension() const { return static_cast<std::size_t>(lo_.size()); }
+        const Eigen::VectorXd& lo() const { return lo_; }
+        const Eigen::VectorXd& hi() const { return hi_; }
+        Eigen::VectorXd extents() const { return hi_ - lo_; }
 
         /** \brief The longest side: the one isotropic length scale of the scene (normalisation divides by
             it so that distances stay Euclidean). */
-        double maxExtent() const
-        {
-            return extents().maxCoeff();
-        }
+        double maxExtent() const { return extents().maxCoeff(); }
 
-        Eigen::VectorXd center() const
-        {
-            return 0.5 * (lo_ + hi_);
-        }
+        Eigen::VectorXd center() const { return 0.5 * (lo_ + hi_); }
 
-        bool contains(const Eigen::Ref<const Eigen::VectorXd> &q) const;
+        bool contains(const Eigen::Ref<const Eigen::VectorXd>& q) const;
 
-        /** \brief Throws ArgumentError naming \e what unless q has this dimension, is finite and lies inside. */
-        void checkPoint(const Eigen::Ref<const Eigen::VectorXd> &q, const std::string &what) const;
+        /** \brief Throws ArgumentError naming \e what unless q has this dimension, is finite and lies inside.
+         */
+        void checkPoint(const Eigen::Ref<const Eigen::VectorXd>& q, const std::string& what) const;
 
         /** \brief Volume (area in 2D) of the box. */
-        double volume() const
-        {
-            return extents().prod();
-        }
+        double volume() const { return extents().prod(); }
 
-    private:
+      private:
         Eigen::VectorXd lo_, hi_;
     };
 
     /** \brief "x,y[,z]" with up to 4 significant decimals, for messages. */
-    std::string formatPoint(const Eigen::Ref<const Eigen::VectorXd> &q);
+    std::string formatPoint(const Eigen::Ref<const Eigen::VectorXd>& q);
 }  // namespace ompl_hnt

@@ -13,31 +13,25 @@ namespace ompl_hnt
         distances equal the planar ones. Immutable once built; all queries are const and thread-safe. */
     class CollisionWorld
     {
-    public:
+      public:
         /** \brief Builds the FCL objects. \e dimension is the workspace dimension, 2 or 3. Throws
             ArgumentError on a mesh in 2D or a degenerate shape. */
         CollisionWorld(int dimension, std::vector<Obstacle> obstacles);
         ~CollisionWorld();
-        CollisionWorld(const CollisionWorld &) = delete;
-        CollisionWorld &operator=(const CollisionWorld &) = delete;
+        CollisionWorld(const CollisionWorld&) = delete;
+        CollisionWorld& operator=(const CollisionWorld&) = delete;
 
-        int dimension() const
-        {
-            return dimension_;
-        }
-        const std::vector<Obstacle> &obstacles() const
-        {
-            return obstacles_;
-        }
+        int dimension() const { return dimension_; }
+        const std::vector<Obstacle>& obstacles() const { return obstacles_; }
 
         /** \brief Distance from point \e p (z ignored in 2D) to the nearest obstacle: 0 inside a solid
             obstacle, +inf in an empty world. When \e nearest is given it receives the nearest obstacle
             point (p itself when inside). */
-        double distance(const Eigen::Vector3d &p, Eigen::Vector3d *nearest = nullptr) const;
+        double distance(const Eigen::Vector3d& p, Eigen::Vector3d* nearest = nullptr) const;
 
-    private:
+      private:
         /** \brief \e p with z = 0 in 2D, where every query lives in the plane. */
-        Eigen::Vector3d planar(const Eigen::Vector3d &p) const;
+        Eigen::Vector3d planar(const Eigen::Vector3d& p) const;
 
         struct Fcl;
         int dimension_;

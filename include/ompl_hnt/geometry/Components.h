@@ -7,5 +7,5 @@ namespace ompl_hnt
 {
     /** \brief Number of connected components of the free cells of an n-dimensional lattice, neighbours
         sharing a face (axis 0 varies fastest in \e free). */
-    int countConnectedComponents(const std::vector<int> &counts, const std::vector<std::uint8_t> &free);
+    int countConnectedComponents(const std::vector<int>& counts, const std::vector<std::uint8_t>& free);
 }  // namespace ompl_hnt

@@ -13,7 +13,7 @@ namespace ompl_hnt
         generation for tests, demos and benchmarks. One sampler per thread. */
     class FreeStateSampler
     {
-    public:
+      public:
         /** \brief Samples need clearance > \e minClearance. */
         FreeStateSampler(std::shared_ptr<const Scene> scene, std::uint64_t seed, double minClearance = 0.0);
 
@@ -24,7 +24,7 @@ namespace ompl_hnt
         /** \brief A uniform point of the bounds, valid or not. */
         Eigen::VectorXd uniform();
 
-    private:
+      private:
         std::shared_ptr<const Scene> scene_;
         std::mt19937_64 engine_;
         double minClearance_;

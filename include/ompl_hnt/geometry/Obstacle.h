@@ -35,9 +35,9 @@ namespace ompl_hnt
         double height = 0.0;                             ///< cylinder, along z
         std::shared_ptr<const TriangleMesh> mesh;        ///< mesh, already scaled and placed
 
-        static Obstacle box(const Eigen::Vector3d &center, const Eigen::Vector3d &size);
-        static Obstacle sphere(const Eigen::Vector3d &center, double radius);
-        static Obstacle cylinder(const Eigen::Vector3d &center, double radius, double height);
+        static Obstacle box(const Eigen::Vector3d& center, const Eigen::Vector3d& size);
+        static Obstacle sphere(const Eigen::Vector3d& center, double radius);
+        static Obstacle cylinder(const Eigen::Vector3d& center, double radius, double height);
         static Obstacle triangleMesh(std::shared_ptr<const TriangleMesh> mesh);
 
         /** \brief Axis-aligned bounding box (lower, upper corner). */

@@ -9,8 +9,9 @@ namespace ompl_hnt
         covers [col, col+1] x [row, row+1] in world coordinates (row 0 is the map's first line). */
     class OccupancyGrid
     {
-    public:
-        /** \brief An axis-aligned block of blocked cells: columns [col, col+width), rows [row, row+height). */
+      public:
+        /** \brief An axis-aligned block of blocked cells: columns [col, col+width), rows [row, row+height).
+         */
         struct Rectangle
         {
             int col, row, width, height;
@@ -18,14 +19,8 @@ namespace ompl_hnt
 
         OccupancyGrid(int width, int height, std::vector<std::uint8_t> blocked);
 
-        int width() const
-        {
-            return width_;
-        }
-        int height() const
-        {
-            return height_;
-        }
+        int width() const { return width_; }
+        int height() const { return height_; }
         bool blocked(int col, int row) const
         {
             return blocked_[static_cast<std::size_t>(row) * width_ + col] != 0;
@@ -43,7 +38,7 @@ namespace ompl_hnt
             leave no gap for a robot to pass). */
         int countFreeComponents() const;
 
-    private:
+      private:
         int width_, height_;
         std::vector<std::uint8_t> blocked_;
     };

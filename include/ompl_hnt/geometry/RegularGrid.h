@@ -13,36 +13,18 @@ namespace ompl_hnt
         centre of each cell. Axis 0 varies fastest in node indices. Used by FMM, statistics and pictures. */
     class RegularGrid
     {
-    public:
+      public:
         /** \brief \e resolution cells along the longest side; other axes get as many cells as keep them
             square (at least 2). Throws ArgumentError for resolution < 2 or grids over 64 M nodes. */
-        RegularGrid(const Bounds &bounds, int resolution);
+        RegularGrid(const Bounds& bounds, int resolution);
 
-        std::size_t dimension() const
-        {
-            return counts_.size();
-        }
-        const std::vector<int> &counts() const
-        {
-            return counts_;
-        }
-        const Eigen::VectorXd &spacing() const
-        {
-            return spacing_;
-        }
-        const Bounds &bounds() const
-        {
-            return bounds_;
-        }
-        std::size_t size() const
-        {
-            return size_;
-        }
+        std::size_t dimension() const { return counts_.size(); }
+        const std::vector<int>& counts() const { return counts_; }
+        const Eigen::VectorXd& spacing() const { return spacing_; }
+        const Bounds& bounds() const { return bounds_; }
+        std::size_t size() const { return size_; }
         /** \brief Distance between consecutive node indices along axis a. */
-        std::size_t stride(std::size_t axis) const
-        {
-            return strides_[axis];
-        }
+        std::size_t stride(std::size_t axis) const { return strides_[axis]; }
 
         Eigen::VectorXd position(std::size_t index) const;
         /** \brief Lattice coordinate of node \e index along axis \e a. */
@@ -52,20 +34,20 @@ namespace ompl_hnt
         }
 
         /** \brief Continuous lattice coordinates of q (node i sits at i), clamped to the node range. */
-        Eigen::VectorXd latticeCoordinates(const Eigen::Ref<const Eigen::VectorXd> &q) const;
+        Eigen::VectorXd latticeCoordinates(const Eigen::Ref<const Eigen::VectorXd>& q) const;
 
         /** \brief The node nearest to q (clamped into the grid). */
-        std::size_t nearestNode(const Eigen::Ref<const Eigen::VectorXd> &q) const;
+        std::size_t nearestNode(const Eigen::Ref<const Eigen::VectorXd>& q) const;
 
         /** \brief Calls f(index, weight) for the 2^d nodes around q with multilinear weights. */
         template <typename F>
-        void forEachCorner(const Eigen::Ref<const Eigen::VectorXd> &q, F &&f) const;
+        void forEachCorner(const Eigen::Ref<const Eigen::VectorXd>& q, F&& f) const;
 
         /** \brief Calls f(index) for every node of the 3^d block around node \e index except itself. */
         template <typename F>
-        void forEachNeighbour(std::size_t index, F &&f) const;
+        void forEachNeighbour(std::size_t index, F&& f) const;
 
-    private:
+      private:
         Bounds bounds_;
         std::vector<int> counts_;
         std::vector<std::size_t> strides_;
@@ -74,7 +56,7 @@ namespace ompl_hnt
     };
 
     template <typename F>
-    void RegularGrid::forEachCorner(const Eigen::Ref<const Eigen::VectorXd> &q, F &&f) const
+    void RegularGrid::forEachCorner(const Eigen::Ref<const Eigen::VectorXd>& q, F&& f) const
     {
         const Eigen::VectorXd u = latticeCoordinates(q);
         const std::size_t d = dimension();
@@ -100,7 +82,7 @@ namespace ompl_hnt
     }
 
     template <typename F>
-    void RegularGrid::forEachNeighbour(std::size_t index, F &&f) const
+    void RegularGrid::forEachNeighbour(std::size_t index, F&& f) const
     {
         const std::size_t d = dimension();
         std::array<int, 3> offset{-1, -1, -1};

@@ -12,7 +12,7 @@ namespace ompl_hnt
         methods thread-safe. */
     class Robot
     {
-    public:
+      public:
         virtual ~Robot() = default;
 
         /** \brief Configuration-space dimension. */
@@ -23,8 +23,8 @@ namespace ompl_hnt
 
         /** \brief Distance from the robot at \e q to the nearest obstacle; <= 0 means in collision.
             When \e gradient is given it receives d clearance / dq (zero where unknown, e.g. in collision). */
-        virtual double clearance(const CollisionWorld &world, const Eigen::Ref<const Eigen::VectorXd> &q,
-                                 Eigen::VectorXd *gradient = nullptr) const = 0;
+        virtual double clearance(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                 Eigen::VectorXd* gradient = nullptr) const = 0;
 
         /** \brief A radius r such that every configuration within r of \e q (Euclidean, in C-space) is
             collision-free, given the clearance c at q. For a point robot r = c; an arm divides by a
@@ -35,27 +35,18 @@ namespace ompl_hnt
     /** \brief A disc (2D) or ball (3D) of radius \e radius whose configuration is its centre. */
     class PointRobot final : public Robot
     {
-    public:
+      public:
         /** \brief Throws ArgumentError unless dimension is 2 or 3 and radius >= 0. */
         PointRobot(std::size_t dimension, double radius);
 
-        std::size_t dimension() const override
-        {
-            return dimension_;
-        }
+        std::size_t dimension() const override { return dimension_; }
         std::string description() const override;
-        double clearance(const CollisionWorld &world, const Eigen::Ref<const Eigen::VectorXd> &q,
-                         Eigen::VectorXd *gradient = nullptr) const override;
-        double freeRadius(double clearance) const override
-        {
-            return clearance;
-        }
-        double radius() const
-        {
-            return radius_;
-        }
+        double clearance(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q,
+                         Eigen::VectorXd* gradient = nullptr) const override;
+        double freeRadius(double clearance) const override { return clearance; }
+        double radius() const { return radius_; }
 
-    private:
+      private:
         std::size_t dimension_;
         double radius_;
     };

@@ -15,57 +15,37 @@ namespace ompl_hnt
         Immutable and thread-safe. Load one with loadScene(). */
     class Scene
     {
-    public:
+      public:
         /** \brief \e grid is the source occupancy grid of a map scene, or null. Throws ArgumentError when
             the robot's dimension differs from the bounds'. */
         Scene(std::string name, Bounds bounds, std::shared_ptr<const CollisionWorld> world,
               std::shared_ptr<const Robot> robot, std::shared_ptr<const OccupancyGrid> grid = nullptr);
 
         /** \brief What the scene was loaded from (path or generator string). */
-        const std::string &name() const
-        {
-            return name_;
-        }
-        std::size_t dimension() const
-        {
-            return bounds_.dimension();
-        }
-        const Bounds &bounds() const
-        {
-            return bounds_;
-        }
-        const CollisionWorld &world() const
-        {
-            return *world_;
-        }
-        const Robot &robot() const
-        {
-            return *robot_;
-        }
+        const std::string& name() const { return name_; }
+        std::size_t dimension() const { return bounds_.dimension(); }
+        const Bounds& bounds() const { return bounds_; }
+        const CollisionWorld& world() const { return *world_; }
+        const Robot& robot() const { return *robot_; }
         /** \brief The occupancy grid of a Moving AI map scene; null for other scenes. */
-        const OccupancyGrid *occupancyGrid() const
-        {
-            return grid_.get();
-        }
-        std::size_t obstacleCount() const
-        {
-            return world_->obstacles().size();
-        }
+        const OccupancyGrid* occupancyGrid() const { return grid_.get(); }
+        std::size_t obstacleCount() const { return world_->obstacles().size(); }
 
         /** \brief Clearance of the robot at q (see Robot::clearance); q must have the scene's dimension. */
-        double clearance(const Eigen::Ref<const Eigen::VectorXd> &q, Eigen::VectorXd *gradient = nullptr) const
+        double clearance(const Eigen::Ref<const Eigen::VectorXd>& q,
+                         Eigen::VectorXd* gradient = nullptr) const
         {
             return robot_->clearance(*world_, q, gradient);
         }
 
         /** \brief Inside the bounds, finite, and clearance > 0. */
-        bool isValid(const Eigen::Ref<const Eigen::VectorXd> &q) const;
+        bool isValid(const Eigen::Ref<const Eigen::VectorXd>& q) const;
 
         /** \brief Throws ArgumentError naming \e what (e.g. "start") when q has the wrong dimension, is not
             finite, is outside the bounds or is in collision. */
-        void checkFreeState(const Eigen::Ref<const Eigen::VectorXd> &q, const std::string &what) const;
+        void checkFreeState(const Eigen::Ref<const Eigen::VectorXd>& q, const std::string& what) const;
 
-    private:
+      private:
         std::string name_;
         Bounds bounds_;
         std::shared_ptr<const CollisionWorld> world_;

@@ -10,18 +10,19 @@ namespace ompl_hnt
     /** \brief Loads a scene from a spec: a Moving AI map ("*.map"), a JSON scene file ("*.json"), or a
         generator string ("gen:rooms2d?rows=3&cols=3&seed=1", see Generators.h).
         Throws FileError for unreadable or malformed files and ArgumentError for bad values. */
-    std::shared_ptr<const Scene> loadScene(const std::string &spec);
+    std::shared_ptr<const Scene> loadScene(const std::string& spec);
 
     /** \brief A Moving AI octile map: '.', 'G' and 'S' are free, any other character blocks its unit
         cell. Bounds are [0, width] x [0, height]; the robot is a point of radius \e robotRadius. */
-    std::shared_ptr<const Scene> loadMovingAIMap(const std::string &path, double robotRadius = 0.0);
+    std::shared_ptr<const Scene> loadMovingAIMap(const std::string& path, double robotRadius = 0.0);
 
     /** \brief A JSON scene: {"dimension": 2|3, "bounds": [[lo,hi],...], "robot": {"type": "point",
         "radius": r}, "obstacles": [{"type": "box"|"sphere"|"cylinder"|"mesh", ...}]}. Mesh paths are
         relative to the scene file. Errors name the file, line or field. */
-    std::shared_ptr<const Scene> loadSceneFile(const std::string &path);
+    std::shared_ptr<const Scene> loadSceneFile(const std::string& path);
 
     /** \brief Reads an STL, OBJ or DAE (anything assimp reads) as one triangle surface, node transforms
         applied, then scaled by \e scale and moved by \e position. */
-    TriangleMesh loadMesh(const std::string &path, const Eigen::Vector3d &scale, const Eigen::Vector3d &position);
+    TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale,
+                          const Eigen::Vector3d& position);
 }  // namespace ompl_hnt

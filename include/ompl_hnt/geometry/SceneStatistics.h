@@ -15,5 +15,5 @@ namespace ompl_hnt
     /** \brief For a map scene with a point robot of radius 0, exact from its cells. Otherwise from the
         validity of the nodes of a RegularGrid with \e resolution cells along the longest side (0: 512 in
         2D, 96 in 3D), nodes sharing a face joined: a wall thinner than a grid cell may then be missed. */
-    SceneStatistics computeSceneStatistics(const Scene &scene, int resolution = 0);
+    SceneStatistics computeSceneStatistics(const Scene& scene, int resolution = 0);
 }  // namespace ompl_hnt

@@ -1,7 +1,7 @@
 #pragma once
 
-#include <memory>
 #include <ompl/base/MotionValidator.h>
+#include <memory>
 
 #include "ompl_hnt/geometry/Scene.h"
 
@@ -13,19 +13,19 @@ namespace ompl_hnt
         \e tolerance counts as a collision (conservative). */
     class ClearanceMotionValidator : public ompl::base::MotionValidator
     {
-    public:
-        ClearanceMotionValidator(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const Scene> scene,
-                                 double tolerance);
+      public:
+        ClearanceMotionValidator(const ompl::base::SpaceInformationPtr& si,
+                                 std::shared_ptr<const Scene> scene, double tolerance);
 
-        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
-        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
-                         std::pair<ompl::base::State *, double> &lastValid) const override;
+        bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
+        bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
+                         std::pair<ompl::base::State*, double>& lastValid) const override;
 
         /** \brief The segment a -> b in scene coordinates; returns the fraction of it that is valid (1 when
             all of it). */
-        double validFraction(const Eigen::VectorXd &a, const Eigen::VectorXd &b) const;
+        double validFraction(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
 
-    private:
+      private:
         std::shared_ptr<const Scene> scene_;
         double tolerance_;
     };

@@ -1,8 +1,8 @@
 #pragma once
 
-#include <memory>
 #include <ompl/base/Planner.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <memory>
 #include <optional>
 
 #include "ompl_hnt/field/FastMarching.h"
@@ -19,40 +19,36 @@ namespace ompl_hnt
         Parameters: \c resolution (grid cells along the longest side). */
     class FMMPlanner : public ompl::base::Planner
     {
-    public:
-        FMMPlanner(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const SpeedField> field,
+      public:
+        FMMPlanner(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const SpeedField> field,
                    int resolution = 256);
         ~FMMPlanner() override;
 
         using ompl::base::Planner::solve;
-        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
         void setup() override;
         void clear() override;
-        void getPlannerData(ompl::base::PlannerData &data) const override;
+        void getPlannerData(ompl::base::PlannerData& data) const override;
 
         /** \brief Grid cells along the longest side of the scene (16 to 2048); resets the grid. */
         void setResolution(int resolution);
-        int getResolution() const
-        {
-            return resolution_;
-        }
+        int getResolution() const { return resolution_; }
 
         /** \brief The time field of the last solve (for pictures and tests); empty before. */
-        const std::optional<TimeGrid> &timeGrid() const
-        {
-            return times_;
-        }
+        const std::optional<TimeGrid>& timeGrid() const { return times_; }
 
-    private:
-        /** \brief Follows -grad T from \e start; the points of a valid path, ending at the goal when reached. */
-        std::vector<Eigen::VectorXd> descend(const Eigen::VectorXd &start, const Eigen::VectorXd &goal,
-                                             const ompl::base::PlannerTerminationCondition &ptc) const;
-        bool motionValid(const Eigen::VectorXd &a, const Eigen::VectorXd &b) const;
+      private:
+        /** \brief Follows -grad T from \e start; the points of a valid path, ending at the goal when reached.
+         */
+        std::vector<Eigen::VectorXd> descend(const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+                                             const ompl::base::PlannerTerminationCondition& ptc) const;
+        bool motionValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
 
         std::shared_ptr<const SpeedField> field_;
         int resolution_;
         std::optional<FastMarching> marching_;
         std::optional<TimeGrid> times_;
-        std::shared_ptr<ompl::geometric::PathGeometric> lastPath_;  ///< owns the states getPlannerData() shows
+        std::shared_ptr<ompl::geometric::PathGeometric>
+            lastPath_;  ///< owns the states getPlannerData() shows
     };
 }  // namespace ompl_hnt

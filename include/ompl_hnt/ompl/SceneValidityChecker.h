@@ -1,7 +1,7 @@
 #pragma once
 
-#include <memory>
 #include <ompl/base/StateValidityChecker.h>
+#include <memory>
 
 #include "ompl_hnt/geometry/Scene.h"
 
@@ -11,20 +11,17 @@ namespace ompl_hnt
         (FCL distance) reported to planners that use it. */
     class SceneValidityChecker : public ompl::base::StateValidityChecker
     {
-    public:
-        SceneValidityChecker(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const Scene> scene);
+      public:
+        SceneValidityChecker(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const Scene> scene);
 
-        bool isValid(const ompl::base::State *state) const override;
-        bool isValid(const ompl::base::State *state, double &dist) const override;
-        double clearance(const ompl::base::State *state) const override;
+        bool isValid(const ompl::base::State* state) const override;
+        bool isValid(const ompl::base::State* state, double& dist) const override;
+        double clearance(const ompl::base::State* state) const override;
 
-        const Scene &scene() const
-        {
-            return *scene_;
-        }
+        const Scene& scene() const { return *scene_; }
 
-    private:
-        Eigen::VectorXd toVector(const ompl::base::State *state) const;
+      private:
+        Eigen::VectorXd toVector(const ompl::base::State* state) const;
 
         std::shared_ptr<const Scene> scene_;
     };

@@ -11,14 +11,14 @@ namespace ompl_hnt
 {
     /** \brief A picture of the speed field S* over the scene's x-y window (for a 3D scene, its slice at
         height \e z): viridis where free, dark grey in collision. */
-    std::unique_ptr<Picture> drawSpeedField(const SpeedField &field, double z = 0.0, int maxPixels = 800);
+    std::unique_ptr<Picture> drawSpeedField(const SpeedField& field, double z = 0.0, int maxPixels = 800);
 
     /** \brief Adds iso-lines of a time field (same slice) and marks its source. */
-    void drawTimeContours(Picture &picture, const TimeGrid &times, double z = 0.0, int levels = 24);
+    void drawTimeContours(Picture& picture, const TimeGrid& times, double z = 0.0, int levels = 24);
 
     /** \brief Adds a path (its x-y projection) with its start and end marked. */
-    void drawPath(Picture &picture, const std::vector<Eigen::VectorXd> &path, const Colour &colour);
+    void drawPath(Picture& picture, const std::vector<Eigen::VectorXd>& path, const Colour& colour);
 
     /** \brief \e q2 lifted to the scene's dimension: (x, y) in 2D, (x, y, z) in 3D. */
-    Eigen::VectorXd liftToScene(const Eigen::Vector2d &q2, std::size_t dimension, double z);
+    Eigen::VectorXd liftToScene(const Eigen::Vector2d& q2, std::size_t dimension, double z);
 }  // namespace ompl_hnt

@@ -19,41 +19,37 @@ namespace ompl_hnt
         the map files. Draw in layers: paint() a raster, then contours, lines and dots. */
     class Picture
     {
-    public:
+      public:
         /** \brief The window [lo, hi] scaled so that its longer side has \e maxPixels pixels. */
-        Picture(const Eigen::Vector2d &lo, const Eigen::Vector2d &hi, int maxPixels = 800);
+        Picture(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int maxPixels = 800);
         ~Picture();
-        Picture(const Picture &) = delete;
-        Picture &operator=(const Picture &) = delete;
+        Picture(const Picture&) = delete;
+        Picture& operator=(const Picture&) = delete;
 
-        int width() const
-        {
-            return width_;
-        }
-        int height() const
-        {
-            return height_;
-        }
+        int width() const { return width_; }
+        int height() const { return height_; }
 
         /** \brief Colours every pixel by \e colourAt(world point of its centre); parallel over rows. */
-        void paint(const std::function<Colour(const Eigen::Vector2d &)> &colourAt);
+        void paint(const std::function<Colour(const Eigen::Vector2d&)>& colourAt);
 
         /** \brief Iso-lines of \e value (sampled every \e step pixels, marching squares) at \e levels
             evenly spaced values between its finite minimum and maximum. */
-        void contours(const std::function<double(const Eigen::Vector2d &)> &value, int levels, const Colour &colour,
-                      int step = 2);
+        void contours(const std::function<double(const Eigen::Vector2d&)>& value, int levels,
+                      const Colour& colour, int step = 2);
 
-        void polyline(const std::vector<Eigen::Vector2d> &points, const Colour &colour, double widthPixels = 2.0);
-        void dot(const Eigen::Vector2d &p, const Colour &colour, double radiusPixels = 5.0);
+        void polyline(const std::vector<Eigen::Vector2d>& points, const Colour& colour,
+                      double widthPixels = 2.0);
+        void dot(const Eigen::Vector2d& p, const Colour& colour, double radiusPixels = 5.0);
         /** \brief A circle of world radius \e radius, outlined. */
-        void circle(const Eigen::Vector2d &center, double radius, const Colour &colour, double widthPixels = 1.0);
-        void label(const std::string &text, const Colour &colour = {1, 1, 1});
+        void circle(const Eigen::Vector2d& center, double radius, const Colour& colour,
+                    double widthPixels = 1.0);
+        void label(const std::string& text, const Colour& colour = {1, 1, 1});
 
         /** \brief Writes the PNG atomically; throws FileError. */
-        void save(const std::string &path) const;
+        void save(const std::string& path) const;
 
-    private:
-        Eigen::Vector2d toPixel(const Eigen::Vector2d &p) const;
+      private:
+        Eigen::Vector2d toPixel(const Eigen::Vector2d& p) const;
 
         struct Cairo;
         Eigen::Vector2d lo_;

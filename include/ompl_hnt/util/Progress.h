@@ -12,22 +12,22 @@ namespace ompl_hnt
         CI stay clean). add() is thread-safe and cheap; the bar redraws at most ten times a second. */
     class Progress
     {
-    public:
+      public:
         Progress(std::string label, std::size_t total);
         Progress(std::string label, std::size_t total, bool enabled);
         ~Progress();
-        Progress(const Progress &) = delete;
-        Progress &operator=(const Progress &) = delete;
+        Progress(const Progress&) = delete;
+        Progress& operator=(const Progress&) = delete;
 
         void add(std::size_t n = 1);
         /** \brief Extra text after the bar, e.g. current loss values. */
-        void setStatus(const std::string &status);
+        void setStatus(const std::string& status);
         /** \brief Draws the final state and ends the line (also done by the destructor). */
         void finish();
 
         static bool stderrIsTerminal();
 
-    private:
+      private:
         void draw(bool final);
 
         std::string label_;
