@@ -37,6 +37,17 @@ endif()
 
 set(OMPL_HNT_WARNINGS -Wall -Wextra)
 
+# The network's float GEMMs gain most from the machine's widest vectors (AVX2/AVX-512 here). Builds are
+# made on the machine that runs them (scripts/setup); turn this off to build portable binaries.
+option(OMPL_HNT_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native OMPL_HNT_HAS_MARCH_NATIVE)
+if(OMPL_HNT_NATIVE AND OMPL_HNT_HAS_MARCH_NATIVE)
+  add_compile_options(-march=native)
+  # GCC 12 reports false "maybe uninitialized" values inside its own AVX-512 intrinsics as Eigen uses them.
+  list(APPEND OMPL_HNT_WARNINGS -Wno-maybe-uninitialized)
+endif()
+
 # ---- the library ------------------------------------------------------------------------------
 add_library(ompl_hnt SHARED
   src/geometry/Bounds.cpp
@@ -56,15 +67,27 @@ add_library(ompl_hnt SHARED
   src/geometry/FreeStateSampler.cpp
   src/field/SpeedField.cpp
   src/field/FastMarching.cpp
+  src/roadmap/SphereIndex.cpp
+  src/roadmap/SphereRoadmap.cpp
+  src/roadmap/PairDataset.cpp
+  src/roadmap/PairGenerator.cpp
+  src/nn/TimeNetwork.cpp
+  src/nn/TimeFieldModel.cpp
+  src/nn/TimeField.cpp
+  src/train/Loss.cpp
+  src/train/Trainer.cpp
+  src/train/Evaluation.cpp
   src/ompl/SceneValidityChecker.cpp
   src/ompl/ClearanceMotionValidator.cpp
   src/ompl/SceneSpace.cpp
   src/ompl/FMMPlanner.cpp
+  src/ompl/RoadmapSphereSampler.cpp
   src/render/Picture.cpp
   src/render/FieldPictures.cpp
   src/util/AtomicFile.cpp
   src/util/Progress.cpp
   src/util/Parse.cpp
+  src/util/BinaryFile.cpp
 )
 add_library(ompl_hnt::ompl_hnt ALIAS ompl_hnt)
 set_target_properties(ompl_hnt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
@@ -84,6 +107,9 @@ add_executable(ompl-hnt
   ompl_hnt/Cli.cpp
   ompl_hnt/InfoCommand.cpp
   ompl_hnt/FmmCommand.cpp
+  ompl_hnt/RoadmapCommand.cpp
+  ompl_hnt/TrainCommand.cpp
+  ompl_hnt/EvalCommand.cpp
   ompl_hnt/DemoCommand.cpp)
 target_compile_options(ompl-hnt PRIVATE ${OMPL_HNT_WARNINGS})
 target_link_libraries(ompl-hnt PRIVATE ompl_hnt CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -27,5 +27,8 @@ namespace ompl_hnt::cli
 
     void addInfoCommand(CLI::App& app);
     void addFmmCommand(CLI::App& app);
+    void addRoadmapCommand(CLI::App& app);
+    void addTrainCommand(CLI::App& app);
+    void addEvalCommand(CLI::App& app);
     void addDemoCommand(CLI::App& app);
 }  // namespace ompl_hnt::cli

@@ -16,6 +16,9 @@ int main(int argc, char** argv)
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     ompl_hnt::cli::addInfoCommand(app);
     ompl_hnt::cli::addFmmCommand(app);
+    ompl_hnt::cli::addRoadmapCommand(app);
+    ompl_hnt::cli::addTrainCommand(app);
+    ompl_hnt::cli::addEvalCommand(app);
     ompl_hnt::cli::addDemoCommand(app);
     try
     {

@@ -7,9 +7,15 @@ add_executable(ompl_hnt_tests
   CollisionTest.cpp
   SpeedFieldTest.cpp
   FastMarchingTest.cpp
-  FMMPlannerTest.cpp)
+  FMMPlannerTest.cpp
+  RoadmapTest.cpp
+  PairsTest.cpp
+  SphereSamplerTest.cpp
+  NetworkTest.cpp
+  LossTest.cpp
+  TrainingTest.cpp)
 target_compile_options(ompl_hnt_tests PRIVATE ${OMPL_HNT_WARNINGS})
-target_link_libraries(ompl_hnt_tests PRIVATE ompl_hnt GTest::gtest_main)
+target_link_libraries(ompl_hnt_tests PRIVATE ompl_hnt GTest::gtest_main OpenMP::OpenMP_CXX)
 gtest_discover_tests(ompl_hnt_tests DISCOVERY_TIMEOUT 60)
 
 # ---- command-line smoke tests --------------------------------------------------------------------
@@ -52,3 +58,26 @@ add_test(NAME install_and_find_package
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 300)
 add_exit_test(cli_malformed_json 2 ${CLI} info ${DATA}/malformed.json)
+add_test(NAME cli_roadmap_json COMMAND ${CLI} roadmap "gen:rooms2d?rows=2&cols=2&seed=1" --json
+         --out ${CMAKE_CURRENT_BINARY_DIR}/rooms.hntr --png ${CMAKE_CURRENT_BINARY_DIR}/roadmap.png)
+set_tests_properties(cli_roadmap_json PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"build_time_s\".*\"components\": 1,.*\"coverage\": 0\\.9[7-9].*\"edges\".*\"nodes\"")
+add_test(NAME cli_help_roadmap COMMAND ${CLI} roadmap --help)
+add_exit_test(cli_roadmap_zero_nodes 2 ${CLI} roadmap ${DATA}/empty10.json --nodes 0)
+add_exit_test(cli_roadmap_no_free_space 2 ${CLI} roadmap ${DATA}/solid.json)
+set(TRAIN_ARGS "gen:rooms2d?rows=2&cols=2&seed=1" --pairs 2000 --nodes 2000 --epochs 2 --batch 500 --width 8 --blocks 1)
+add_test(NAME cli_train_json COMMAND ${CLI} train ${TRAIN_ARGS} --out ${CMAKE_CURRENT_BINARY_DIR}/small.hnt --json)
+set_tests_properties(cli_train_json PROPERTIES FIXTURES_SETUP small_model
+  PASS_REGULAR_EXPRESSION "\"epochs\": 2,.*\"final_loss\".*\"mode\": \"full\".*\"pairs\": 2000.*\"step_ms\".*\"train_time_s\"")
+add_test(NAME cli_eval_json COMMAND ${CLI} eval "gen:rooms2d?rows=2&cols=2&seed=1" --model ${CMAKE_CURRENT_BINARY_DIR}/small.hnt
+         --pairs 40 --goals 4 --json)
+set_tests_properties(cli_eval_json PROPERTIES FIXTURES_REQUIRED small_model
+  PASS_REGULAR_EXPRESSION "\"direction_agreement\".*\"median_rel_error\".*\"p90_rel_error\".*\"pairs\": 40")
+add_exit_test(cli_eval_other_scene 2 ${CLI} eval "gen:rooms2d?rows=3&cols=3&seed=1" --model ${CMAKE_CURRENT_BINARY_DIR}/small.hnt)
+set_tests_properties(cli_eval_other_scene PROPERTIES FIXTURES_REQUIRED small_model)
+add_exit_test(cli_eval_not_a_model 2 ${CLI} eval ${DATA}/empty10.json --model ${DATA}/empty10.json)
+add_exit_test(cli_train_bad_mode 2 ${CLI} train ${TRAIN_ARGS} --mode physics --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_exit_test(cli_train_bad_lr 2 ${CLI} train ${TRAIN_ARGS} --lr 0 --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+foreach(cmd train eval)
+  add_test(NAME cli_help_${cmd} COMMAND ${CLI} ${cmd} --help)
+endforeach()

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "ompl_hnt/Error.h"
 
@@ -59,6 +60,48 @@ namespace ompl_hnt
             if (gradients)
                 gradients->col(i) = g;
         }
+    }
+
+    double SpeedField::integrate(const Eigen::Ref<const Eigen::VectorXd>& a,
+                                 const Eigen::Ref<const Eigen::VectorXd>& b, bool checkFree) const
+    {
+        const double length = (b - a).norm();
+        if (length == 0.0)
+            return checkFree && !scene_->isValid(a) ? std::numeric_limits<double>::infinity() : 0.0;
+        const double step = 0.5 * dMin_, tolerance = scene_->segmentTolerance();
+        const Robot& robot = scene_->robot();
+        double s = 0.0, time = 0.0;
+        double c = scene_->clearance(a);
+        while (s < length)
+        {
+            if (checkFree && robot.freeRadius(c) < tolerance)
+                return std::numeric_limits<double>::infinity();
+            // Clearance stays above d_max for (c - d_max) ahead: cross that stretch at speed 1 in one go.
+            const double free = c - dMax_;
+            double ds = std::min(length - s, std::max(step, free));
+            if (checkFree)
+                ds = std::min(ds, robot.freeRadius(c));
+            const double cNext = scene_->clearance(a + ((s + ds) / length) * (b - a));
+            time +=
+                free >= ds ? ds : 0.5 * ds * (1.0 / speedFromClearance(c) + 1.0 / speedFromClearance(cNext));
+            s += ds;
+            c = cNext;
+        }
+        return checkFree && !(c > 0) ? std::numeric_limits<double>::infinity() : time;
+    }
+
+    double SpeedField::segmentTime(const Eigen::Ref<const Eigen::VectorXd>& a,
+                                   const Eigen::Ref<const Eigen::VectorXd>& b) const
+    {
+        return integrate(a, b, false);
+    }
+
+    double SpeedField::freeSegmentTime(const Eigen::Ref<const Eigen::VectorXd>& a,
+                                       const Eigen::Ref<const Eigen::VectorXd>& b) const
+    {
+        if (!scene_->bounds().contains(a) || !scene_->bounds().contains(b))
+            return std::numeric_limits<double>::infinity();
+        return integrate(a, b, true);
     }
 
     std::vector<double> SpeedField::sample(const RegularGrid& grid) const

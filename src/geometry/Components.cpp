@@ -4,16 +4,21 @@
 
 namespace ompl_hnt
 {
+    UnionFind::UnionFind(std::size_t n) : parent_(n)
+    {
+        std::iota(parent_.begin(), parent_.end(), std::size_t{0});
+    }
+
+    std::size_t UnionFind::find(std::size_t i)
+    {
+        while (parent_[i] != i)
+            i = parent_[i] = parent_[parent_[i]];
+        return i;
+    }
+
     int countConnectedComponents(const std::vector<int>& counts, const std::vector<std::uint8_t>& free)
     {
-        std::vector<std::size_t> parent(free.size());
-        std::iota(parent.begin(), parent.end(), std::size_t{0});
-        auto find = [&](std::size_t i)
-        {
-            while (parent[i] != i)
-                i = parent[i] = parent[parent[i]];
-            return i;
-        };
+        UnionFind sets(free.size());
         std::size_t stride = 1;
         for (int count : counts)
         {
@@ -22,13 +27,13 @@ namespace ompl_hnt
                 const bool hasNext =
                     (i / stride) % static_cast<std::size_t>(count) + 1 < static_cast<std::size_t>(count);
                 if (free[i] && hasNext && free[i + stride])
-                    parent[find(i)] = find(i + stride);
+                    sets.join(i, i + stride);
             }
             stride *= static_cast<std::size_t>(count);
         }
         int components = 0;
         for (std::size_t i = 0; i < free.size(); ++i)
-            components += free[i] && find(i) == i;
+            components += free[i] && sets.find(i) == i;
         return components;
     }
 }  // namespace ompl_hnt

@@ -31,4 +31,30 @@ namespace ompl_hnt
         if (!(clearance(q) > 0.0))
             throw ArgumentError(what + " (" + formatPoint(q) + ") is in collision");
     }
+
+    double Scene::segmentValidFraction(const Eigen::Ref<const Eigen::VectorXd>& a,
+                                       const Eigen::Ref<const Eigen::VectorXd>& b, double tolerance) const
+    {
+        const double length = (b - a).norm();
+        double s = 0.0;  // arc length reached so far; everything before it is free
+        while (true)
+        {
+            const Eigen::VectorXd q =
+                length > 0 ? Eigen::VectorXd(a + (s / length) * (b - a)) : Eigen::VectorXd(a);
+            if (!q.allFinite() || !bounds_.contains(q))
+                return length > 0 ? s / length : 0.0;
+            const double radius = robot_->freeRadius(clearance(q));
+            if (radius < tolerance)
+                return length > 0 ? s / length : 0.0;
+            if (s + radius >= length)
+                return 1.0;
+            s += radius;
+        }
+    }
+
+    bool Scene::isSegmentValid(const Eigen::Ref<const Eigen::VectorXd>& a,
+                               const Eigen::Ref<const Eigen::VectorXd>& b) const
+    {
+        return segmentValidFraction(a, b, segmentTolerance()) >= 1.0;
+    }
 }  // namespace ompl_hnt

@@ -12,28 +12,11 @@ namespace ompl_hnt
     {
     }
 
-    double ClearanceMotionValidator::validFraction(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const
-    {
-        const double length = (b - a).norm();
-        double s = 0.0;  // arc length reached so far; everything before it is free
-        while (true)
-        {
-            const Eigen::VectorXd q = length > 0 ? Eigen::VectorXd(a + (s / length) * (b - a)) : a;
-            if (!scene_->bounds().contains(q))
-                return length > 0 ? s / length : 0.0;
-            const double radius = scene_->robot().freeRadius(scene_->clearance(q));
-            if (radius < tolerance_)
-                return length > 0 ? s / length : 0.0;
-            if (s + radius >= length)
-                return 1.0;
-            s += radius;
-        }
-    }
-
     bool ClearanceMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const
     {
         const std::size_t d = scene_->dimension();
-        const bool ok = validFraction(stateToVector(s1, d), stateToVector(s2, d)) >= 1.0;
+        const bool ok =
+            scene_->segmentValidFraction(stateToVector(s1, d), stateToVector(s2, d), tolerance_) >= 1.0;
         ok ? ++valid_ : ++invalid_;
         return ok;
     }
@@ -42,7 +25,8 @@ namespace ompl_hnt
                                                std::pair<ompl::base::State*, double>& lastValid) const
     {
         const std::size_t d = scene_->dimension();
-        const double fraction = validFraction(stateToVector(s1, d), stateToVector(s2, d));
+        const double fraction =
+            scene_->segmentValidFraction(stateToVector(s1, d), stateToVector(s2, d), tolerance_);
         if (fraction >= 1.0)
         {
             ++valid_;

@@ -23,9 +23,8 @@ namespace ompl_hnt
         space->setBounds(bounds);
         auto si = std::make_shared<ob::SpaceInformation>(space);
         si->setStateValidityChecker(std::make_shared<SceneValidityChecker>(si, scene));
-        // Sphere tracing stops at clearances this small: far below any feature of a scene.
-        const double tolerance = 1e-7 * scene->bounds().maxExtent();
-        si->setMotionValidator(std::make_shared<ClearanceMotionValidator>(si, scene, tolerance));
+        si->setMotionValidator(
+            std::make_shared<ClearanceMotionValidator>(si, scene, scene->segmentTolerance()));
         si->setup();
         return si;
     }

@@ -46,4 +46,13 @@ namespace ompl_hnt
         picture.dot(points.front(), colour, 5.0);
         picture.dot(points.back(), colour, 5.0);
     }
+
+    void drawRoadmap(Picture& picture, const SphereRoadmap& roadmap)
+    {
+        for (const auto& e : roadmap.edges())
+            picture.polyline({roadmap.centers().col(e.a).head<2>(), roadmap.centers().col(e.b).head<2>()},
+                             {1.0, 0.45, 0.2}, 0.8);
+        for (std::uint32_t i = 0; i < roadmap.size(); ++i)
+            picture.circle(roadmap.centers().col(i).head<2>(), roadmap.radii()[i], {0.95, 0.95, 0.95}, 0.7);
+    }
 }  // namespace ompl_hnt

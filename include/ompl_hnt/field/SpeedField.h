@@ -44,10 +44,25 @@ namespace ompl_hnt
         void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& points, Eigen::VectorXd& speeds,
                       Eigen::MatrixXd* gradients = nullptr) const;
 
+        /** \brief Travel time of the straight segment a -> b under S*, the integral of ds / S*: trapezoids
+            no longer than d_min / 2 where S* < 1, and one jump across every stretch where the clearance
+            exceeds d_max by a margin (S* = 1 there, since clearance is 1-Lipschitz). */
+        double segmentTime(const Eigen::Ref<const Eigen::VectorXd>& a,
+                           const Eigen::Ref<const Eigen::VectorXd>& b) const;
+
+        /** \brief segmentTime() for a segment not known to be free: +inf when it is blocked. Checks and
+            integrates in one walk, never stepping further than the clearance (exact, like
+            Scene::segmentValidFraction). */
+        double freeSegmentTime(const Eigen::Ref<const Eigen::VectorXd>& a,
+                               const Eigen::Ref<const Eigen::VectorXd>& b) const;
+
         /** \brief S* at every node of \e grid, 0 at nodes in collision (parallel). */
         std::vector<double> sample(const RegularGrid& grid) const;
 
       private:
+        double integrate(const Eigen::Ref<const Eigen::VectorXd>& a,
+                         const Eigen::Ref<const Eigen::VectorXd>& b, bool checkFree) const;
+
         std::shared_ptr<const Scene> scene_;
         double dMin_, dMax_;
     };

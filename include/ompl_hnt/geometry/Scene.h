@@ -45,6 +45,19 @@ namespace ompl_hnt
             finite, is outside the bounds or is in collision. */
         void checkFreeState(const Eigen::Ref<const Eigen::VectorXd>& q, const std::string& what) const;
 
+        /** \brief How much of the straight segment a -> b is collision-free, as a fraction of its length (1
+          when all of it), found exactly by sphere tracing: the robot's free radius at a point is free, so
+          the check jumps ahead by it. Points with free radius below \e tolerance count as collisions. */
+        double segmentValidFraction(const Eigen::Ref<const Eigen::VectorXd>& a,
+                                    const Eigen::Ref<const Eigen::VectorXd>& b, double tolerance) const;
+
+        /** \brief segmentValidFraction() == 1 with the default tolerance, 1e-7 of the longest side. */
+        bool isSegmentValid(const Eigen::Ref<const Eigen::VectorXd>& a,
+                            const Eigen::Ref<const Eigen::VectorXd>& b) const;
+
+        /** \brief The tolerance isSegmentValid() uses. */
+        double segmentTolerance() const { return 1e-7 * bounds_.maxExtent(); }
+
       private:
         std::string name_;
         Bounds bounds_;

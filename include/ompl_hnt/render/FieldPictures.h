@@ -6,6 +6,7 @@
 #include "ompl_hnt/field/FastMarching.h"
 #include "ompl_hnt/field/SpeedField.h"
 #include "ompl_hnt/render/Picture.h"
+#include "ompl_hnt/roadmap/SphereRoadmap.h"
 
 namespace ompl_hnt
 {
@@ -18,6 +19,9 @@ namespace ompl_hnt
 
     /** \brief Adds a path (its x-y projection) with its start and end marked. */
     void drawPath(Picture& picture, const std::vector<Eigen::VectorXd>& path, const Colour& colour);
+
+    /** \brief Adds a roadmap's spheres (outlines) and edges (x-y projections). */
+    void drawRoadmap(Picture& picture, const SphereRoadmap& roadmap);
 
     /** \brief \e q2 lifted to the scene's dimension: (x, y) in 2D, (x, y, z) in 3D. */
     Eigen::VectorXd liftToScene(const Eigen::Vector2d& q2, std::size_t dimension, double z);

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Trains and evaluates time fields side by side, one configuration per line, and writes
+# benchmarks/results/field.json and field.md. Each line: a label, then `ompl-hnt train` arguments.
+# Usage: benchmarks/field_experiments.sh [SCENE] [EPOCHS]   (run from the repository root after scripts/setup)
+set -euo pipefail
+scene=${1:-"gen:rooms2d?rows=3&cols=3&seed=1"}
+epochs=${2:-80}
+out=benchmarks/results/field
+ompl_hnt=${OMPL_HNT:-build/ompl-hnt}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+configs=(
+  "full --mode full"
+  "pde --mode pde"
+  "roadmap --mode roadmap"
+  "eikonal --mode eikonal"
+  "full+volume --mode full --weighting volume"
+  "full+exp --mode full --output exp"
+)
+echo "[" > "$work/rows.json"
+first=1
+for config in "${configs[@]}"; do
+  read -r label args <<< "$config"
+  echo "== $label: $args" >&2
+  # shellcheck disable=SC2086
+  "$ompl_hnt" train "$scene" --out "$work/$label.hnt" --epochs "$epochs" $args --json > "$work/train.json"
+  "$ompl_hnt" eval "$scene" --model "$work/$label.hnt" --pairs 400 --goals 40 --json > "$work/eval.json"
+  [ $first -eq 1 ] || echo "," >> "$work/rows.json"
+  first=0
+  printf '{"label": "%s", "args": "%s", "train": %s, "eval": %s}\n' "$label" "$args" \
+    "$(cat "$work/train.json")" "$(cat "$work/eval.json")" >> "$work/rows.json"
+done
+echo "]" >> "$work/rows.json"
+cp "$work/rows.json" "$out.json.tmp" && mv "$out.json.tmp" "$out.json"
+python3 - "$out.json" "$scene" "$epochs" > "$out.md.tmp" <<'PY'
+import json, sys
+rows = json.load(open(sys.argv[1]))
+print(f"# Time-field accuracy against FMM\n\nScene `{sys.argv[2]}`, {sys.argv[3]} epochs of 50,000 pairs "
+      "(batch 2000), width 128, 3 blocks; 400 random free pairs (40 goals). near: FMM geodesic < 1.5 x straight "
+      "line; far: >= 1.5 x. Command: `benchmarks/field_experiments.sh`\n")
+print("| config | train [s] | step [ms] | median err | p90 err | bias | direction | near median | near bias | far median | far bias | far direction |")
+print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+pct = lambda x: f"{100*x:.1f}%"
+for r in rows:
+    t, e = r["train"], r["eval"]
+    print(f"| {r['label']} | {t['train_time_s']:.0f} | {t['step_ms']:.1f} | {pct(e['median_rel_error'])} | "
+          f"{pct(e['p90_rel_error'])} | {pct(e['median_signed_error'])} | {pct(e['direction_agreement'])} | "
+          f"{pct(e['near']['median_rel_error'])} | {pct(e['near']['median_signed_error'])} | "
+          f"{pct(e['far']['median_rel_error'])} | {pct(e['far']['median_signed_error'])} | {pct(e['far']['direction_agreement'])} |")
+PY
+mv "$out.md.tmp" "$out.md"
+cat "$out.md"

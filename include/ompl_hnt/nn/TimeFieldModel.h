@@ -1,0 +1,38 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "ompl_hnt/geometry/Bounds.h"
+#include "ompl_hnt/nn/TimeNetwork.h"
+
+namespace ompl_hnt
+{
+    /** \brief Everything a trained time field is: the network (architecture, Fourier matrix, weights), the
+        scene's bounds (which fix the normalisation x = (q - centre) / longest side), the speed parameters
+        it was trained with, and how it was trained. Saved as a versioned binary ".hnt" file with a
+        checksum, written atomically; load() checks all of it and says exactly what is wrong. */
+    struct TimeFieldModel
+    {
+        nn::Architecture architecture;
+        nn::Vector<float> parameters;
+        nn::Matrix<float> fourier;
+        Bounds bounds;
+        double dMin = 0, dMax = 0;
+        std::string scene, mode;
+        std::uint64_t pairs = 0, epochs = 0;
+        double trainSeconds = 0;
+
+        /** \brief Takes the network's current weights. */
+        static TimeFieldModel fromNetwork(const nn::TimeNetwork<float>& net, const Bounds& bounds,
+                                          double dMin, double dMax);
+
+        nn::TimeNetwork<float> network() const;
+
+        Eigen::VectorXd centre() const { return bounds.center(); }
+        double scale() const { return bounds.maxExtent(); }
+
+        void save(const std::string& path) const;
+        static TimeFieldModel load(const std::string& path);
+    };
+}  // namespace ompl_hnt

@@ -1,0 +1,67 @@
+#pragma once
+
+#include <memory>
+
+#include "ompl_hnt/roadmap/PairDataset.h"
+#include "ompl_hnt/roadmap/SphereRoadmap.h"
+
+namespace ompl_hnt
+{
+    class Progress;
+
+    /** \brief How roadmap nodes are picked for pairs: all alike, or in proportion to their sphere's volume
+        (r^d), which moves pairs away from walls. */
+    enum class NodeWeighting
+    {
+        Uniform,
+        Volume
+    };
+
+    struct PairOptions
+    {
+        std::size_t pairs = 50000;
+        double nearShare = 0.3;      ///< share of pairs whose goal node is among the start node's nearest
+        std::size_t nearNodes = 32;  ///< "nearest" = this many closest nodes in graph time
+        std::size_t sources = 512;   ///< start nodes (one Dijkstra each); pairs cycle over them
+        NodeWeighting weighting = NodeWeighting::Uniform;
+        double lowerSlack = 1.0;  ///< T_lb = max(|q_s - q_g|, d_G - slack (t_s + t_g))
+        std::uint64_t seed = 1;
+    };
+
+    /** \brief Roadmap travel-time bounds of one pair. */
+    struct PairBounds
+    {
+        double upper;  ///< a real path's time: q_s -> n_s -> graph -> n_g -> q_g; +inf without a route
+        double lower;  ///< the paper's weak bound, never below the straight-line distance
+    };
+
+    /** \brief Training pairs from a SphereRoadmap: pick a start node and a goal node of its component
+        (near or far), perturb each uniformly inside its own free sphere, and bound the travel time with the
+        roadmap: T_ub = t(q_s -> n_s) + d_G(n_s, n_g) + t(n_g -> q_g) and T_lb = max(|q_s - q_g|,
+        d_G - t(q_s -> n_s) - t(n_g -> q_g)). S* and grad S* come with both ends. Parallel (OpenMP), and
+        the same seed gives the same pairs on any number of threads. */
+    class PairGenerator
+    {
+      public:
+        explicit PairGenerator(std::shared_ptr<const SphereRoadmap> roadmap);
+
+        /** \brief Throws ArgumentError for 0 pairs or shares outside [0, 1]. */
+        PairDataset generate(const PairOptions& options, Progress* progress = nullptr) const;
+
+        /** \brief NTFields' "distance-uniform" pairs for the ablations: a free start (three in four of them
+            where S* < 1, near obstacles), a goal at a uniform distance up to \e maxDistanceRelative times
+            the longest side along a uniform direction; bounds from joining both ends to the roadmap. */
+        PairDataset distanceUniform(std::size_t pairs, std::uint64_t seed, double maxDistanceRelative = 0.5,
+                                    Progress* progress = nullptr) const;
+
+        /** \brief Bounds for any two free states, joined to the roadmap by straight free segments. */
+        PairBounds bounds(const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+                          double lowerSlack = 1.0) const;
+
+      private:
+        void fillEnds(PairDataset& data, Eigen::Index i, const Eigen::VectorXd& start,
+                      const Eigen::VectorXd& goal, const PairBounds& bounds) const;
+
+        std::shared_ptr<const SphereRoadmap> roadmap_;
+    };
+}  // namespace ompl_hnt

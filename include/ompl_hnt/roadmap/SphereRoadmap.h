@@ -1,0 +1,116 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ompl_hnt/field/SpeedField.h"
+#include "ompl_hnt/roadmap/SphereIndex.h"
+
+namespace ompl_hnt
+{
+    class Progress;
+
+    /** \brief How a SphereRoadmap is built. */
+    struct SphereRoadmapOptions
+    {
+        std::size_t maxNodes = 5000;       ///< node budget
+        std::size_t rejectionRun = 1000;   ///< stop after this many consecutive free samples already covered
+        std::size_t neighbours = 10;       ///< straight-line connections tried to the k nearest nodes
+        double minRadiusRelative = 0.001;  ///< smallest free radius accepted, times the longest side
+        std::uint64_t seed = 1;
+    };
+
+    /** \brief The sparse sphere-packing roadmap of H-NTFields. Nodes are free states, each with a free
+        radius guaranteed collision-free (Robot::freeRadius of its clearance), accepted only outside every
+        earlier sphere. Edges join overlapping spheres (always free) and the k nearest nodes where the
+        straight segment is free; an edge's weight is its travel time under S*, so graph distances are
+        in the unit of T. Immutable after build() or load(); const methods are thread-safe. */
+    class SphereRoadmap
+    {
+      public:
+        struct Edge
+        {
+            std::uint32_t a, b;
+            double time;
+        };
+
+        /** \brief Sampling statistics of build(). */
+        struct BuildStats
+        {
+            std::size_t samples = 0;     ///< uniform draws, valid or not
+            std::size_t covered = 0;     ///< free draws already inside a sphere
+            std::size_t tooClose = 0;    ///< free draws whose radius was below the minimum
+            bool budgetReached = false;  ///< stopped by maxNodes rather than by the rejection run
+            double seconds = 0;
+        };
+
+        /** \brief Throws ArgumentError on a node budget of 0 or a scene with no free space. \e progress,
+            if given, counts accepted nodes against the budget. */
+        static std::shared_ptr<const SphereRoadmap> build(std::shared_ptr<const SpeedField> field,
+                                                          const SphereRoadmapOptions& options = {},
+                                                          Progress* progress = nullptr);
+
+        /** \brief Reads a file written by save(). Throws FileError when it is truncated, corrupt, of another
+            version, or made for another scene (dimension, bounds or speed parameters differ). */
+        static std::shared_ptr<const SphereRoadmap> load(const std::string& path,
+                                                         std::shared_ptr<const SpeedField> field);
+
+        /** \brief Writes atomically; throws FileError. */
+        void save(const std::string& path) const;
+
+        std::size_t size() const { return static_cast<std::size_t>(radii_.size()); }
+        std::size_t dimension() const { return static_cast<std::size_t>(centers_.rows()); }
+        const SpeedField& field() const { return *field_; }
+        const std::shared_ptr<const SpeedField>& fieldPtr() const { return field_; }
+        /** \brief Node centres, one column each. */
+        const Eigen::MatrixXd& centers() const { return centers_; }
+        const Eigen::VectorXd& radii() const { return radii_; }
+        const std::vector<Edge>& edges() const { return edges_; }
+        /** \brief Component id of every node (0 .. componentCount()-1). */
+        const std::vector<int>& components() const { return components_; }
+        int componentCount() const { return componentCount_; }
+        const BuildStats& stats() const { return stats_; }
+        const SphereIndex& index() const { return index_; }
+
+        /** \brief Neighbours of node i with edge times (symmetric). */
+        const std::vector<std::pair<std::uint32_t, double>>& neighbours(std::uint32_t i) const
+        {
+            return adjacency_[i];
+        }
+
+        /** \brief Travel times over the graph from node \e source to every node (+inf when unreachable),
+            Dijkstra with Boost.Graph. */
+        std::vector<double> shortestTimes(std::uint32_t source) const;
+
+        /** \brief The node reached from \e q by the quickest straight free segment among its containing
+            spheres, or else among the nearest nodes; the segment's travel time in \e time. Nothing when no
+            node is reachable that way. */
+        std::optional<std::uint32_t> join(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                          double* time = nullptr) const;
+
+        /** \brief Share of \e samples uniform free states that fall inside some sphere. */
+        double coverage(std::size_t samples = 10000, std::uint64_t seed = 12345) const;
+
+      private:
+        SphereRoadmap(std::shared_ptr<const SpeedField> field, Eigen::MatrixXd centers,
+                      Eigen::VectorXd radii);
+        void connect(std::size_t neighbours);
+        void finish();  // adjacency and components from edges_
+
+        std::shared_ptr<const SpeedField> field_;
+        Eigen::MatrixXd centers_;
+        Eigen::VectorXd radii_;
+        SphereIndex index_;
+        std::vector<Edge> edges_;
+        struct Graph;  // Boost.Graph CSR copy of the edges, for Dijkstra
+        std::shared_ptr<const Graph> graph_;
+        std::vector<std::vector<std::pair<std::uint32_t, double>>> adjacency_;
+        std::vector<int> components_;
+        int componentCount_ = 0;
+        BuildStats stats_;
+    };
+}  // namespace ompl_hnt

@@ -1,0 +1,90 @@
+#include <cstdio>
+#include <iostream>
+
+#include "Cli.h"
+#include "ompl_hnt/geometry/SceneLoader.h"
+#include "ompl_hnt/render/FieldPictures.h"
+#include "ompl_hnt/roadmap/SphereRoadmap.h"
+#include "ompl_hnt/util/Progress.h"
+
+namespace ompl_hnt::cli
+{
+    namespace
+    {
+        struct RoadmapOptions
+        {
+            std::string scene, out, png;
+            SphereRoadmapOptions build;
+            bool json = false;
+        };
+
+        void runRoadmap(const RoadmapOptions& o)
+        {
+            const auto scene = loadScene(o.scene);
+            const auto field = std::make_shared<const SpeedField>(scene);
+            std::shared_ptr<const SphereRoadmap> roadmap;
+            {
+                Progress progress("roadmap", o.build.maxNodes);
+                roadmap = SphereRoadmap::build(field, o.build, &progress);
+            }
+            const double coverage = roadmap->coverage();
+            if (!o.out.empty())
+                roadmap->save(o.out);
+            if (!o.png.empty())
+            {
+                const double z = scene->dimension() == 3 ? scene->bounds().center()[2] : 0.0;
+                auto picture = drawSpeedField(*field, z);
+                drawRoadmap(*picture, *roadmap);
+                picture->save(o.png);
+            }
+            const auto& s = roadmap->stats();
+            if (o.json)
+            {
+                nlohmann::json out{{"scene", scene->name()},
+                                   {"nodes", roadmap->size()},
+                                   {"edges", roadmap->edges().size()},
+                                   {"components", roadmap->componentCount()},
+                                   {"coverage", coverage},
+                                   {"build_time_s", s.seconds},
+                                   {"samples", s.samples},
+                                   {"budget_reached", s.budgetReached}};
+                if (!o.out.empty())
+                    out["out"] = o.out;
+                std::cout << out.dump(2) << "\n";
+                return;
+            }
+            std::printf("scene       %s\n", scene->name().c_str());
+            std::printf("nodes       %zu%s\n", roadmap->size(), s.budgetReached ? " (budget reached)" : "");
+            std::printf("edges       %zu\n", roadmap->edges().size());
+            std::printf("components  %d\n", roadmap->componentCount());
+            std::printf("coverage    %.4f of free space inside a sphere\n", coverage);
+            std::printf("build       %.3f s, %zu samples\n", s.seconds, s.samples);
+            if (!o.out.empty())
+                std::printf("saved       %s\n", o.out.c_str());
+            if (!o.png.empty())
+                std::printf("picture     %s\n", o.png.c_str());
+        }
+    }  // namespace
+
+    void addRoadmapCommand(CLI::App& app)
+    {
+        auto o = std::make_shared<RoadmapOptions>();
+        CLI::App* cmd = app.add_subcommand("roadmap", "Build the sparse sphere-packing roadmap of a scene");
+        addSceneArgument(*cmd, o->scene);
+        cmd->add_option("--nodes", o->build.maxNodes, "Node budget")
+            ->capture_default_str()
+            ->check(CLI::Range(1, 10000000));
+        cmd->add_option("--rejections", o->build.rejectionRun,
+                        "Stop after this many consecutive samples that are already covered")
+            ->capture_default_str()
+            ->check(CLI::Range(1, 100000000));
+        cmd->add_option("--neighbours", o->build.neighbours, "Straight-line connections tried per node")
+            ->capture_default_str();
+        cmd->add_option("--seed", o->build.seed, "Random seed")->capture_default_str();
+        cmd->add_option("--out", o->out, "Save the roadmap to this file (versioned binary)");
+        cmd->add_option("--png", o->png, "Picture of spheres, edges and the speed field");
+        cmd->add_flag("--json", o->json,
+                      "Print JSON (keys: nodes, edges, components, coverage, build_time_s)");
+        cmd->callback([o] { runRoadmap(*o); });
+    }
+}  // namespace ompl_hnt::cli

@@ -1,0 +1,123 @@
+#include "ompl_hnt/nn/TimeFieldModel.h"
+
+#include <cmath>
+
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/util/BinaryFile.h"
+
+namespace ompl_hnt
+{
+    namespace
+    {
+        constexpr char kMagic[9] = "HNTMODL1";
+        constexpr std::uint32_t kVersion = 1;
+    }  // namespace
+
+    TimeFieldModel TimeFieldModel::fromNetwork(const nn::TimeNetwork<float>& net, const Bounds& bounds,
+                                               double dMin, double dMax)
+    {
+        TimeFieldModel m;
+        m.architecture = net.architecture();
+        m.parameters = net.parameters();
+        m.fourier = net.fourier();
+        m.bounds = bounds;
+        m.dMin = dMin;
+        m.dMax = dMax;
+        return m;
+    }
+
+    nn::TimeNetwork<float> TimeFieldModel::network() const
+    {
+        return nn::TimeNetwork<float>(architecture, parameters, fourier);
+    }
+
+    void TimeFieldModel::save(const std::string& path) const
+    {
+        BinaryWriter w;
+        const auto& a = architecture;
+        w.put<std::uint32_t>(static_cast<std::uint32_t>(a.output));
+        w.put<std::uint32_t>(a.dimension);
+        w.put<std::uint32_t>(a.frequencies);
+        w.put<std::uint32_t>(a.blocks);
+        w.put<std::uint32_t>(a.headWidth);
+        w.put(a.fourierSigma);
+        w.put(a.epsilon);
+        w.put(a.seed);
+        w.putArray(bounds.lo().data(), bounds.dimension());
+        w.putArray(bounds.hi().data(), bounds.dimension());
+        w.put(dMin);
+        w.put(dMax);
+        w.putString(scene);
+        w.putString(mode);
+        w.put(pairs);
+        w.put(epochs);
+        w.put(trainSeconds);
+        w.putArray(fourier.data(), static_cast<std::size_t>(fourier.size()));
+        w.putArray(parameters.data(), static_cast<std::size_t>(parameters.size()));
+        w.save(path, kMagic, kVersion);
+    }
+
+    TimeFieldModel TimeFieldModel::load(const std::string& path)
+    {
+        BinaryReader r(path, kMagic, kVersion, "model");
+        TimeFieldModel m;
+        auto& a = m.architecture;
+        a.output = static_cast<nn::OutputForm>(r.get<std::uint32_t>());
+        a.dimension = r.get<std::uint32_t>();
+        a.frequencies = r.get<std::uint32_t>();
+        a.blocks = r.get<std::uint32_t>();
+        a.headWidth = r.get<std::uint32_t>();
+        a.fourierSigma = r.get<double>();
+        a.epsilon = r.get<double>();
+        a.seed = r.get<std::uint64_t>();
+        try
+        {
+            a.check();
+        }
+        catch (const ArgumentError& e)
+        {
+            r.fail(std::string("bad architecture: ") + e.what());
+        }
+        auto lo = r.getArray<double>(64), hi = r.getArray<double>(64);
+        if (lo.size() != a.dimension || hi.size() != a.dimension)
+            r.fail("bounds of dimension " + std::to_string(lo.size()) + " for a " +
+                   std::to_string(a.dimension) + "D network");
+        try
+        {
+            m.bounds = Bounds(Eigen::Map<Eigen::VectorXd>(lo.data(), static_cast<Eigen::Index>(lo.size())),
+                              Eigen::Map<Eigen::VectorXd>(hi.data(), static_cast<Eigen::Index>(hi.size())));
+        }
+        catch (const ArgumentError& e)
+        {
+            r.fail(e.what());
+        }
+        m.dMin = r.get<double>();
+        m.dMax = r.get<double>();
+        if (!(m.dMin > 0) || !(m.dMax > m.dMin))
+            r.fail("bad speed parameters");
+        m.scene = r.getString();
+        m.mode = r.getString();
+        m.pairs = r.get<std::uint64_t>();
+        m.epochs = r.get<std::uint64_t>();
+        m.trainSeconds = r.get<double>();
+        const auto fourier = r.getArray<float>();
+        const auto params = r.getArray<float>();
+        r.expectEnd();
+        if (fourier.size() != static_cast<std::size_t>(a.frequencies) * a.dimension)
+            r.fail("Fourier matrix has the wrong size");
+        m.fourier = Eigen::Map<const nn::Matrix<float>>(fourier.data(), a.frequencies, a.dimension);
+        m.parameters =
+            Eigen::Map<const nn::Vector<float>>(params.data(), static_cast<Eigen::Index>(params.size()));
+        if (!m.parameters.allFinite() || !m.fourier.allFinite())
+            r.fail("non-finite weights");
+        try
+        {
+            (void)m.network();
+        }
+        catch (const ArgumentError& e)
+        {
+            r.fail(std::string("weights do not fit the architecture: ") + e.what());
+        }
+        return m;
+    }
+}  // namespace ompl_hnt

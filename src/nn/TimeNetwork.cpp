@@ -1,0 +1,291 @@
+#include "ompl_hnt/nn/TimeNetwork.h"
+
+#include <cmath>
+
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/nn/Layers.h"
+#include "ompl_hnt/util/Random.h"
+
+namespace ompl_hnt::nn
+{
+    void Architecture::check() const
+    {
+        if (dimension < 1 || dimension > 32)
+            throw ArgumentError("network: dimension must be in [1, 32]");
+        if (frequencies < 1 || frequencies > 4096 || blocks < 1 || blocks > 64 || headWidth < 1 ||
+            headWidth > 8192)
+            throw ArgumentError("network: frequencies, blocks and head width must be positive and sensible");
+        if (output != OutputForm::InverseSigmoid && output != OutputForm::Exponential)
+            throw ArgumentError("network: unknown output form");
+        if (!(fourierSigma > 0) || !std::isfinite(fourierSigma) || !(epsilon > 0) || !std::isfinite(epsilon))
+            throw ArgumentError("network: Fourier sigma and epsilon must be finite and > 0");
+    }
+
+    template <typename S>
+    TimeNetwork<S>::TimeNetwork(const Architecture& architecture) : architecture_(architecture)
+    {
+        architecture_.check();
+        layout();
+        initialise();
+    }
+
+    template <typename S>
+    TimeNetwork<S>::TimeNetwork(const Architecture& architecture, Vector<S> parameters, Matrix<S> fourier)
+        : architecture_(architecture), parameters_(std::move(parameters)), fourier_(std::move(fourier))
+    {
+        architecture_.check();
+        const Vector<S> given = parameters_;
+        layout();
+        if (given.size() != parameters_.size() || fourier_.rows() != architecture_.frequencies ||
+            fourier_.cols() != architecture_.dimension)
+            throw ArgumentError("network: parameter or Fourier sizes do not match the architecture");
+        parameters_ = given;
+    }
+
+    template <typename S>
+    void TimeNetwork<S>::layout()
+    {
+        const Eigen::Index W = architecture_.width(), H = architecture_.headWidth;
+        Eigen::Index offset = 0;
+        auto slot = [&](Eigen::Index rows, Eigen::Index cols, bool weight)
+        {
+            const Slot s{offset, rows, cols};
+            offset += rows * cols;
+            decay_.insert(decay_.end(), static_cast<std::size_t>(rows * cols), weight);
+            return s;
+        };
+        decay_.clear();
+        wu_ = slot(W, W, true);
+        bu_ = slot(W, 1, false);
+        wv_ = slot(W, W, true);
+        bv_ = slot(W, 1, false);
+        blockW_.clear();
+        blockB_.clear();
+        for (std::uint32_t l = 0; l < architecture_.blocks; ++l)
+        {
+            blockW_.push_back(slot(W, W, true));
+            blockB_.push_back(slot(W, 1, false));
+        }
+        h1w_ = slot(H, 2 * W, true);
+        h1b_ = slot(H, 1, false);
+        h2w_ = slot(1, H, true);
+        h2b_ = slot(1, 1, false);
+        parameters_.setZero(offset);
+    }
+
+    template <typename S>
+    void TimeNetwork<S>::initialise()
+    {
+        SplitMix64 rng(architecture_.seed);
+        fourier_.resize(architecture_.frequencies, architecture_.dimension);
+        for (Eigen::Index i = 0; i < fourier_.size(); ++i)
+            fourier_.data()[i] = static_cast<S>(architecture_.fourierSigma * rng.normal());
+        // Glorot-uniform weights, zero biases but the output's.
+        for (const Slot* s : {&wu_, &wv_, &h1w_, &h2w_})
+        {
+            const double limit = std::sqrt(6.0 / static_cast<double>(s->rows + s->cols));
+            for (Eigen::Index i = 0; i < s->rows * s->cols; ++i)
+                parameters_[s->offset + i] = static_cast<S>(rng.uniform(-limit, limit));
+        }
+        for (const Slot& s : blockW_)
+        {
+            const double limit = std::sqrt(6.0 / static_cast<double>(s.rows + s.cols));
+            for (Eigen::Index i = 0; i < s.rows * s.cols; ++i)
+                parameters_[s.offset + i] = static_cast<S>(rng.uniform(-limit, limit));
+        }
+        // y starts near the value that gives T = 2 D, a middling speed of 0.5.
+        parameters_[h2b_.offset] = architecture_.output == OutputForm::Exponential ? S(std::log(2.0)) : S(0);
+    }
+
+    template <typename S>
+    void TimeNetwork<S>::outputFactor(const Vector<S>& y, Vector<S>& G, Vector<S>& G1, Vector<S>& G2) const
+    {
+        if (architecture_.output == OutputForm::Exponential)
+        {
+            G = y.array().exp();
+            G1 = G;
+            G2 = G;
+            return;
+        }
+        // 1 / sigmoid(y) = 1 + e^-y
+        const Vector<S> e = (-y.array()).exp();
+        G = 1 + e.array();
+        G1 = -e;
+        G2 = e;
+    }
+
+    template <typename S>
+    void TimeNetwork<S>::encode(const Matrix<S>& x, bool tangents, Encoder& e) const
+    {
+        const Eigen::Index m = architecture_.frequencies, B = x.cols();
+        const Eigen::Index K = tangents ? x.rows() : 0;
+        constexpr S kTwoPi = static_cast<S>(6.283185307179586);
+        const Matrix<S> arg = kTwoPi * (fourier_ * x);
+        e.phi.resize(2 * m, B, K);
+        e.phi.value.topRows(m) = arg.array().sin();
+        e.phi.value.bottomRows(m) = arg.array().cos();
+        for (Eigen::Index k = 0; k < K; ++k)
+        {
+            const Vector<S> rate = kTwoPi * fourier_.col(k);
+            e.phi.tangent(k).topRows(m) = e.phi.value.bottomRows(m).array().colwise() * rate.array();
+            e.phi.tangent(k).bottomRows(m) = -(e.phi.value.topRows(m).array().colwise() * rate.array());
+        }
+        const auto W = static_cast<Eigen::Index>(architecture_.width());
+        auto sized = [&](Dual<S>& d) { d.resize(W, B, K); };
+        for (Dual<S>* d : {&e.pu, &e.U, &e.pv, &e.V})
+            sized(*d);
+        denseForward(view(wu_), view(bu_).col(0), e.phi, e.pu);
+        tanhForward(e.pu, e.U);
+        denseForward(view(wv_), view(bv_).col(0), e.phi, e.pv);
+        tanhForward(e.pv, e.V);
+        const std::size_t L = architecture_.blocks;
+        e.h.resize(L + 1);
+        e.pa.resize(L);
+        e.a.resize(L);
+        e.z.resize(L);
+        e.h[0] = e.phi;
+        for (std::size_t l = 0; l < L; ++l)
+        {
+            sized(e.pa[l]);
+            denseForward(view(blockW_[l]), view(blockB_[l]).col(0), e.h[l], e.pa[l]);
+            tanhForward(e.pa[l], e.a[l]);
+            gateForward(e.a[l], e.U, e.V, e.z[l]);
+            e.h[l + 1].value = e.h[l].value + e.z[l].value;
+            e.h[l + 1].tangents = e.h[l].tangents + e.z[l].tangents;
+        }
+    }
+
+    template <typename S>
+    void TimeNetwork<S>::forward(const Matrix<S>& xs, const Matrix<S>& xg, Workspace& w, Vector<S>& T,
+                                 Matrix<S>* gs, Matrix<S>* gg) const
+    {
+        const Eigen::Index d = architecture_.dimension, B = xs.cols(), W = architecture_.width();
+        if (xs.rows() != d || xg.rows() != d || xg.cols() != B)
+            throw ArgumentError("network: inputs must be " + std::to_string(d) + " x B with equal B");
+        const bool grads = gs || gg;
+        encode(xs, grads, w.s);
+        encode(xg, grads, w.g);
+        const Eigen::Index K = grads ? 2 * d : 0;
+        const Dual<S>& es = w.s.h.back();
+        const Dual<S>& eg = w.g.h.back();
+        const Matrix<S> delta = es.value - eg.value;
+        w.c.resize(2 * W, B, K);
+        w.c.value.topRows(W) = es.value.cwiseProduct(eg.value);
+        w.c.value.bottomRows(W) = delta.array().square();
+        for (Eigen::Index k = 0; k < d && grads; ++k)
+        {
+            w.c.tangent(k).topRows(W) = es.tangent(k).cwiseProduct(eg.value);
+            w.c.tangent(k).bottomRows(W) = 2 * delta.cwiseProduct(es.tangent(k));
+            w.c.tangent(d + k).topRows(W) = es.value.cwiseProduct(eg.tangent(k));
+            w.c.tangent(d + k).bottomRows(W) = -2 * delta.cwiseProduct(eg.tangent(k));
+        }
+        const Eigen::Index H = architecture_.headWidth;
+        w.pre1.resize(H, B, K);
+        denseForward(view(h1w_), view(h1b_).col(0), w.c, w.pre1);
+        tanhForward(w.pre1, w.h1);
+        w.y.resize(1, B, K);
+        denseForward(view(h2w_), view(h2b_).col(0), w.h1, w.y);
+
+        const Matrix<S> diff = xs - xg;
+        const S eps2 = static_cast<S>(architecture_.epsilon * architecture_.epsilon);
+        w.D = (diff.colwise().squaredNorm().array() + eps2).sqrt().transpose();
+        Vector<S> G, G1, G2;
+        outputFactor(w.y.value.row(0).transpose(), G, G1, G2);
+        T = w.D.array() * G.array();
+        if (!grads)
+            return;
+        w.Ddot.resize(2 * d, B);
+        w.Ddot.topRows(d) = diff.array().rowwise() / w.D.transpose().array();
+        w.Ddot.bottomRows(d) = -w.Ddot.topRows(d);
+        Matrix<S> g(2 * d, B);
+        for (Eigen::Index k = 0; k < 2 * d; ++k)
+            g.row(k) = (w.Ddot.row(k).array().transpose() * G.array() +
+                        w.D.array() * G1.array() * w.y.tangent(k).row(0).transpose().array())
+                           .transpose();
+        if (gs)
+            *gs = g.topRows(d);
+        if (gg)
+            *gg = g.bottomRows(d);
+    }
+
+    template <typename S>
+    void TimeNetwork<S>::encodeBackward(Encoder& e, Dual<S>& de, Workspace& w, Vector<S>& grad) const
+    {
+        const Eigen::Index W = architecture_.width(), B = de.batch(), K = de.directions();
+        w.dU.setZero(W, B, K);
+        w.dV.setZero(W, B, K);
+        Dual<S>& dh = de;  // adjoint of h[l+1]; the residual passes it to h[l] unchanged
+        for (std::size_t l = architecture_.blocks; l-- > 0;)
+        {
+            gateBackward(e.a[l], e.U, e.V, dh, w.da, w.dU, w.dV);
+            tanhBackward(e.pa[l], e.a[l], w.da, w.dpa);
+            denseBackward(view(blockW_[l]), e.h[l], w.dpa, view(grad, blockW_[l]),
+                          view(grad, blockB_[l]).col(0), l > 0 ? &w.tmp : nullptr);
+            if (l > 0)
+            {
+                dh.value += w.tmp.value;
+                dh.tangents += w.tmp.tangents;
+            }
+        }
+        tanhBackward(e.pu, e.U, w.dU, w.dpa);
+        denseBackward(view(wu_), e.phi, w.dpa, view(grad, wu_), view(grad, bu_).col(0),
+                      static_cast<Dual<S>*>(nullptr));
+        tanhBackward(e.pv, e.V, w.dV, w.dpa);
+        denseBackward(view(wv_), e.phi, w.dpa, view(grad, wv_), view(grad, bv_).col(0),
+                      static_cast<Dual<S>*>(nullptr));
+    }
+
+    template <typename S>
+    void TimeNetwork<S>::backward(const Vector<S>& dT, const Matrix<S>& dgs, const Matrix<S>& dgg,
+                                  Workspace& w, Vector<S>& grad) const
+    {
+        const Eigen::Index d = architecture_.dimension, B = dT.size(), W = architecture_.width();
+        if (grad.size() != parameters_.size())
+            grad.setZero(parameters_.size());
+        Matrix<S> dTdot(2 * d, B);
+        dTdot.topRows(d) = dgs;
+        dTdot.bottomRows(d) = dgg;
+        // T = D G(y); T'_k = D'_k G + D G' y'_k.
+        Vector<S> G, G1, G2;
+        outputFactor(w.y.value.row(0).transpose(), G, G1, G2);
+        Vector<S> dy = dT.array() * w.D.array() * G1.array();
+        w.dy.resize(1, B, 2 * d);
+        for (Eigen::Index k = 0; k < 2 * d; ++k)
+        {
+            const auto tk = dTdot.row(k).transpose().array();
+            dy.array() += tk * (w.Ddot.row(k).transpose().array() * G1.array() +
+                                w.D.array() * G2.array() * w.y.tangent(k).row(0).transpose().array());
+            w.dy.tangent(k).row(0) = (tk * w.D.array() * G1.array()).transpose();
+        }
+        w.dy.value.row(0) = dy.transpose();
+        denseBackward(view(h2w_), w.h1, w.dy, view(grad, h2w_), view(grad, h2b_).col(0), &w.dh1);
+        tanhBackward(w.pre1, w.h1, w.dh1, w.dpre1);
+        denseBackward(view(h1w_), w.c, w.dpre1, view(grad, h1w_), view(grad, h1b_).col(0), &w.dc);
+
+        // The symmetric combination c = [e_s * e_g, (e_s - e_g)^2] with start and goal tangent blocks.
+        const Dual<S>& es = w.s.h.back();
+        const Dual<S>& eg = w.g.h.back();
+        const Matrix<S> delta = es.value - eg.value;
+        const auto c1 = w.dc.value.topRows(W), c2 = w.dc.value.bottomRows(W);
+        w.des.resize(W, B, d);
+        w.deg.resize(W, B, d);
+        w.des.value = c1.cwiseProduct(eg.value) + 2 * delta.cwiseProduct(c2);
+        w.deg.value = c1.cwiseProduct(es.value) - 2 * delta.cwiseProduct(c2);
+        for (Eigen::Index k = 0; k < d; ++k)
+        {
+            const auto s1 = w.dc.tangent(k).topRows(W), s2 = w.dc.tangent(k).bottomRows(W);
+            const auto g1 = w.dc.tangent(d + k).topRows(W), g2 = w.dc.tangent(d + k).bottomRows(W);
+            w.des.value += 2 * s2.cwiseProduct(es.tangent(k)) + g1.cwiseProduct(eg.tangent(k)) -
+                           2 * g2.cwiseProduct(eg.tangent(k));
+            w.deg.value += s1.cwiseProduct(es.tangent(k)) - 2 * s2.cwiseProduct(es.tangent(k)) +
+                           2 * g2.cwiseProduct(eg.tangent(k));
+            w.des.tangent(k) = s1.cwiseProduct(eg.value) + 2 * s2.cwiseProduct(delta);
+            w.deg.tangent(k) = g1.cwiseProduct(es.value) - 2 * g2.cwiseProduct(delta);
+        }
+        encodeBackward(w.s, w.des, w, grad);
+        encodeBackward(w.g, w.deg, w, grad);
+    }
+
+    template class TimeNetwork<float>;
+    template class TimeNetwork<double>;
+}  // namespace ompl_hnt::nn

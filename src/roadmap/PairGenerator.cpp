@@ -1,0 +1,294 @@
+#include "ompl_hnt/roadmap/PairGenerator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/util/Progress.h"
+#include "ompl_hnt/util/Random.h"
+
+namespace ompl_hnt
+{
+    namespace
+    {
+        constexpr double kInf = std::numeric_limits<double>::infinity();
+
+        // Nodes of one component with cumulative weights, for weighted draws by bisection.
+        struct WeightedNodes
+        {
+            std::vector<std::uint32_t> nodes;
+            std::vector<double> cumulative;
+
+            std::uint32_t draw(SplitMix64& rng) const
+            {
+                const double u = rng.uniform() * cumulative.back();
+                const auto it = std::upper_bound(cumulative.begin(), cumulative.end(), u);
+                return nodes[std::min<std::size_t>(static_cast<std::size_t>(it - cumulative.begin()),
+                                                   nodes.size() - 1)];
+            }
+        };
+
+        std::vector<WeightedNodes> weightedComponents(const SphereRoadmap& roadmap, NodeWeighting weighting)
+        {
+            std::vector<WeightedNodes> byComponent(static_cast<std::size_t>(roadmap.componentCount()));
+            const double d = static_cast<double>(roadmap.dimension());
+            for (std::uint32_t i = 0; i < roadmap.size(); ++i)
+            {
+                auto& c = byComponent[static_cast<std::size_t>(roadmap.components()[i])];
+                const double w = weighting == NodeWeighting::Volume ? std::pow(roadmap.radii()[i], d) : 1.0;
+                c.nodes.push_back(i);
+                c.cumulative.push_back((c.cumulative.empty() ? 0.0 : c.cumulative.back()) + w);
+            }
+            return byComponent;
+        }
+
+        // Uniform in the ball, redrawn while outside the bounds (balls are free of obstacles, not of walls
+        // of the box).
+        Eigen::VectorXd sampleBall(const Eigen::VectorXd& center, double radius, const Bounds& bounds,
+                                   SplitMix64& rng)
+        {
+            const auto d = center.size();
+            for (int attempt = 0; attempt < 64; ++attempt)
+            {
+                Eigen::VectorXd dir(d);
+                for (Eigen::Index k = 0; k < d; ++k)
+                    dir[k] = rng.normal();
+                const double norm = dir.norm();
+                if (norm == 0)
+                    continue;
+                const Eigen::VectorXd q =
+                    center + dir * (radius * std::pow(rng.uniform(), 1.0 / static_cast<double>(d)) / norm);
+                if (bounds.contains(q))
+                    return q;
+            }
+            return center;
+        }
+
+        // The source nodes' graph times and their nearest nodes, one Dijkstra per source.
+        struct Sources
+        {
+            std::vector<std::uint32_t> nodes;
+            std::vector<std::vector<double>> times;
+            std::vector<std::vector<std::uint32_t>> nearest;
+        };
+
+        Sources runSources(const SphereRoadmap& roadmap, const std::vector<WeightedNodes>& components,
+                           const PairOptions& o)
+        {
+            Sources s;
+            SplitMix64 rng(o.seed, 0xC0FFEE);
+            WeightedNodes all;
+            for (const auto& c : components)
+                for (std::size_t k = 0; k < c.nodes.size(); ++k)
+                {
+                    all.nodes.push_back(c.nodes[k]);
+                    const double w = c.cumulative[k] - (k ? c.cumulative[k - 1] : 0.0);
+                    all.cumulative.push_back((all.cumulative.empty() ? 0.0 : all.cumulative.back()) + w);
+                }
+            const std::size_t count = std::min(o.sources, roadmap.size());
+            for (std::size_t k = 0; k < count; ++k)
+                s.nodes.push_back(count == roadmap.size() ? static_cast<std::uint32_t>(k) : all.draw(rng));
+            s.times.resize(count);
+            s.nearest.resize(count);
+#pragma omp parallel for schedule(dynamic, 4)
+            for (std::size_t k = 0; k < count; ++k)
+            {
+                s.times[k] = roadmap.shortestTimes(s.nodes[k]);
+                std::vector<std::uint32_t> order;
+                for (std::uint32_t j = 0; j < roadmap.size(); ++j)
+                    if (std::isfinite(s.times[k][j]))
+                        order.push_back(j);
+                const std::size_t near = std::min(o.nearNodes, order.size());
+                std::partial_sort(
+                    order.begin(), order.begin() + static_cast<std::ptrdiff_t>(near), order.end(),
+                    [&](std::uint32_t a, std::uint32_t b) { return s.times[k][a] < s.times[k][b]; });
+                order.resize(near);
+                s.nearest[k] = std::move(order);
+            }
+            return s;
+        }
+    }  // namespace
+
+    PairGenerator::PairGenerator(std::shared_ptr<const SphereRoadmap> roadmap) : roadmap_(std::move(roadmap))
+    {
+        if (!roadmap_)
+            throw ArgumentError("pair generator: no roadmap");
+    }
+
+    void PairGenerator::fillEnds(PairDataset& data, Eigen::Index i, const Eigen::VectorXd& start,
+                                 const Eigen::VectorXd& goal, const PairBounds& bounds) const
+    {
+        const SpeedField& field = roadmap_->field();
+        Eigen::VectorXd gs, gg;
+        data.speedStart[i] = static_cast<float>(field.speed(start, &gs));
+        data.speedGoal[i] = static_cast<float>(field.speed(goal, &gg));
+        data.start.col(i) = start.cast<float>();
+        data.goal.col(i) = goal.cast<float>();
+        data.gradientStart.col(i) = gs.cast<float>();
+        data.gradientGoal.col(i) = gg.cast<float>();
+        data.upper[i] = static_cast<float>(bounds.upper);
+        data.lower[i] = static_cast<float>(bounds.lower);
+    }
+
+    PairDataset PairGenerator::generate(const PairOptions& o, Progress* progress) const
+    {
+        if (o.pairs == 0)
+            throw ArgumentError("pair generator: the number of pairs must be at least 1");
+        if (!(o.nearShare >= 0 && o.nearShare <= 1) || !(o.lowerSlack >= 0) || o.sources == 0)
+            throw ArgumentError("pair generator: nearShare must be in [0, 1], lowerSlack >= 0, sources >= 1");
+        const SphereRoadmap& rm = *roadmap_;
+        const SpeedField& field = rm.field();
+        const Bounds& box = field.scene().bounds();
+        const auto components = weightedComponents(rm, o.weighting);
+        const Sources sources = runSources(rm, components, o);
+
+        PairDataset data;
+        data.resize(rm.dimension(), o.pairs);
+        const auto n = static_cast<std::ptrdiff_t>(o.pairs);
+#pragma omp parallel for schedule(dynamic, 64)
+        for (std::ptrdiff_t i = 0; i < n; ++i)
+        {
+            SplitMix64 rng(o.seed, static_cast<std::uint64_t>(i));
+            const std::size_t k = static_cast<std::size_t>(i) % sources.nodes.size();
+            const std::uint32_t ns = sources.nodes[k];
+            const bool near = rng.uniform() < o.nearShare;
+            const std::uint32_t ng =
+                near ? sources.nearest[k][static_cast<std::size_t>(rng.uniform() * sources.nearest[k].size())]
+                     : components[static_cast<std::size_t>(rm.components()[ns])].draw(rng);
+            const Eigen::VectorXd cs = rm.centers().col(ns), cg = rm.centers().col(ng);
+            const Eigen::VectorXd qs = sampleBall(cs, rm.radii()[ns], box, rng);
+            const Eigen::VectorXd qg = sampleBall(cg, rm.radii()[ng], box, rng);
+            const double ts = field.segmentTime(qs, cs), tg = field.segmentTime(cg, qg);
+            const double dG = sources.times[k][ng];
+            PairBounds b{ts + dG + tg, std::max((qs - qg).norm(), dG - o.lowerSlack * (ts + tg))};
+            if (ns == ng)  // both ends in one free ball: the straight segment is a path too
+                b.upper = std::min(b.upper, field.segmentTime(qs, qg));
+            b.lower = std::min(b.lower, b.upper);
+            fillEnds(data, i, qs, qg, b);
+            if (progress)
+                progress->add();
+        }
+        return data;
+    }
+
+    namespace
+    {
+        // One end-to-end query joined to the roadmap: the nodes reached by straight segments and their times.
+        struct Joined
+        {
+            Eigen::VectorXd start, goal;
+            std::optional<std::uint32_t> ns, ng;
+            double ts = 0, tg = 0;
+
+            bool routed(const SphereRoadmap& rm) const
+            {
+                return ns && ng && rm.components()[*ns] == rm.components()[*ng];
+            }
+
+            PairBounds bounds(double dG, double slack) const
+            {
+                const double straight = (start - goal).norm();
+                if (!std::isfinite(dG))
+                    return {kInf, straight};
+                const double upper = ts + dG + tg;
+                return {upper, std::min(upper, std::max(straight, dG - slack * (ts + tg)))};
+            }
+        };
+
+        Joined joinBoth(const SphereRoadmap& rm, const Eigen::VectorXd& start, const Eigen::VectorXd& goal)
+        {
+            Joined j{start, goal, {}, {}, 0, 0};
+            j.ns = rm.join(start, &j.ts);
+            j.ng = rm.join(goal, &j.tg);
+            return j;
+        }
+    }  // namespace
+
+    PairBounds PairGenerator::bounds(const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+                                     double lowerSlack) const
+    {
+        const Joined j = joinBoth(*roadmap_, start, goal);
+        return j.bounds(j.routed(*roadmap_) ? roadmap_->shortestTimes(*j.ns)[*j.ng] : kInf, lowerSlack);
+    }
+
+    PairDataset PairGenerator::distanceUniform(std::size_t pairs, std::uint64_t seed,
+                                               double maxDistanceRelative, Progress* progress) const
+    {
+        if (pairs == 0)
+            throw ArgumentError("pair generator: the number of pairs must be at least 1");
+        if (!(maxDistanceRelative > 0))
+            throw ArgumentError("pair generator: the maximum distance must be > 0");
+        const SphereRoadmap& rm = *roadmap_;
+        const SpeedField& field = rm.field();
+        const Scene& scene = field.scene();
+        const Bounds& box = scene.bounds();
+        const double maxDistance = maxDistanceRelative * box.maxExtent();
+        std::vector<Joined> joined(pairs);
+        const auto n = static_cast<std::ptrdiff_t>(pairs);
+#pragma omp parallel for schedule(dynamic, 64)
+        for (std::ptrdiff_t i = 0; i < n; ++i)
+        {
+            SplitMix64 rng(seed, static_cast<std::uint64_t>(i));
+            auto uniformPoint = [&]
+            {
+                Eigen::VectorXd q(box.lo().size());
+                for (Eigen::Index a = 0; a < q.size(); ++a)
+                    q[a] = rng.uniform(box.lo()[a], box.hi()[a]);
+                return q;
+            };
+            Eigen::VectorXd qs = uniformPoint(), qg;
+            for (int attempt = 0; attempt < 100000; ++attempt)
+            {
+                qs = uniformPoint();
+                const double c = scene.clearance(qs);
+                if (c > 0 && (field.speedFromClearance(c) < 1.0 || rng.uniform() < 0.25))
+                    break;
+            }
+            qg = qs;
+            for (int attempt = 0; attempt < 1000; ++attempt)
+            {
+                Eigen::VectorXd dir(qs.size());
+                for (Eigen::Index a = 0; a < dir.size(); ++a)
+                    dir[a] = rng.normal();
+                const Eigen::VectorXd candidate = qs + dir.normalized() * rng.uniform(0.0, maxDistance);
+                if (scene.isValid(candidate))
+                {
+                    qg = candidate;
+                    break;
+                }
+            }
+            joined[static_cast<std::size_t>(i)] = joinBoth(rm, qs, qg);
+        }
+        // One Dijkstra per distinct start node, not per pair.
+        std::vector<std::vector<std::size_t>> byNode(rm.size());
+        PairDataset data;
+        data.resize(scene.dimension(), pairs);
+        for (std::size_t i = 0; i < pairs; ++i)
+        {
+            if (joined[i].routed(rm))
+                byNode[*joined[i].ns].push_back(i);
+            else
+                fillEnds(data, static_cast<Eigen::Index>(i), joined[i].start, joined[i].goal,
+                         joined[i].bounds(kInf, 1.0));
+        }
+        const auto nodes = static_cast<std::ptrdiff_t>(rm.size());
+#pragma omp parallel for schedule(dynamic, 4)
+        for (std::ptrdiff_t node = 0; node < nodes; ++node)
+        {
+            const auto& members = byNode[static_cast<std::size_t>(node)];
+            if (members.empty())
+                continue;
+            const std::vector<double> times = rm.shortestTimes(static_cast<std::uint32_t>(node));
+            for (std::size_t i : members)
+            {
+                fillEnds(data, static_cast<Eigen::Index>(i), joined[i].start, joined[i].goal,
+                         joined[i].bounds(times[*joined[i].ng], 1.0));
+                if (progress)
+                    progress->add();
+            }
+        }
+        return data;
+    }
+}  // namespace ompl_hnt

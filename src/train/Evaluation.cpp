@@ -1,0 +1,93 @@
+#include "ompl_hnt/train/Evaluation.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/field/FastMarching.h"
+#include "ompl_hnt/geometry/FreeStateSampler.h"
+
+namespace ompl_hnt
+{
+    namespace
+    {
+        struct Sample
+        {
+            double relative, signedError;
+            bool agrees, far;
+        };
+
+        double quantile(std::vector<double> v, double q)
+        {
+            if (v.empty())
+                return 0.0;
+            const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
+            std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+            return v[k];
+        }
+
+        FieldAccuracy summarise(const std::vector<Sample>& samples, int which)
+        {
+            std::vector<double> rel, sgn;
+            std::size_t agree = 0;
+            for (const Sample& s : samples)
+                if (which < 0 || s.far == (which == 1))
+                {
+                    rel.push_back(s.relative);
+                    sgn.push_back(s.signedError);
+                    agree += s.agrees;
+                }
+            FieldAccuracy a;
+            a.pairs = rel.size();
+            a.medianRelativeError = quantile(rel, 0.5);
+            a.p90RelativeError = quantile(rel, 0.9);
+            a.medianSignedError = quantile(sgn, 0.5);
+            a.directionAgreement =
+                rel.empty() ? 0.0 : static_cast<double>(agree) / static_cast<double>(rel.size());
+            return a;
+        }
+    }  // namespace
+
+    FieldEvaluation evaluateField(const TimeField& field, const SpeedField& speed, std::size_t pairs,
+                                  std::size_t goals, std::uint64_t seed)
+    {
+        const Scene& scene = speed.scene();
+        const Bounds& fb = field.model().bounds;
+        if (fb.dimension() != scene.dimension() || !fb.lo().isApprox(scene.bounds().lo()) ||
+            !fb.hi().isApprox(scene.bounds().hi()))
+            throw ArgumentError("the model was trained for other bounds than scene '" + scene.name() + "'");
+        if (pairs == 0 || goals == 0)
+            throw ArgumentError("evaluation needs at least one pair and one goal");
+        goals = std::min(goals, pairs);
+        const FastMarching fm(speed, defaultFmmResolution(scene));
+        FreeStateSampler sampler(speed.scenePtr(), seed, speed.dMin());
+        std::vector<Sample> samples;
+        for (std::size_t g = 0; g < goals; ++g)
+        {
+            const Eigen::VectorXd goal = sampler.sample();
+            const TimeGrid truth = *fm.solve(goal);
+            const std::size_t count = pairs / goals + (g < pairs % goals);
+            Eigen::MatrixXd starts(static_cast<Eigen::Index>(scene.dimension()),
+                                   static_cast<Eigen::Index>(count));
+            for (std::size_t k = 0; k < count;)
+            {
+                const Eigen::VectorXd s = sampler.sample();
+                if (std::isfinite(truth.time(s)) && truth.time(s) > 0)
+                    starts.col(static_cast<Eigen::Index>(k++)) = s;
+            }
+            Eigen::VectorXd T;
+            Eigen::MatrixXd grad;
+            field.timesAndGradients(starts, goal.replicate(1, static_cast<Eigen::Index>(count)), T, &grad,
+                                    nullptr);
+            for (Eigen::Index k = 0; k < starts.cols(); ++k)
+            {
+                const double t = truth.time(starts.col(k));
+                const Eigen::VectorXd g = truth.gradient(starts.col(k));
+                const double cosine = grad.col(k).dot(g) / std::max(1e-300, grad.col(k).norm() * g.norm());
+                samples.push_back({std::abs(T[k] - t) / t, (T[k] - t) / t, cosine > 0.9,
+                                   t >= 1.5 * (starts.col(k) - goal).norm()});
+            }
+        }
+        return {summarise(samples, -1), summarise(samples, 0), summarise(samples, 1)};
+    }
+}  // namespace ompl_hnt

@@ -1,0 +1,163 @@
+#include "ompl_hnt/train/Loss.h"
+
+#include <cmath>
+
+#include "ompl_hnt/Error.h"
+
+namespace ompl_hnt
+{
+    std::string toString(TrainingMode mode)
+    {
+        switch (mode)
+        {
+            case TrainingMode::Full:
+                return "full";
+            case TrainingMode::Pde:
+                return "pde";
+            case TrainingMode::Roadmap:
+                return "roadmap";
+            case TrainingMode::Eikonal:
+                return "eikonal";
+        }
+        return "?";
+    }
+
+    TrainingMode parseTrainingMode(const std::string& name)
+    {
+        for (TrainingMode m :
+             {TrainingMode::Full, TrainingMode::Pde, TrainingMode::Roadmap, TrainingMode::Eikonal})
+            if (toString(m) == name)
+                return m;
+        throw ArgumentError("unknown training mode '" + name + "' (full, pde, roadmap, eikonal)");
+    }
+
+    namespace
+    {
+        struct Active
+        {
+            bool eikonal, td, normal, roadmap;
+        };
+
+        Active activeTerms(TrainingMode mode)
+        {
+            switch (mode)
+            {
+                case TrainingMode::Full:
+                    return {true, true, true, true};
+                case TrainingMode::Pde:
+                    return {true, true, true, false};
+                case TrainingMode::Roadmap:
+                    return {false, false, false, true};
+                case TrainingMode::Eikonal:
+                    return {true, false, false, false};
+            }
+            return {};
+        }
+    }  // namespace
+
+    template <typename S>
+    LossTerms evaluateLoss(const nn::TimeNetwork<S>& net, const LossBatch<S>& b, TrainingMode mode,
+                           const LossWeights& lw, LossWorkspace<S>& work, nn::Vector<S>* grad, double scale)
+    {
+        using M = nn::Matrix<S>;
+        using V = nn::Vector<S>;
+        const Active on = activeTerms(mode);
+        const Eigen::Index B = b.xs.cols(), d = b.xs.rows();
+        V T;
+        M gs, gg;
+        net.forward(b.xs, b.xg, work.main, T, &gs, &gg);
+
+        // TD targets: one step of each end down its own gradient, values only.
+        V dt, targetG, targetS;
+        if (on.td)
+        {
+            dt = ((b.xs - b.xg).colwise().norm().transpose() * S(0.5)).cwiseMin(S(lw.tdStep));
+            auto step = [&](const M& x, const M& g)
+            {
+                const V norm = g.colwise().norm().transpose().cwiseMax(S(1e-12));
+                return M(x - g * (dt.cwiseQuotient(norm)).asDiagonal());
+            };
+            net.forward(b.xs, step(b.xg, gg), work.shifted, targetG);
+            net.forward(step(b.xs, gs), b.xg, work.shifted, targetS);
+        }
+
+        LossTerms terms;
+        V dT = V::Zero(B);
+        M dgs = M::Zero(d, B), dgg = M::Zero(d, B);
+        const S inv = S(1) / static_cast<S>(B);
+        for (Eigen::Index i = 0; i < B; ++i)
+        {
+            const S weight = std::exp(-S(lw.causality) * T[i]);  // causality: small times first
+            double e = 0, td = 0, n = 0, r = 0;
+            S dTi = 0;
+            auto ends = [&](auto&& f)
+            {
+                f(gs.col(i), dgs.col(i), b.speedS[i], b.normalS.col(i));
+                f(gg.col(i), dgg.col(i), b.speedG[i], b.normalG.col(i));
+            };
+            if (on.eikonal)
+                ends(
+                    [&](auto g, auto dg, S speed, auto)
+                    {
+                        const S norm = std::max(g.norm(), S(1e-12));
+                        const S v = std::sqrt(speed * norm) - 1;
+                        e += v * v;
+                        dg +=
+                            (S(lw.eikonal) * weight * inv * v * std::sqrt(speed) / (norm * std::sqrt(norm))) *
+                            g;
+                    });
+            if (on.normal)
+                ends(
+                    [&](auto g, auto dg, S speed, auto normal)
+                    {
+                        if (normal.squaredNorm() == 0)
+                            return;
+                        const auto v = (speed * g + normal).eval();
+                        n += (1 - speed) * v.squaredNorm();
+                        dg += (S(lw.normal) * weight * inv * 2 * (1 - speed) * speed) * v;
+                    });
+            if (on.td)
+            {
+                const S rg = T[i] - dt[i] / b.speedG[i] - targetG[i];
+                const S rs = T[i] - dt[i] / b.speedS[i] - targetS[i];
+                td = rg * rg + rs * rs;
+                dTi += S(lw.td) * 2 * (rg + rs);
+            }
+            if (on.roadmap)
+            {
+                if (T[i] > b.upper[i])
+                {
+                    r += T[i] - b.upper[i];
+                    dTi += S(lw.roadmap);
+                }
+                if (T[i] < b.lower[i])
+                {
+                    r += b.lower[i] - T[i];
+                    dTi -= S(lw.roadmap);
+                }
+            }
+            dT[i] = dTi * weight * inv;
+            terms.eikonal += e / B;
+            terms.td += td / B;
+            terms.normal += n / B;
+            terms.roadmap += r / B;
+            terms.total += weight * (lw.eikonal * e + lw.td * td + lw.normal * n + lw.roadmap * r) / B;
+        }
+        if (grad)
+        {
+            const S s = static_cast<S>(scale);
+            dT *= s;
+            dgs *= s;
+            dgg *= s;
+            net.backward(dT, dgs, dgg, work.main, *grad);
+        }
+        return terms;
+    }
+
+    template LossTerms evaluateLoss<float>(const nn::TimeNetwork<float>&, const LossBatch<float>&,
+                                           TrainingMode, const LossWeights&, LossWorkspace<float>&,
+                                           nn::Vector<float>*, double);
+    template LossTerms evaluateLoss<double>(const nn::TimeNetwork<double>&, const LossBatch<double>&,
+                                            TrainingMode, const LossWeights&, LossWorkspace<double>&,
+                                            nn::Vector<double>*, double);
+}  // namespace ompl_hnt

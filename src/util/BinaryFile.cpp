@@ -1,0 +1,97 @@
+#include "ompl_hnt/util/BinaryFile.h"
+
+#include <fstream>
+#include <iterator>
+
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/util/AtomicFile.h"
+
+namespace ompl_hnt
+{
+    namespace
+    {
+        std::uint64_t fnv1a(const std::vector<char>& data)
+        {
+            std::uint64_t h = 1469598103934665603ull;
+            for (char c : data)
+            {
+                h ^= static_cast<unsigned char>(c);
+                h *= 1099511628211ull;
+            }
+            return h;
+        }
+
+        constexpr std::size_t kHeader = 8 + sizeof(std::uint32_t) + sizeof(std::uint64_t);
+    }  // namespace
+
+    void BinaryWriter::putBytes(const void* data, std::size_t size)
+    {
+        const auto* bytes = static_cast<const char*>(data);
+        payload_.insert(payload_.end(), bytes, bytes + size);
+    }
+
+    void BinaryWriter::save(const std::string& path, const char (&magic)[9], std::uint32_t version) const
+    {
+        writeStreamAtomically(path,
+                              [&](std::ostream& out)
+                              {
+                                  const std::uint64_t size = payload_.size(), checksum = fnv1a(payload_);
+                                  out.write(magic, 8);
+                                  out.write(reinterpret_cast<const char*>(&version), sizeof version);
+                                  out.write(reinterpret_cast<const char*>(&size), sizeof size);
+                                  out.write(payload_.data(), static_cast<std::streamsize>(payload_.size()));
+                                  out.write(reinterpret_cast<const char*>(&checksum), sizeof checksum);
+                              });
+    }
+
+    BinaryReader::BinaryReader(const std::string& path, const char (&magic)[9], std::uint32_t version,
+                               const std::string& kind)
+        : path_(path), kind_(kind)
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (!in)
+            throw FileError(path, "cannot open " + kind + " file");
+        const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        if (bytes.size() < 8 || std::memcmp(bytes.data(), magic, 8) != 0)
+            throw FileError(path, "not an ompl_hnt " + kind + " file (wrong magic)");
+        if (bytes.size() < kHeader)
+            throw FileError(path, kind + " file is truncated (header incomplete)");
+        std::uint32_t fileVersion;
+        std::uint64_t size;
+        std::memcpy(&fileVersion, bytes.data() + 8, sizeof fileVersion);
+        std::memcpy(&size, bytes.data() + 12, sizeof size);
+        if (fileVersion != version)
+            throw FileError(path, kind + " file has format version " + std::to_string(fileVersion) +
+                                      ", this build reads version " + std::to_string(version));
+        if (bytes.size() < kHeader + size + sizeof(std::uint64_t))
+            throw FileError(path, kind + " file is truncated: " + std::to_string(bytes.size()) +
+                                      " bytes, expected " +
+                                      std::to_string(kHeader + size + sizeof(std::uint64_t)));
+        if (bytes.size() > kHeader + size + sizeof(std::uint64_t))
+            throw FileError(path, kind + " file has trailing bytes after its checksum");
+        payload_.assign(bytes.begin() + kHeader, bytes.begin() + static_cast<std::ptrdiff_t>(kHeader + size));
+        std::uint64_t checksum;
+        std::memcpy(&checksum, bytes.data() + kHeader + size, sizeof checksum);
+        if (checksum != fnv1a(payload_))
+            throw FileError(path, kind + " file is corrupt (checksum mismatch)");
+    }
+
+    void BinaryReader::getBytes(void* data, std::size_t size)
+    {
+        if (size > payload_.size() - offset_)
+            fail("unexpected end of data");
+        std::memcpy(data, payload_.data() + offset_, size);
+        offset_ += size;
+    }
+
+    void BinaryReader::expectEnd() const
+    {
+        if (offset_ != payload_.size())
+            fail("unexpected extra data");
+    }
+
+    void BinaryReader::fail(const std::string& what) const
+    {
+        throw FileError(path_, kind_ + " file: " + what);
+    }
+}  // namespace ompl_hnt

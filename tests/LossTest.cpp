@@ -1,0 +1,165 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/train/Loss.h"
+
+using namespace ompl_hnt;
+using namespace ompl_hnt::nn;
+using Md = Matrix<double>;
+using Vd = Vector<double>;
+
+namespace
+{
+    struct Problem
+    {
+        TimeNetwork<double> net;
+        LossBatch<double> batch;
+
+        explicit Problem(std::uint32_t d = 2) : net(architecture(d))
+        {
+            std::mt19937 rng(11);
+            std::uniform_real_distribution<double> u(-0.45, 0.45), s(0.1, 1.0);
+            const Eigen::Index B = 9;
+            auto fill = [&](Md& m, Eigen::Index rows)
+            {
+                m.resize(rows, B);
+                for (Eigen::Index i = 0; i < m.size(); ++i)
+                    m.data()[i] = u(rng);
+            };
+            fill(batch.xs, d);
+            fill(batch.xg, d);
+            fill(batch.normalS, d);
+            fill(batch.normalG, d);
+            batch.normalS.colwise().normalize();
+            batch.normalG.colwise().normalize();
+            batch.normalG.col(3).setZero();  // a saturated end: no normal term
+            batch.speedS.resize(B);
+            batch.speedG.resize(B);
+            for (Eigen::Index i = 0; i < B; ++i)
+            {
+                batch.speedS[i] = s(rng);
+                batch.speedG[i] = s(rng);
+            }
+            // Bounds on both sides of the untrained network's T, so both hinges are active somewhere.
+            Vd T;
+            TimeNetwork<double>::Workspace w;
+            net.forward(batch.xs, batch.xg, w, T);
+            batch.upper = T * 0.8;
+            batch.lower = T * 0.6;
+            batch.upper[2] = std::numeric_limits<double>::infinity();
+            batch.lower.head(4) = T.head(4) * 1.3;
+            batch.upper.head(4) = T.head(4) * 1.5;
+        }
+
+        static Architecture architecture(std::uint32_t d)
+        {
+            Architecture a;
+            a.dimension = d;
+            a.frequencies = 5;
+            a.blocks = 2;
+            a.headWidth = 4;
+            a.seed = 8;
+            return a;
+        }
+    };
+
+    double relativeError(double a, double b)
+    {
+        return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-7});
+    }
+
+    // Central differences of f over every parameter, against grad: relative error below 1e-4, or an
+    // absolute one below 1e-6 of the largest gradient entry (differences of O(1) losses cannot resolve less).
+    void expectParameterGradient(TimeNetwork<double>& net, const std::function<double()>& f, const Vd& grad)
+    {
+        const double floor = 1e-6 * grad.cwiseAbs().maxCoeff();
+        for (Eigen::Index i = 0; i < net.parameters().size(); ++i)
+        {
+            const double keep = net.parameters()[i], h = 1e-6;
+            net.parameters()[i] = keep + h;
+            const double up = f();
+            net.parameters()[i] = keep - h;
+            const double down = f();
+            net.parameters()[i] = keep;
+            const double fd = (up - down) / (2 * h);
+            ASSERT_TRUE(relativeError(fd, grad[i]) < 1e-4 || std::abs(fd - grad[i]) < floor)
+                << "parameter " << i << ": differences " << (up - down) / (2 * h) << ", analytic " << grad[i];
+        }
+    }
+}  // namespace
+
+TEST(Loss, EikonalNormalAndRoadmapTermsPassFiniteDifferences)
+{
+    for (const TrainingMode mode : {TrainingMode::Eikonal, TrainingMode::Roadmap, TrainingMode::Full})
+    {
+        Problem p;
+        LossWeights lw;
+        lw.td = 0;         // TD's fixed target is checked below
+        lw.causality = 0;  // the causality weight is not differentiated by design
+        lw.normal = 0.7;
+        LossWorkspace<double> work;
+        Vd grad = Vd::Zero(p.net.parameters().size());
+        const LossTerms terms = evaluateLoss(p.net, p.batch, mode, lw, work, &grad);
+        EXPECT_GT(terms.total, 0);
+        if (mode != TrainingMode::Eikonal)
+        {
+            EXPECT_GT(terms.roadmap, 0);
+        }
+        expectParameterGradient(
+            p.net,
+            [&] { return evaluateLoss(p.net, p.batch, mode, lw, work, static_cast<Vd*>(nullptr)).total; },
+            grad);
+    }
+}
+
+TEST(Loss, TemporalDifferenceWithFixedTargetPassesFiniteDifferences)
+{
+    Problem p(3);
+    LossWeights lw;
+    lw.eikonal = lw.normal = lw.roadmap = lw.causality = 0;
+    LossWorkspace<double> work;
+    Vd grad = Vd::Zero(p.net.parameters().size());
+    evaluateLoss(p.net, p.batch, TrainingMode::Pde, lw, work, &grad);
+
+    // The targets, computed once at the current weights and then held fixed.
+    TimeNetwork<double>::Workspace w;
+    Vd T, targetG, targetS;
+    Md gs, gg;
+    p.net.forward(p.batch.xs, p.batch.xg, w, T, &gs, &gg);
+    const Vd dt = ((p.batch.xs - p.batch.xg).colwise().norm().transpose() * 0.5).cwiseMin(lw.tdStep);
+    const Md xg2 = p.batch.xg - gg * dt.cwiseQuotient(gg.colwise().norm().transpose()).asDiagonal();
+    const Md xs2 = p.batch.xs - gs * dt.cwiseQuotient(gs.colwise().norm().transpose()).asDiagonal();
+    p.net.forward(p.batch.xs, xg2, w, targetG);
+    p.net.forward(xs2, p.batch.xg, w, targetS);
+    auto frozen = [&]
+    {
+        Vd t;
+        p.net.forward(p.batch.xs, p.batch.xg, w, t);
+        const Vd rg = t - dt.cwiseQuotient(p.batch.speedG) - targetG,
+                 rs = t - dt.cwiseQuotient(p.batch.speedS) - targetS;
+        return (rg.squaredNorm() + rs.squaredNorm()) / static_cast<double>(t.size());
+    };
+    EXPECT_NEAR(frozen(),
+                evaluateLoss(p.net, p.batch, TrainingMode::Pde, lw, work, static_cast<Vd*>(nullptr)).td,
+                1e-12);
+    expectParameterGradient(p.net, frozen, grad);
+}
+
+TEST(Loss, CausalityWeightsLongTimesDown)
+{
+    Problem p;
+    LossWeights lw;
+    LossWorkspace<double> work;
+    lw.causality = 0;
+    const LossTerms plain =
+        evaluateLoss(p.net, p.batch, TrainingMode::Full, lw, work, static_cast<Vd*>(nullptr));
+    lw.causality = 2;
+    const LossTerms weighted =
+        evaluateLoss(p.net, p.batch, TrainingMode::Full, lw, work, static_cast<Vd*>(nullptr));
+    EXPECT_EQ(plain.eikonal, weighted.eikonal);  // terms are reported unweighted
+    EXPECT_LT(weighted.total, plain.total);
+    EXPECT_THROW(parseTrainingMode("physics"), ArgumentError);
+    EXPECT_EQ(parseTrainingMode("pde"), TrainingMode::Pde);
+}

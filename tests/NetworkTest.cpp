@@ -1,0 +1,223 @@
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <random>
+
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/nn/Layers.h"
+#include "ompl_hnt/nn/TimeNetwork.h"
+
+using namespace ompl_hnt;
+using namespace ompl_hnt::nn;
+using Md = Matrix<double>;
+using Vd = Vector<double>;
+
+namespace
+{
+    Architecture small(std::uint32_t d)
+    {
+        Architecture a;
+        a.dimension = d;
+        a.frequencies = 6;
+        a.blocks = 2;
+        a.headWidth = 5;
+        a.fourierSigma = 1.0;
+        a.seed = 3;
+        return a;
+    }
+
+    Md random(Eigen::Index r, Eigen::Index c, std::mt19937& rng, double scale = 0.4)
+    {
+        std::uniform_real_distribution<double> u(-scale, scale);
+        Md m(r, c);
+        for (Eigen::Index i = 0; i < m.size(); ++i)
+            m.data()[i] = u(rng);
+        return m;
+    }
+
+    double relativeError(double a, double b)
+    {
+        return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-7});
+    }
+
+    // Central differences of f at every entry of x, against the analytic gradient g.
+    void expectGradient(const std::function<double()>& f, Md& x, const Md& g, double tolerance,
+                        const char* what)
+    {
+        ASSERT_EQ(x.size(), g.size());
+        for (Eigen::Index i = 0; i < x.size(); ++i)
+        {
+            const double keep = x.data()[i], h = 1e-6;
+            x.data()[i] = keep + h;
+            const double up = f();
+            x.data()[i] = keep - h;
+            const double down = f();
+            x.data()[i] = keep;
+            EXPECT_LT(relativeError((up - down) / (2 * h), g.data()[i]), tolerance) << what << " entry " << i;
+        }
+    }
+
+    Dual<double> randomDual(Eigen::Index rows, Eigen::Index batch, Eigen::Index k, std::mt19937& rng)
+    {
+        Dual<double> d;
+        d.value = random(rows, batch, rng, 1.0);
+        d.tangents = random(rows, batch * k, rng, 1.0);
+        return d;
+    }
+
+    // A scalar probe of a Dual: sum of R .* value + Q .* tangents, whose adjoints are R and Q.
+    double probe(const Dual<double>& d, const Dual<double>& adjoint)
+    {
+        return d.value.cwiseProduct(adjoint.value).sum() + d.tangents.cwiseProduct(adjoint.tangents).sum();
+    }
+}  // namespace
+
+TEST(Layers, DensePassesFiniteDifferences)
+{
+    std::mt19937 rng(1);
+    Md W = random(4, 3, rng), b = random(4, 1, rng);
+    Dual<double> in = randomDual(3, 5, 2, rng), adj = randomDual(4, 5, 2, rng), out, dIn;
+    auto f = [&]
+    {
+        denseForward(W, b.col(0), in, out);
+        return probe(out, adj);
+    };
+    f();
+    Md dW = Md::Zero(4, 3), db = Md::Zero(4, 1);
+    denseBackward(W, in, adj, dW, db.col(0), &dIn);
+    expectGradient(f, W, dW, 1e-6, "W");
+    expectGradient(f, b, db, 1e-6, "b");
+    expectGradient(f, in.value, dIn.value, 1e-6, "input");
+    expectGradient(f, in.tangents, dIn.tangents, 1e-6, "input tangents");
+}
+
+TEST(Layers, TanhPassesFiniteDifferencesIncludingSecondOrder)
+{
+    std::mt19937 rng(2);
+    Dual<double> pre = randomDual(4, 6, 3, rng), adj = randomDual(4, 6, 3, rng), out, dPre;
+    auto f = [&]
+    {
+        tanhForward(pre, out);
+        return probe(out, adj);
+    };
+    f();
+    tanhBackward(pre, out, adj, dPre);
+    expectGradient(f, pre.value, dPre.value, 1e-6, "value");
+    expectGradient(f, pre.tangents, dPre.tangents, 1e-6, "tangents");
+}
+
+TEST(Layers, GatePassesFiniteDifferences)
+{
+    std::mt19937 rng(3);
+    Dual<double> a = randomDual(3, 4, 2, rng), U = randomDual(3, 4, 2, rng), V = randomDual(3, 4, 2, rng);
+    Dual<double> adj = randomDual(3, 4, 2, rng), z, da;
+    auto f = [&]
+    {
+        gateForward(a, U, V, z);
+        return probe(z, adj);
+    };
+    f();
+    Dual<double> dU, dV;
+    dU.setZero(3, 4, 2);
+    dV.setZero(3, 4, 2);
+    gateBackward(a, U, V, adj, da, dU, dV);
+    expectGradient(f, a.value, da.value, 1e-6, "a");
+    expectGradient(f, a.tangents, da.tangents, 1e-6, "a tangents");
+    expectGradient(f, U.value, dU.value, 1e-6, "U");
+    expectGradient(f, U.tangents, dU.tangents, 1e-6, "U tangents");
+    expectGradient(f, V.value, dV.value, 1e-6, "V");
+    expectGradient(f, V.tangents, dV.tangents, 1e-6, "V tangents");
+}
+
+class NetworkGradients : public ::testing::TestWithParam<std::uint32_t>
+{
+};
+
+TEST_P(NetworkGradients, InputGradientsMatchFiniteDifferences)
+{
+    const std::uint32_t d = GetParam();
+    const TimeNetwork<double> net(small(d));
+    std::mt19937 rng(4);
+    Md xs = random(d, 7, rng), xg = random(d, 7, rng);
+    TimeNetwork<double>::Workspace w;
+    Vd T;
+    Md gs, gg;
+    net.forward(xs, xg, w, T, &gs, &gg);
+    for (Eigen::Index b = 0; b < 7; ++b)
+        for (std::uint32_t k = 0; k < d; ++k)
+            for (Md* x : {&xs, &xg})
+            {
+                const double keep = (*x)(k, b), h = 1e-6;
+                Vd up, down;
+                (*x)(k, b) = keep + h;
+                net.forward(xs, xg, w, up);
+                (*x)(k, b) = keep - h;
+                net.forward(xs, xg, w, down);
+                (*x)(k, b) = keep;
+                const double analytic = x == &xs ? gs(k, b) : gg(k, b);
+                EXPECT_LT(relativeError((up[b] - down[b]) / (2 * h), analytic), 1e-6);
+            }
+}
+
+TEST_P(NetworkGradients, WeightGradientsOfValuesAndInputGradientsMatchFiniteDifferences)
+{
+    // Any loss of T and grad T back-propagates through adjoints (dT, dgs, dgg); random adjoints of a
+    // linear functional check backward() for all of them at once, second-order terms included.
+    const std::uint32_t d = GetParam();
+    for (const OutputForm form : {OutputForm::Exponential, OutputForm::InverseSigmoid})
+    {
+        Architecture arch = small(d);
+        arch.output = form;
+        TimeNetwork<double> net(arch);
+        std::mt19937 rng(5);
+        const Md xs = random(d, 6, rng), xg = random(d, 6, rng);
+        const Vd aT = random(6, 1, rng, 1.0).col(0);
+        const Md aS = random(d, 6, rng, 1.0), aG = random(d, 6, rng, 1.0);
+        TimeNetwork<double>::Workspace w;
+        auto f = [&]
+        {
+            Vd T;
+            Md gs, gg;
+            net.forward(xs, xg, w, T, &gs, &gg);
+            return T.dot(aT) + gs.cwiseProduct(aS).sum() + gg.cwiseProduct(aG).sum();
+        };
+        f();
+        Vd grad = Vd::Zero(net.parameters().size());
+        net.backward(aT, aS, aG, w, grad);
+        Md params = net.parameters();
+        auto g = [&]
+        {
+            net.parameters() = params.col(0);
+            return f();
+        };
+        Md gradM = grad;
+        expectGradient(g, params, gradM, 1e-4, "parameter");
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Dimensions, NetworkGradients, ::testing::Values(2u, 3u));
+
+TEST(TimeNetwork, SymmetricAndPositive)
+{
+    for (const OutputForm form : {OutputForm::Exponential, OutputForm::InverseSigmoid})
+    {
+        Architecture a = small(2);
+        a.frequencies = 32;
+        a.output = form;
+        const TimeNetwork<float> net(a);
+        std::mt19937 rng(6);
+        const Matrix<float> xs = random(2, 300, rng, 0.5).cast<float>(),
+                            xg = random(2, 300, rng, 0.5).cast<float>();
+        TimeNetwork<float>::Workspace w;
+        Vector<float> ab, ba;
+        Matrix<float> gsab, ggab, gsba, ggba;
+        net.forward(xs, xg, w, ab, &gsab, &ggab);
+        net.forward(xg, xs, w, ba, &gsba, &ggba);
+        EXPECT_EQ(ab, ba);
+        EXPECT_EQ(gsab, ggba);
+        EXPECT_EQ(ggab, gsba);
+        for (Eigen::Index i = 0; i < 300; ++i)
+            EXPECT_GE(ab[i], form == OutputForm::InverseSigmoid ? (xs.col(i) - xg.col(i)).norm() : 1e-12f);
+        EXPECT_THROW(net.forward(xs.topRows(1), xg, w, ab), ArgumentError);
+    }
+}

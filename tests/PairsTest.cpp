@@ -1,0 +1,143 @@
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include "TestUtil.h"
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/field/FastMarching.h"
+#include "ompl_hnt/roadmap/PairGenerator.h"
+
+using namespace ompl_hnt;
+
+namespace
+{
+    std::shared_ptr<const SphereRoadmap> rooms()
+    {
+        static const auto rm =
+            SphereRoadmap::build(std::make_shared<SpeedField>(loadScene("gen:rooms2d?rows=3&cols=3&seed=1")));
+        return rm;
+    }
+
+    PairOptions few(std::size_t n)
+    {
+        PairOptions o;
+        o.pairs = n;
+        o.sources = 64;
+        return o;
+    }
+}  // namespace
+
+TEST(PairGenerator, BoundsHoldAgainstFastMarching)
+{
+    const auto rm = rooms();
+    const PairDataset data = PairGenerator(rm).generate(few(100));
+    data.check();
+    const FastMarching fm(rm->field(), 320);
+    int upperOk = 0, lowerOk = 0;
+    std::vector<double> ratio;
+    for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(data.size()); ++i)
+    {
+        const Eigen::VectorXd s = data.start.col(i).cast<double>(), g = data.goal.col(i).cast<double>();
+        const double truth = fm.solve(g)->time(s);
+        ASSERT_TRUE(std::isfinite(truth));
+        upperOk += data.upper[i] >= 0.98 * truth;
+        lowerOk += data.lower[i] <= 1.02 * truth;
+        ratio.push_back(data.upper[i] / truth);
+        EXPECT_GE(data.lower[i], (s - g).norm() - 1e-4);
+        EXPECT_LE(data.lower[i], data.upper[i]);
+    }
+    EXPECT_GE(upperOk, 99);  // a real path: never (beyond FMM's own error) below the optimum
+    // The paper's lower bound is weak by design (graph times overestimate), so it is only reported here;
+    // benchmarks/results/roadmap.md has the shares per scene.
+    RecordProperty("lower_bound_holds", lowerOk);
+    std::nth_element(ratio.begin(), ratio.begin() + 50, ratio.end());
+    EXPECT_GT(ratio[50], 1.0);
+    EXPECT_LT(ratio[50], 1.5);
+}
+
+TEST(PairGenerator, EndsCarrySpeedAndLieInTheirSpheres)
+{
+    const auto rm = rooms();
+    const PairDataset data = PairGenerator(rm).generate(few(300));
+    const SpeedField& field = rm->field();
+    for (Eigen::Index i = 0; i < 300; ++i)
+    {
+        const Eigen::VectorXd s = data.start.col(i).cast<double>();
+        Eigen::VectorXd g;
+        EXPECT_NEAR(data.speedStart[i], field.speed(s, &g), 1e-6);
+        EXPECT_NEAR((data.gradientStart.col(i).cast<double>() - g).norm(), 0.0, 1e-5);
+        EXPECT_TRUE(field.scene().isValid(s));
+        EXPECT_TRUE(rm->index().contains(s));
+    }
+}
+
+TEST(PairGenerator, SameSeedSamePairsOnAnyThreadCount)
+{
+    const auto rm = rooms();
+    const PairGenerator gen(rm);
+    omp_set_num_threads(1);
+    const PairDataset one = gen.generate(few(500));
+    omp_set_num_threads(2);
+    const PairDataset two = gen.generate(few(500));
+    EXPECT_EQ(one.start, two.start);
+    EXPECT_EQ(one.upper, two.upper);
+    PairOptions other = few(500);
+    other.seed = 2;
+    EXPECT_NE(gen.generate(other).start, one.start);
+}
+
+TEST(PairGenerator, VolumeWeightingMovesPairsAwayFromWalls)
+{
+    const auto rm = rooms();
+    PairOptions o = few(2000);
+    o.nearShare = 0;
+    const PairDataset uniform = PairGenerator(rm).generate(o);
+    o.weighting = NodeWeighting::Volume;
+    const PairDataset volume = PairGenerator(rm).generate(o);
+    EXPECT_GT(volume.speedStart.mean(), uniform.speedStart.mean() + 0.05);
+}
+
+TEST(PairGenerator, DistanceUniformPairs)
+{
+    const auto rm = rooms();
+    const PairDataset data = PairGenerator(rm).distanceUniform(300, 3, 0.3);
+    data.check();
+    int nearObstacles = 0;
+    for (Eigen::Index i = 0; i < 300; ++i)
+    {
+        EXPECT_LE((data.start.col(i) - data.goal.col(i)).norm(), 0.3 * 30 + 1e-4);
+        EXPECT_TRUE(rm->field().scene().isValid(data.goal.col(i).cast<double>()));
+        nearObstacles += data.speedStart[i] < 1.0f;
+    }
+    EXPECT_GT(nearObstacles, 150);
+}
+
+TEST(PairGenerator, PairsAcrossComponentsHaveNoUpperBound)
+{
+    test::TempDir dir;
+    const auto split = test::jsonScene(dir, R"({"dimension": 2, "bounds": [[0,10],[0,10]],
+        "obstacles": [{"type": "box", "center": [5,5], "size": [0.5,10]}]})");
+    const PairGenerator gen(SphereRoadmap::build(std::make_shared<SpeedField>(split)));
+    const PairBounds b = gen.bounds(Eigen::Vector2d(2, 5), Eigen::Vector2d(8, 5));
+    EXPECT_TRUE(std::isinf(b.upper));
+    EXPECT_DOUBLE_EQ(b.lower, 6.0);
+    EXPECT_TRUE(std::isfinite(gen.bounds(Eigen::Vector2d(2, 5), Eigen::Vector2d(2, 8)).upper));
+}
+
+TEST(PairDataset, RoundTripAndBadFiles)
+{
+    test::TempDir dir;
+    const PairDataset data = PairGenerator(rooms()).generate(few(200));
+    const std::string path = dir.path("pairs.hntp");
+    data.save(path);
+    const PairDataset back = PairDataset::load(path);
+    EXPECT_EQ(back.start, data.start);
+    EXPECT_EQ(back.gradientGoal, data.gradientGoal);
+    EXPECT_EQ(back.upper, data.upper);
+    EXPECT_EQ(back.lower, data.lower);
+    EXPECT_THROW(PairDataset::load(dir.file("x.hntp", "HNTPAIR1 but nothing else")), FileError);
+    EXPECT_THROW(PairDataset::load(dir.path("missing.hntp")), FileError);
+    EXPECT_THROW(PairGenerator(rooms()).generate(few(0)), ArgumentError);
+    PairOptions bad = few(10);
+    bad.nearShare = 1.5;
+    EXPECT_THROW(PairGenerator(rooms()).generate(bad), ArgumentError);
+}

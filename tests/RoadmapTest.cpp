@@ -1,0 +1,227 @@
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "TestUtil.h"
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/geometry/SceneStatistics.h"
+#include "ompl_hnt/roadmap/SphereRoadmap.h"
+
+using namespace ompl_hnt;
+
+namespace
+{
+    std::shared_ptr<const SphereRoadmap> roomsRoadmap(int seed = 1, std::size_t nodes = 5000)
+    {
+        static std::map<std::pair<int, std::size_t>, std::shared_ptr<const SphereRoadmap>> cache;
+        auto& r = cache[{seed, nodes}];
+        if (!r)
+        {
+            auto scene = loadScene("gen:rooms2d?rows=3&cols=3&seed=" + std::to_string(seed));
+            SphereRoadmapOptions o;
+            o.maxNodes = nodes;
+            r = SphereRoadmap::build(std::make_shared<SpeedField>(scene), o);
+        }
+        return r;
+    }
+
+    std::vector<char> readBytes(const std::string& path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    }
+
+    void writeBytes(const std::string& path, const std::vector<char>& bytes)
+    {
+        std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    }
+
+    std::string fileErrorOf(const std::function<void()>& f)
+    {
+        try
+        {
+            f();
+        }
+        catch (const FileError& e)
+        {
+            return e.what();
+        }
+        return "";
+    }
+}  // namespace
+
+TEST(SphereRoadmap, SpheresAreFreeAndNodesLieOutsideEarlierSpheres)
+{
+    const auto rm = roomsRoadmap();
+    const Scene& scene = rm->field().scene();
+    ASSERT_GT(rm->size(), 200u);
+    std::mt19937 rng(2);
+    std::normal_distribution<double> gauss;
+    std::uniform_real_distribution<double> unit;
+    for (std::uint32_t i = 0; i < rm->size(); ++i)
+    {
+        for (std::uint32_t j = 0; j < i; ++j)
+            ASSERT_GE((rm->centers().col(i) - rm->centers().col(j)).norm(), rm->radii()[j])
+                << i << " in " << j;
+        // Dense check: the boundary and the inside of every sphere are collision-free.
+        for (int k = 0; k < 24; ++k)
+        {
+            const Eigen::Vector2d dir = Eigen::Vector2d(gauss(rng), gauss(rng)).normalized();
+            const double r = rm->radii()[i] * (k < 8 ? 0.999999 : unit(rng));
+            ASSERT_GT(scene.clearance(rm->centers().col(i) + r * dir), 0.0) << "sphere " << i;
+        }
+    }
+}
+
+TEST(SphereRoadmap, GraphIsSymmetricWithFreeEdgesAndTravelTimes)
+{
+    const auto rm = roomsRoadmap();
+    const Scene& scene = rm->field().scene();
+    for (const auto& e : rm->edges())
+    {
+        const auto a = rm->centers().col(e.a), b = rm->centers().col(e.b);
+        ASSERT_TRUE(scene.isSegmentValid(a, b));
+        ASSERT_GE(e.time, (a - b).norm() - 1e-9);  // S* <= 1
+        ASSERT_LE(e.time, (a - b).norm() / (rm->field().dMin() / rm->field().dMax()) + 1e-9);
+    }
+    for (std::uint32_t i = 0; i < rm->size(); i += 7)
+        for (const auto& [j, t] : rm->neighbours(i))
+        {
+            const auto& back = rm->neighbours(j);
+            ASSERT_TRUE(std::any_of(back.begin(), back.end(),
+                                    [&, i = i, t = t](const auto& x)
+                                    { return x.first == i && x.second == t; }));
+        }
+    const auto from3 = rm->shortestTimes(3), from11 = rm->shortestTimes(11);
+    EXPECT_DOUBLE_EQ(from3[11], from11[3]);
+    EXPECT_EQ(from3[3], 0.0);
+    EXPECT_THROW(rm->shortestTimes(static_cast<std::uint32_t>(rm->size())), ArgumentError);
+}
+
+TEST(SphereRoadmap, ComponentsAndCoverageMatchTheScene)
+{
+    for (int seed : {1, 2, 3})
+    {
+        const auto rm = roomsRoadmap(seed);
+        EXPECT_EQ(rm->componentCount(), computeSceneStatistics(rm->field().scene()).components) << seed;
+        EXPECT_GE(rm->coverage(4000), 0.97) << seed;
+        EXPECT_FALSE(rm->stats().budgetReached);
+    }
+    test::TempDir dir;
+    const auto split = test::jsonScene(dir, R"({"dimension": 2, "bounds": [[0,10],[0,10]],
+        "obstacles": [{"type": "box", "center": [5,5], "size": [0.5,10]}]})");
+    const auto rm = SphereRoadmap::build(std::make_shared<SpeedField>(split));
+    EXPECT_EQ(rm->componentCount(), 2);
+    EXPECT_EQ(computeSceneStatistics(*split).components, 2);
+    std::uint32_t left = 0, right = 0;
+    for (std::uint32_t i = 0; i < rm->size(); ++i)
+        (rm->centers()(0, i) < 5 ? left : right) = i;
+    EXPECT_NE(rm->components()[left], rm->components()[right]);
+    EXPECT_TRUE(std::isinf(rm->shortestTimes(left)[right]));
+}
+
+TEST(SphereRoadmap, SameSeedSameRoadmapAndJoin)
+{
+    auto scene = loadScene("gen:rooms2d?rows=2&cols=2&seed=4");
+    auto field = std::make_shared<SpeedField>(scene);
+    const auto a = SphereRoadmap::build(field), b = SphereRoadmap::build(field);
+    EXPECT_EQ(a->centers(), b->centers());
+    EXPECT_EQ(a->edges().size(), b->edges().size());
+    double t = 0;
+    const Eigen::Vector2d q(3.3, 3.3);
+    const auto node = a->join(q, &t);
+    ASSERT_TRUE(node.has_value());
+    EXPECT_TRUE(scene->isSegmentValid(q, a->centers().col(*node)));
+    EXPECT_NEAR(t, field->segmentTime(q, a->centers().col(*node)), 1e-12);
+}
+
+TEST(SphereRoadmap, SavesAndLoadsAndRejectsBadFiles)
+{
+    test::TempDir dir;
+    const auto rm = roomsRoadmap();
+    const std::string path = dir.path("rooms.hntr");
+    rm->save(path);
+    const auto back = SphereRoadmap::load(path, rm->fieldPtr());
+    EXPECT_EQ(back->centers(), rm->centers());
+    EXPECT_EQ(back->radii(), rm->radii());
+    EXPECT_EQ(back->componentCount(), rm->componentCount());
+    EXPECT_EQ(back->shortestTimes(5), rm->shortestTimes(5));
+
+    const std::vector<char> bytes = readBytes(path);
+    auto corrupt = bytes;
+    corrupt[bytes.size() / 2] ^= 0x40;
+    writeBytes(dir.path("corrupt.hntr"), corrupt);
+    EXPECT_NE(
+        fileErrorOf([&] { SphereRoadmap::load(dir.path("corrupt.hntr"), rm->fieldPtr()); }).find("corrupt"),
+        std::string::npos);
+    writeBytes(dir.path("short.hntr"), std::vector<char>(bytes.begin(), bytes.begin() + 100));
+    EXPECT_NE(
+        fileErrorOf([&] { SphereRoadmap::load(dir.path("short.hntr"), rm->fieldPtr()); }).find("truncated"),
+        std::string::npos);
+    auto version = bytes;
+    version[8] = 9;
+    writeBytes(dir.path("v9.hntr"), version);
+    EXPECT_NE(
+        fileErrorOf([&] { SphereRoadmap::load(dir.path("v9.hntr"), rm->fieldPtr()); }).find("version 9"),
+        std::string::npos);
+    EXPECT_NE(
+        fileErrorOf([&] { SphereRoadmap::load(dir.file("foreign.hntr", "GIF89a......"), rm->fieldPtr()); })
+            .find("not an ompl_hnt roadmap"),
+        std::string::npos);
+    const auto other = std::make_shared<SpeedField>(loadScene("gen:rooms2d?rows=2&cols=3&seed=1"));
+    EXPECT_NE(fileErrorOf([&] { SphereRoadmap::load(path, other); }).find("bounds differ"),
+              std::string::npos);
+
+    // A failed save leaves nothing behind, and an existing file untouched.
+    EXPECT_THROW(rm->save(dir.path("no/such/dir/x.hntr")), FileError);
+    std::filesystem::permissions(dir.root(),
+                                 std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+    if (::geteuid() != 0)  // root writes anyway
+    {
+        EXPECT_THROW(rm->save(path), FileError);
+    }
+    std::filesystem::permissions(dir.root(), std::filesystem::perms::owner_all);
+    EXPECT_EQ(readBytes(path), bytes);
+    for (const auto& entry : std::filesystem::directory_iterator(dir.root()))
+        EXPECT_EQ(entry.path().string().find(".tmp-"), std::string::npos) << entry.path();
+}
+
+TEST(SphereRoadmap, BadInputIsRefused)
+{
+    auto field = std::make_shared<SpeedField>(loadScene("gen:rooms2d?rows=2&cols=2&seed=1"));
+    SphereRoadmapOptions none;
+    none.maxNodes = 0;
+    EXPECT_THROW(SphereRoadmap::build(field, none), ArgumentError);
+    test::TempDir dir;
+    const auto solid = test::jsonScene(dir, R"({"dimension": 2, "bounds": [[0,10],[0,10]],
+        "obstacles": [{"type": "box", "center": [5,5], "size": [12,12]}]})");
+    try
+    {
+        SphereRoadmap::build(std::make_shared<SpeedField>(solid));
+        FAIL() << "no error";
+    }
+    catch (const ArgumentError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("no free space"), std::string::npos) << e.what();
+    }
+}
+
+TEST(SphereRoadmap, ThreeDimensionalBuilding)
+{
+    auto scene = loadScene("gen:building3d?floors=2&rows=2&cols=2&seed=1");
+    SphereRoadmapOptions o;
+    o.maxNodes = 3000;
+    const auto rm = SphereRoadmap::build(std::make_shared<SpeedField>(scene), o);
+    EXPECT_EQ(rm->size(), 3000u);
+    EXPECT_TRUE(rm->stats().budgetReached);
+    // Both floors hold nodes, and they connect through the slab opening.
+    std::uint32_t low = 0, high = 0;
+    for (std::uint32_t i = 0; i < rm->size(); ++i)
+        (rm->centers()(2, i) < 3.0 ? low : high) = i;
+    EXPECT_LT(rm->centers()(2, low), 3.0);
+    EXPECT_GT(rm->centers()(2, high), 3.0);
+    EXPECT_TRUE(std::isfinite(rm->shortestTimes(low)[high]));
+}

@@ -1,0 +1,153 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "TestUtil.h"
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/nn/TimeField.h"
+#include "ompl_hnt/roadmap/PairGenerator.h"
+#include "ompl_hnt/train/Evaluation.h"
+#include "ompl_hnt/train/Trainer.h"
+
+using namespace ompl_hnt;
+
+namespace
+{
+    struct Small
+    {
+        std::shared_ptr<const Scene> scene = loadScene("gen:rooms2d?rows=2&cols=2&seed=2");
+        std::shared_ptr<const SpeedField> field = std::make_shared<SpeedField>(scene);
+        std::shared_ptr<const PairDataset> data;
+
+        Small()
+        {
+            PairOptions o;
+            o.pairs = 4000;
+            o.sources = 64;
+            data = std::make_shared<PairDataset>(PairGenerator(SphereRoadmap::build(field)).generate(o));
+        }
+
+        static nn::Architecture architecture()
+        {
+            nn::Architecture a;
+            a.frequencies = 16;
+            a.blocks = 2;
+            a.headWidth = 16;
+            return a;
+        }
+
+        TrainerOptions options(std::size_t epochs) const
+        {
+            TrainerOptions o;
+            o.epochs = epochs;
+            o.batch = 500;
+            o.learningRate = 3e-3;
+            return o;
+        }
+
+        TimeField asField(const nn::TimeNetwork<float>& net) const
+        {
+            return TimeField(TimeFieldModel::fromNetwork(net, scene->bounds(), field->dMin(), field->dMax()));
+        }
+    };
+}  // namespace
+
+TEST(Trainer, LossFallsAndTheTrainedFieldBeatsAnUntrainedOne)
+{
+    Small s;
+    nn::TimeNetwork<float> net(Small::architecture());
+    const FieldEvaluation before = evaluateField(s.asField(net), *s.field, 120, 12);
+    std::vector<double> losses;
+    const Trainer trainer(s.data, Normalisation::of(s.scene->bounds()), s.options(25));
+    const TrainingReport report =
+        trainer.train(net, nullptr, [&](const TrainingReport& r) { losses.push_back(r.finalLoss); });
+    EXPECT_EQ(report.stopReason, "epochs");
+    EXPECT_EQ(report.epochs, 25u);
+    EXPECT_LT(losses.back(), 0.5 * losses.front());
+    const FieldEvaluation after = evaluateField(s.asField(net), *s.field, 120, 12);
+    EXPECT_LT(after.all.medianRelativeError, 0.6 * before.all.medianRelativeError);
+    EXPECT_LT(after.all.p90RelativeError, before.all.p90RelativeError);
+}
+
+TEST(Trainer, OneThreadIsReproducible)
+{
+    Small s;
+    TrainerOptions o = s.options(2);
+    o.threads = 1;
+    nn::TimeNetwork<float> a(Small::architecture()), b(Small::architecture());
+    Trainer(s.data, Normalisation::of(s.scene->bounds()), o).train(a);
+    Trainer(s.data, Normalisation::of(s.scene->bounds()), o).train(b);
+    EXPECT_EQ(a.parameters(), b.parameters());
+}
+
+TEST(Trainer, DivergenceRollsBackAndTimeBudgetStops)
+{
+    Small s;
+    TrainerOptions wild = s.options(3);
+    wild.learningRate = 1e30;  // the first step overflows the weights: every later loss is non-finite
+    nn::TimeNetwork<float> net(Small::architecture());
+    const TrainingReport r = Trainer(s.data, Normalisation::of(s.scene->bounds()), wild).train(net);
+    EXPECT_EQ(r.stopReason, "diverged");
+    EXPECT_EQ(r.rollbacks, 3u);
+    EXPECT_TRUE(net.parameters().allFinite());  // the last good weights are back
+
+    TrainerOptions quick = s.options(1000);
+    quick.timeBudget = 0.3;
+    const TrainingReport q = Trainer(s.data, Normalisation::of(s.scene->bounds()), quick).train(net);
+    EXPECT_EQ(q.stopReason, "time budget");
+    EXPECT_LT(q.seconds, 5.0);
+}
+
+TEST(Trainer, BadInputIsRefused)
+{
+    Small s;
+    TrainerOptions bad = s.options(1);
+    bad.learningRate = 0;
+    EXPECT_THROW(Trainer(s.data, Normalisation::of(s.scene->bounds()), bad), ArgumentError);
+    EXPECT_THROW(Trainer(std::make_shared<PairDataset>(), Normalisation::of(s.scene->bounds()), s.options(1)),
+                 ArgumentError);
+    nn::Architecture a3 = Small::architecture();
+    a3.dimension = 3;
+    nn::TimeNetwork<float> net3(a3);
+    EXPECT_THROW(Trainer(s.data, Normalisation::of(s.scene->bounds()), s.options(1)).train(net3),
+                 ArgumentError);
+}
+
+TEST(TimeFieldModel, SaveLoadGivesBitIdenticalOutputsAndBadFilesAreNamed)
+{
+    Small s;
+    test::TempDir dir;
+    nn::TimeNetwork<float> net(Small::architecture());
+    TimeFieldModel model =
+        TimeFieldModel::fromNetwork(net, s.scene->bounds(), s.field->dMin(), s.field->dMax());
+    model.mode = "full";
+    model.scene = s.scene->name();
+    const std::string path = dir.path("m.hnt");
+    model.save(path);
+    const TimeField original(model);
+    const auto loaded = TimeField::load(path);
+    EXPECT_EQ(loaded->model().mode, "full");
+    const Eigen::MatrixXd A = (Eigen::MatrixXd::Random(2, 700).array() + 1) * 9,
+                          B = (Eigen::MatrixXd::Random(2, 700).array() + 1) * 9;
+    Eigen::VectorXd t1, t2;
+    Eigen::MatrixXd g1, g2;
+    original.timesAndGradients(A, B, t1, &g1, nullptr);
+    loaded->timesAndGradients(A, B, t2, &g2, nullptr);
+    EXPECT_EQ(t1, t2);
+    EXPECT_EQ(g1, g2);
+    EXPECT_NEAR(loaded->time(A.col(3), B.col(3)), t2[3], 1e-5 * t2[3]);  // one column takes another kernel
+    EXPECT_THROW(loaded->time(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()), ArgumentError);
+    EXPECT_THROW(loaded->time(Eigen::Vector2d(std::nan(""), 1), Eigen::Vector2d::Zero()), ArgumentError);
+
+    std::ifstream in(path, std::ios::binary);
+    std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    bytes[bytes.size() - 20] ^= 1;
+    std::ofstream(dir.path("corrupt.hnt"), std::ios::binary)
+        .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    EXPECT_THROW(TimeField::load(dir.path("corrupt.hnt")), FileError);
+    std::ofstream(dir.path("short.hnt"), std::ios::binary).write(bytes.data(), 30);
+    EXPECT_THROW(TimeField::load(dir.path("short.hnt")), FileError);
+    EXPECT_THROW(TimeField::load(dir.file("roadmap.hnt", "HNTRMAP1 not a model")), FileError);
+    EXPECT_THROW(evaluateField(*loaded, SpeedField(loadScene("gen:rooms2d?rows=3&cols=2&seed=1")), 10, 2),
+                 ArgumentError);
+}
