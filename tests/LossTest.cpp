@@ -2,6 +2,7 @@
 
 #include <random>
 
+#include "NetworkTestUtil.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/train/Loss.h"
 
@@ -17,7 +18,7 @@ namespace
         TimeNetwork<double> net;
         LossBatch<double> batch;
 
-        explicit Problem(std::uint32_t d = 2) : net(architecture(d))
+        explicit Problem(std::uint32_t d = 2) : net(test::tinyArchitecture(d, 5, 8))
         {
             std::mt19937 rng(11);
             std::uniform_real_distribution<double> u(-0.45, 0.45), s(0.1, 1.0);
@@ -51,17 +52,6 @@ namespace
             batch.upper[2] = std::numeric_limits<double>::infinity();
             batch.lower.head(4) = T.head(4) * 1.3;
             batch.upper.head(4) = T.head(4) * 1.5;
-        }
-
-        static Architecture architecture(std::uint32_t d)
-        {
-            Architecture a;
-            a.dimension = d;
-            a.frequencies = 5;
-            a.blocks = 2;
-            a.headWidth = 4;
-            a.seed = 8;
-            return a;
         }
     };
 

@@ -3,6 +3,7 @@
 #include <functional>
 #include <random>
 
+#include "NetworkTestUtil.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/nn/Layers.h"
 #include "ompl_hnt/nn/TimeNetwork.h"
@@ -16,14 +17,7 @@ namespace
 {
     Architecture small(std::uint32_t d)
     {
-        Architecture a;
-        a.dimension = d;
-        a.frequencies = 6;
-        a.blocks = 2;
-        a.headWidth = 5;
-        a.fourierSigma = 1.0;
-        a.seed = 3;
-        return a;
+        return test::tinyArchitecture(d, 6, 3);
     }
 
     Md random(Eigen::Index r, Eigen::Index c, std::mt19937& rng, double scale = 0.4)
