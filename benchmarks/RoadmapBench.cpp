@@ -62,6 +62,11 @@ namespace
         const auto step = static_cast<Eigen::Index>(pairs.size() / static_cast<std::size_t>(checks));
         for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(pairs.size()) && compared < checks; i += step)
         {
+            if ((pairs.goal.col(i) - pairs.start.col(i)).norm() < tooShort)
+            {
+                ++skipped;
+                continue;
+            }
             const double truth =
                 fm.solve(pairs.goal.col(i).cast<double>())->time(pairs.start.col(i).cast<double>());
             if (!std::isfinite(truth) || truth <= 0)

@@ -159,15 +159,38 @@ namespace ompl_hnt::nn
     void TimeNetwork<S>::forward(const Matrix<S>& xs, const Matrix<S>& xg, Workspace& w, Vector<S>& T,
                                  Matrix<S>* gs, Matrix<S>* gg) const
     {
-        const Eigen::Index d = architecture_.dimension, B = xs.cols(), W = architecture_.width();
+        const Eigen::Index d = architecture_.dimension, B = xs.cols();
         if (xs.rows() != d || xg.rows() != d || xg.cols() != B)
             throw ArgumentError("network: inputs must be " + std::to_string(d) + " x B with equal B");
         const bool grads = gs || gg;
         encode(xs, grads, w.s);
         encode(xg, grads, w.g);
+        combine(w.s.h.back(), w.g.h.back(), xs, xg, w, T, gs, gg);
+    }
+
+    template <typename S>
+    void TimeNetwork<S>::forwardAgainst(const Workspace& encoded, bool start, const Matrix<S>& x, Workspace& w,
+                                        Vector<S>& T) const
+    {
+        // T is symmetric, so the kept end can always play the start.
+        const Encoder& kept = start ? encoded.s : encoded.g;
+        if (x.rows() != architecture_.dimension || x.cols() != kept.h.back().batch())
+            throw ArgumentError("network: shifted points do not match the encoded batch");
+        encode(x, false, w.g);
+        w.kept.value = kept.h.back().value;
+        w.kept.tangents.resize(w.kept.value.rows(), 0);
+        combine(w.kept, w.g.h.back(), start ? encoded.xs : encoded.xg, x, w, T, nullptr, nullptr);
+    }
+
+    template <typename S>
+    void TimeNetwork<S>::combine(const Dual<S>& es, const Dual<S>& eg, const Matrix<S>& xs, const Matrix<S>& xg,
+                                 Workspace& w, Vector<S>& T, Matrix<S>* gs, Matrix<S>* gg) const
+    {
+        const Eigen::Index d = architecture_.dimension, B = xs.cols(), W = architecture_.width();
+        const bool grads = gs || gg;
         const Eigen::Index K = grads ? 2 * d : 0;
-        const Dual<S>& es = w.s.h.back();
-        const Dual<S>& eg = w.g.h.back();
+        w.xs = xs;
+        w.xg = xg;
         const Matrix<S> delta = es.value - eg.value;
         w.c.resize(2 * W, B, K);
         w.c.value.topRows(W) = es.value.cwiseProduct(eg.value);

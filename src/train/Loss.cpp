@@ -77,8 +77,8 @@ namespace ompl_hnt
                 const V norm = g.colwise().norm().transpose().cwiseMax(S(1e-12));
                 return M(x - g * (dt.cwiseQuotient(norm)).asDiagonal());
             };
-            net.forward(b.xs, step(b.xg, gg), work.shifted, targetG);
-            net.forward(step(b.xs, gs), b.xg, work.shifted, targetS);
+            net.forwardAgainst(work.main, true, step(b.xg, gg), work.shifted, targetG);
+            net.forwardAgainst(work.main, false, step(b.xs, gs), work.shifted, targetS);
         }
 
         LossTerms terms;
