@@ -140,6 +140,8 @@ namespace ompl_hnt::cli
         cmd->add_option("--width", o->architecture.frequencies, "Fourier frequencies (network width / 2)")
             ->capture_default_str();
         cmd->add_option("--blocks", o->architecture.blocks, "Gated residual blocks")->capture_default_str();
+        cmd->add_option("--sigma", o->architecture.fourierSigma, "Std-dev of the Fourier frequencies")
+            ->capture_default_str();
         cmd->add_flag("--json", o->json,
                       "Print JSON (keys: mode, pairs, epochs, train_time_s, step_ms, final_loss)");
         cmd->callback([o] { runTrain(*o); });
