@@ -5,7 +5,9 @@
 #include <fstream>
 #include <random>
 
+#include <algorithm>
 #include "TestUtil.h"
+
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/geometry/SceneStatistics.h"
 #include "ompl_hnt/roadmap/SphereRoadmap.h"
@@ -136,6 +138,52 @@ TEST(SphereRoadmap, SameSeedSameRoadmapAndJoin)
     ASSERT_TRUE(node.has_value());
     EXPECT_TRUE(scene->isSegmentValid(q, a->centers().col(*node)));
     EXPECT_NEAR(t, field->segmentTime(q, a->centers().col(*node)), 1e-12);
+}
+
+TEST(SphereRoadmap, RoutesJoinBothEndsAndRefuseUnreachableOnes)
+{
+    const auto rm = roomsRoadmap();
+    const Scene& scene = rm->field().scene();
+    const Eigen::Vector2d start(2, 2), goal(27, 27);
+    const auto nodes = rm->route(start, goal);
+    ASSERT_GE(nodes.size(), 3u);
+    EXPECT_TRUE(scene.isSegmentValid(start, rm->centers().col(nodes.front())));
+    EXPECT_TRUE(scene.isSegmentValid(rm->centers().col(nodes.back()), goal));
+    double along = 0;
+    for (std::size_t i = 0; i + 1 < nodes.size(); ++i)
+    {
+        const auto& next = rm->neighbours(nodes[i]);
+        const auto edge =
+            std::find_if(next.begin(), next.end(), [&](const auto& e) { return e.first == nodes[i + 1]; });
+        ASSERT_NE(edge, next.end());
+        along += edge->second;
+    }
+    EXPECT_NEAR(along, rm->shortestTimes(nodes.front())[nodes.back()], 1e-9);
+
+    test::TempDir dir;
+    const auto split = test::jsonScene(dir, R"({"dimension": 2, "bounds": [[0,10],[0,10]],
+        "obstacles": [{"type": "box", "center": [5,5], "size": [0.5,10]}]})");
+    const auto halves = SphereRoadmap::build(std::make_shared<SpeedField>(split));
+    try
+    {
+        halves->route(Eigen::Vector2d(2, 5), Eigen::Vector2d(8, 5));
+        FAIL() << "no error";
+    }
+    catch (const ArgumentError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("different roadmap components"), std::string::npos) << e.what();
+    }
+    try
+    {
+        halves->route(Eigen::Vector2d(5, 5), Eigen::Vector2d(8, 5));  // inside the wall
+        FAIL() << "no error";
+    }
+    catch (const ArgumentError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("start (5,5) is outside every roadmap component"),
+                  std::string::npos)
+            << e.what();
+    }
 }
 
 TEST(SphereRoadmap, SavesAndLoadsAndRejectsBadFiles)

@@ -267,6 +267,40 @@ namespace ompl_hnt
         return best;
     }
 
+    std::vector<std::uint32_t> SphereRoadmap::route(const Eigen::Ref<const Eigen::VectorXd>& start,
+                                                    const Eigen::Ref<const Eigen::VectorXd>& goal) const
+    {
+        auto joined = [&](const Eigen::Ref<const Eigen::VectorXd>& q, const char* what)
+        {
+            const auto node = join(q);
+            if (!node)
+                throw ArgumentError(
+                    std::string(what) + " (" + formatPoint(q) +
+                    ") is outside every roadmap component: no node is reachable by a straight "
+                    "free segment");
+            return *node;
+        };
+        const std::uint32_t from = joined(start, "start"), to = joined(goal, "goal");
+        if (components_[from] != components_[to])
+            throw ArgumentError("start (" + formatPoint(start) + ") and goal (" + formatPoint(goal) +
+                                ") lie in different roadmap components");
+        std::vector<std::uint32_t> previous(size());
+        std::vector<double> times(size(), kInf);
+        boost::dijkstra_shortest_paths(
+            graph_->csr, from,
+            boost::weight_map(boost::get(&Graph::Weight::time, graph_->csr))
+                .predecessor_map(boost::make_iterator_property_map(
+                    previous.begin(), boost::get(boost::vertex_index, graph_->csr)))
+                .distance_map(boost::make_iterator_property_map(times.begin(),
+                                                                boost::get(boost::vertex_index, graph_->csr)))
+                .distance_inf(kInf));
+        std::vector<std::uint32_t> nodes{to};
+        while (nodes.back() != from)
+            nodes.push_back(previous[nodes.back()]);
+        std::reverse(nodes.begin(), nodes.end());
+        return nodes;
+    }
+
     double SphereRoadmap::coverage(std::size_t samples, std::uint64_t seed) const
     {
         FreeStateSampler sampler(field_->scenePtr(), seed);

@@ -92,6 +92,12 @@ namespace ompl_hnt
         std::optional<std::uint32_t> join(const Eigen::Ref<const Eigen::VectorXd>& q,
                                           double* time = nullptr) const;
 
+        /** \brief The quickest roadmap route from \e start to \e goal as node indices, both ends joined by
+            straight free segments (see join()). Throws ArgumentError naming the end that reaches no node
+            ("outside every component"), or when start and goal lie in different components. */
+        std::vector<std::uint32_t> route(const Eigen::Ref<const Eigen::VectorXd>& start,
+                                         const Eigen::Ref<const Eigen::VectorXd>& goal) const;
+
         /** \brief Share of \e samples uniform free states that fall inside some sphere. */
         double coverage(std::size_t samples = 10000, std::uint64_t seed = 12345) const;
 
