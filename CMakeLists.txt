@@ -110,6 +110,7 @@ add_executable(ompl-hnt
   ompl_hnt/RoadmapCommand.cpp
   ompl_hnt/TrainCommand.cpp
   ompl_hnt/EvalCommand.cpp
+  ompl_hnt/RenderCommand.cpp
   ompl_hnt/DemoCommand.cpp)
 target_compile_options(ompl-hnt PRIVATE ${OMPL_HNT_WARNINGS})
 target_link_libraries(ompl-hnt PRIVATE ompl_hnt CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -30,5 +30,6 @@ namespace ompl_hnt::cli
     void addRoadmapCommand(CLI::App& app);
     void addTrainCommand(CLI::App& app);
     void addEvalCommand(CLI::App& app);
+    void addRenderCommand(CLI::App& app);
     void addDemoCommand(CLI::App& app);
 }  // namespace ompl_hnt::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv)
     ompl_hnt::cli::addRoadmapCommand(app);
     ompl_hnt::cli::addTrainCommand(app);
     ompl_hnt::cli::addEvalCommand(app);
+    ompl_hnt::cli::addRenderCommand(app);
     ompl_hnt::cli::addDemoCommand(app);
     try
     {

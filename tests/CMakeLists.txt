@@ -81,3 +81,10 @@ add_exit_test(cli_train_bad_lr 2 ${CLI} train ${TRAIN_ARGS} --lr 0 --out ${CMAKE
 foreach(cmd train eval)
   add_test(NAME cli_help_${cmd} COMMAND ${CLI} ${cmd} --help)
 endforeach()
+add_test(NAME cli_render_png COMMAND ${CLI} render "gen:rooms2d?rows=2&cols=2&seed=1" --model ${CMAKE_CURRENT_BINARY_DIR}/small.hnt
+         --goal 3,3 --png ${CMAKE_CURRENT_BINARY_DIR}/render.png --resolution 64)
+set_tests_properties(cli_render_png PROPERTIES FIXTURES_REQUIRED small_model)
+add_exit_test(cli_render_goal_in_wall 2 ${CLI} render "gen:rooms2d?rows=2&cols=2&seed=1" --model ${CMAKE_CURRENT_BINARY_DIR}/small.hnt
+              --goal 0.1,0.1 --png ${CMAKE_CURRENT_BINARY_DIR}/bad.png)
+set_tests_properties(cli_render_goal_in_wall PROPERTIES FIXTURES_REQUIRED small_model)
+add_test(NAME cli_help_render COMMAND ${CLI} render --help)
