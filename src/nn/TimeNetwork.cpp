@@ -169,8 +169,8 @@ namespace ompl_hnt::nn
     }
 
     template <typename S>
-    void TimeNetwork<S>::forwardAgainst(const Workspace& encoded, bool start, const Matrix<S>& x, Workspace& w,
-                                        Vector<S>& T) const
+    void TimeNetwork<S>::forwardAgainst(const Workspace& encoded, bool start, const Matrix<S>& x,
+                                        Workspace& w, Vector<S>& T) const
     {
         // T is symmetric, so the kept end can always play the start.
         const Encoder& kept = start ? encoded.s : encoded.g;
@@ -183,8 +183,9 @@ namespace ompl_hnt::nn
     }
 
     template <typename S>
-    void TimeNetwork<S>::combine(const Dual<S>& es, const Dual<S>& eg, const Matrix<S>& xs, const Matrix<S>& xg,
-                                 Workspace& w, Vector<S>& T, Matrix<S>* gs, Matrix<S>* gg) const
+    void TimeNetwork<S>::combine(const Dual<S>& es, const Dual<S>& eg, const Matrix<S>& xs,
+                                 const Matrix<S>& xg, Workspace& w, Vector<S>& T, Matrix<S>* gs,
+                                 Matrix<S>* gg) const
     {
         const Eigen::Index d = architecture_.dimension, B = xs.cols(), W = architecture_.width();
         const bool grads = gs || gg;

@@ -98,7 +98,8 @@ namespace ompl_hnt::nn
         /** \brief T with one end of an earlier forward() on \e encoded kept (the start when \e start,
             else the goal) and the other moved to \e x, values only: the TD targets, without encoding the
             kept end again. */
-        void forwardAgainst(const Workspace& encoded, bool start, const Matrix<S>& x, Workspace& w, Vector<S>& T) const;
+        void forwardAgainst(const Workspace& encoded, bool start, const Matrix<S>& x, Workspace& w,
+                            Vector<S>& T) const;
 
         /** \brief After forward() with gradients on the same workspace: accumulates into \e grad (size of
             parameters()) the gradient of a loss whose adjoints are dT, dgs, dgg. */
@@ -113,8 +114,8 @@ namespace ompl_hnt::nn
         void initialise();
         MapCM view(const Slot& s) const { return MapCM(parameters_.data() + s.offset, s.rows, s.cols); }
         static MapM view(Vector<S>& v, const Slot& s) { return MapM(v.data() + s.offset, s.rows, s.cols); }
-        void combine(const Dual<S>& es, const Dual<S>& eg, const Matrix<S>& xs, const Matrix<S>& xg, Workspace& w,
-                     Vector<S>& T, Matrix<S>* gs, Matrix<S>* gg) const;
+        void combine(const Dual<S>& es, const Dual<S>& eg, const Matrix<S>& xs, const Matrix<S>& xg,
+                     Workspace& w, Vector<S>& T, Matrix<S>* gs, Matrix<S>* gg) const;
         void outputFactor(const Vector<S>& y, Vector<S>& G, Vector<S>& G1, Vector<S>& G2) const;
         void encode(const Matrix<S>& x, bool tangents, Encoder& e) const;
         void encodeBackward(Encoder& e, Dual<S>& de, Workspace& w, Vector<S>& grad) const;
