@@ -90,6 +90,11 @@ add_library(ompl_hnt SHARED
   src/util/BinaryFile.cpp
 )
 add_library(ompl_hnt::ompl_hnt ALIAS ompl_hnt)
+if(OMPL_HNT_NATIVE AND OMPL_HNT_HAS_MARCH_NATIVE)
+  # Eigen's AVX-512 float sin/cos (the Fourier features) use _mm512_undefined_epi32, which GCC 12 reports
+  # as "used uninitialized" inside its own intrinsics header: a false positive, silenced for this file only.
+  set_source_files_properties(src/nn/TimeNetwork.cpp PROPERTIES COMPILE_OPTIONS -Wno-uninitialized)
+endif()
 set_target_properties(ompl_hnt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                                           EXPORT_NAME ompl_hnt)
 target_include_directories(ompl_hnt PUBLIC
