@@ -130,16 +130,16 @@ namespace ompl_hnt::cli
                 results[planners[p].first->getName()] = summarise(outcomes[p]);
             }
 
-            const double z = scene->dimension() == 3 ? queries.front().goal[2] : 0.0;
+            // The FMM planner caches the field of the last goal it solved: draw that query.
+            const double z = scene->dimension() == 3 ? queries.back().goal[2] : 0.0;
             auto speedPicture = drawSpeedField(*field, z);
             speedPicture->save(o.out + "/speed.png");
             auto picture = drawSpeedField(*field, z);
-            plan(si, fmm, queries.front(), o.timeLimit, false);  // leaves the first query's time field in fmm
             if (fmm->timeGrid())
                 drawTimeContours(*picture, *fmm->timeGrid(), z);
             const std::vector<Colour> colours{{1.0, 0.35, 0.1}, {0.1, 0.8, 1.0}};
             for (std::size_t p = 0; p < planners.size(); ++p)
-                drawPath(*picture, outcomes[p].front().path, colours[p]);
+                drawPath(*picture, outcomes[p].back().path, colours[p]);
             picture->label("FMM (orange) and RRTConnect (cyan), T contours of the FMM field");
             picture->save(o.out + "/paths.png");
 

@@ -8,6 +8,7 @@
 
 using namespace ompl_hnt;
 using namespace ompl_hnt::nn;
+using ompl_hnt::test::relativeError;
 using Md = Matrix<double>;
 using Vd = Vector<double>;
 
@@ -54,11 +55,6 @@ namespace
             batch.upper.head(4) = T.head(4) * 1.5;
         }
     };
-
-    double relativeError(double a, double b)
-    {
-        return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-7});
-    }
 
     // Central differences of f over every parameter, against grad: relative error below 1e-4, or an
     // absolute one below 1e-6 of the largest gradient entry (differences of O(1) losses cannot resolve less).

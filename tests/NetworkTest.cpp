@@ -10,6 +10,7 @@
 
 using namespace ompl_hnt;
 using namespace ompl_hnt::nn;
+using ompl_hnt::test::relativeError;
 using Md = Matrix<double>;
 using Vd = Vector<double>;
 
@@ -27,11 +28,6 @@ namespace
         for (Eigen::Index i = 0; i < m.size(); ++i)
             m.data()[i] = u(rng);
         return m;
-    }
-
-    double relativeError(double a, double b)
-    {
-        return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-7});
     }
 
     // Central differences of f at every entry of x, against the analytic gradient g.

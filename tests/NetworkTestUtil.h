@@ -1,5 +1,8 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "ompl_hnt/nn/TimeNetwork.h"
 
 namespace ompl_hnt::test
@@ -16,5 +19,11 @@ namespace ompl_hnt::test
         a.fourierSigma = 1.0;
         a.seed = seed;
         return a;
+    }
+
+    /** |a - b| relative to the larger of them (floored at 1e-7), for finite-difference checks. */
+    inline double relativeError(double a, double b)
+    {
+        return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-7});
     }
 }  // namespace ompl_hnt::test

@@ -39,8 +39,5 @@ namespace ompl_hnt
         static Obstacle sphere(const Eigen::Vector3d& center, double radius);
         static Obstacle cylinder(const Eigen::Vector3d& center, double radius, double height);
         static Obstacle triangleMesh(std::shared_ptr<const TriangleMesh> mesh);
-
-        /** \brief Axis-aligned bounding box (lower, upper corner). */
-        std::pair<Eigen::Vector3d, Eigen::Vector3d> aabb() const;
     };
 }  // namespace ompl_hnt
