@@ -81,6 +81,9 @@ add_library(ompl_hnt SHARED
   src/ompl/ClearanceMotionValidator.cpp
   src/ompl/SceneSpace.cpp
   src/ompl/FMMPlanner.cpp
+  src/ompl/HNTFields.cpp
+  src/ompl/TimeFieldObjective.cpp
+  src/planner/FieldInference.cpp
   src/ompl/RoadmapSphereSampler.cpp
   src/render/Picture.cpp
   src/render/FieldPictures.cpp
@@ -116,7 +119,9 @@ add_executable(ompl-hnt
   ompl_hnt/TrainCommand.cpp
   ompl_hnt/EvalCommand.cpp
   ompl_hnt/RenderCommand.cpp
-  ompl_hnt/DemoCommand.cpp)
+  ompl_hnt/DemoCommand.cpp
+  ompl_hnt/PlanCommand.cpp
+  ompl_hnt/BenchCommand.cpp)
 target_compile_options(ompl-hnt PRIVATE ${OMPL_HNT_WARNINGS})
 target_link_libraries(ompl-hnt PRIVATE ompl_hnt CLI11::CLI11 nlohmann_json::nlohmann_json)
 

@@ -1,5 +1,5 @@
 # Each demo is built and run by ctest as a smoke test.
-foreach(demo fmm_simple_setup)
+foreach(demo fmm_simple_setup simple_setup benchmark informed_heuristic sphere_sampler)
   add_executable(${demo} ${demo}.cpp)
   target_compile_options(${demo} PRIVATE ${OMPL_HNT_WARNINGS})
   target_link_libraries(${demo} PRIVATE ompl_hnt)
@@ -7,3 +7,15 @@ foreach(demo fmm_simple_setup)
     add_test(NAME demo_${demo} COMMAND ${demo})
   endif()
 endforeach()
+
+if(OMPL_HNT_BUILD_TESTS)
+  set_tests_properties(demo_benchmark PROPERTIES FIXTURES_SETUP benchmark_log)
+  # OMPL's own tool (Debian's ompl-demos) must read the log the benchmark demo wrote.
+  find_program(OMPL_BENCHMARK_STATISTICS ompl_benchmark_statistics)
+  if(OMPL_BENCHMARK_STATISTICS)
+    add_test(NAME demo_benchmark_statistics
+             COMMAND sh -c "rm -f hntfields.db && \"$0\" hntfields.log -d hntfields.db && test -s hntfields.db"
+                     ${OMPL_BENCHMARK_STATISTICS})
+    set_tests_properties(demo_benchmark_statistics PROPERTIES FIXTURES_REQUIRED benchmark_log)
+  endif()
+endif()

@@ -3,6 +3,7 @@
 
 #include <iostream>
 
+#include "Demo.h"
 #include "ompl_hnt/geometry/SceneLoader.h"
 #include "ompl_hnt/ompl/FMMPlanner.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
@@ -16,12 +17,7 @@ int main(int argc, char** argv)
     ompl::geometric::SimpleSetup ss(si);
     ss.setPlanner(std::make_shared<ompl_hnt::FMMPlanner>(si, std::make_shared<ompl_hnt::SpeedField>(scene)));
 
-    ompl::base::ScopedState<> start(si), goal(si);
-    start[0] = 2.0;
-    start[1] = 2.0;
-    goal[0] = scene->bounds().hi()[0] - 2.0;
-    goal[1] = scene->bounds().hi()[1] - 2.0;
-    ss.setStartAndGoalStates(start, goal);
+    demo::setCornerQuery(ss, *scene);
 
     const ompl::base::PlannerStatus status = ss.solve(5.0);
     std::cout << "FMM: " << status.asString() << ", " << ss.getSolutionPath().getStateCount()

@@ -52,4 +52,36 @@ namespace ompl_hnt::cli
                        "gen:rooms2d?rows=3&cols=3&seed=1")
             ->required();
     }
+
+    std::shared_ptr<HNTFields> makeHNTFields(const ompl::base::SpaceInformationPtr& si,
+                                             const std::string& model, const std::string& roadmap,
+                                             const std::string& inference,
+                                             const std::vector<std::string>& settings,
+                                             const std::string& name)
+    {
+        auto planner = std::make_shared<HNTFields>(si);
+        planner->setName(name);
+        planner->setInference(inference);
+        for (const std::string& setting : settings)
+        {
+            const std::size_t eq = setting.find('=');
+            if (eq == std::string::npos || !planner->params().hasParam(setting.substr(0, eq)))
+                throw ArgumentError("--set '" + setting +
+                                    "': expected PARAM=VALUE with an HNTFields parameter");
+            if (!planner->params().setParam(setting.substr(0, eq), setting.substr(eq + 1)))
+                throw ArgumentError("--set '" + setting + "': value out of range or malformed");
+        }
+        planner->setModelPath(model);
+        planner->setRoadmapPath(roadmap.empty() ? HNTFields::roadmapPathFor(model) : roadmap);
+        planner->setup();
+        return planner;
+    }
+
+    double pathLength(const std::vector<Eigen::VectorXd>& path)
+    {
+        double length = 0;
+        for (std::size_t i = 1; i < path.size(); ++i)
+            length += (path[i] - path[i - 1]).norm();
+        return length;
+    }
 }  // namespace ompl_hnt::cli

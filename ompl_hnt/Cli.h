@@ -7,6 +7,7 @@
 #include <string>
 
 #include "ompl_hnt/geometry/Scene.h"
+#include "ompl_hnt/ompl/HNTFields.h"
 
 namespace ompl_hnt::cli
 {
@@ -25,6 +26,18 @@ namespace ompl_hnt::cli
     /** \brief The positional SCENE argument every scene command takes. */
     void addSceneArgument(CLI::App& cmd, std::string& scene);
 
+    /** \brief An HNTFields planner for \e si from a model file and its roadmap (HNTFields::roadmapPathFor
+        when \e roadmap is empty), named \e name, with \e inference and the "param=value" \e settings, set up
+        (so a mismatch throws here). */
+    std::shared_ptr<HNTFields> makeHNTFields(const ompl::base::SpaceInformationPtr& si,
+                                             const std::string& model, const std::string& roadmap,
+                                             const std::string& inference,
+                                             const std::vector<std::string>& settings = {},
+                                             const std::string& name = "HNTFields");
+
+    /** \brief Straight-line length of a path. */
+    double pathLength(const std::vector<Eigen::VectorXd>& path);
+
     void addInfoCommand(CLI::App& app);
     void addFmmCommand(CLI::App& app);
     void addRoadmapCommand(CLI::App& app);
@@ -32,4 +45,6 @@ namespace ompl_hnt::cli
     void addEvalCommand(CLI::App& app);
     void addRenderCommand(CLI::App& app);
     void addDemoCommand(CLI::App& app);
+    void addPlanCommand(CLI::App& app);
+    void addBenchCommand(CLI::App& app);
 }  // namespace ompl_hnt::cli

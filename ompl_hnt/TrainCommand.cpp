@@ -5,6 +5,7 @@
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/geometry/SceneLoader.h"
 #include "ompl_hnt/nn/TimeFieldModel.h"
+#include "ompl_hnt/ompl/HNTFields.h"
 #include "ompl_hnt/roadmap/PairGenerator.h"
 #include "ompl_hnt/train/Trainer.h"
 #include "ompl_hnt/util/Progress.h"
@@ -70,6 +71,7 @@ namespace ompl_hnt::cli
             model.epochs = report.epochs;
             model.trainSeconds = report.seconds;
             model.save(o.out);
+            roadmap->save(HNTFields::roadmapPathFor(o.out));
             if (report.stopReason == "diverged")
                 std::fprintf(stderr,
                              "ompl-hnt: warning: training diverged after %zu steps; saved the last good "
@@ -93,16 +95,17 @@ namespace ompl_hnt::cli
                                          {"rollbacks", report.rollbacks},
                                          {"roadmap_nodes", roadmap->size()},
                                          {"parameters", net.parameters().size()},
-                                         {"out", o.out}};
+                                         {"out", o.out},
+                                         {"roadmap", HNTFields::roadmapPathFor(o.out)}};
                 std::cout << out.dump(2) << "\n";
                 return;
             }
             std::printf(
                 "trained %s on %s: %zu pairs, %zu epochs (%zu steps, %s) in %.1f s, %.2f ms/step, "
-                "final loss %.5g\nsaved %s\n",
+                "final loss %.5g\nsaved %s and its roadmap %s\n",
                 o.mode.c_str(), scene->name().c_str(), data->size(), report.epochs, report.steps,
                 report.stopReason.c_str(), report.seconds, report.stepMilliseconds, report.finalLoss,
-                o.out.c_str());
+                o.out.c_str(), HNTFields::roadmapPathFor(o.out).c_str());
         }
     }  // namespace
 
@@ -112,7 +115,8 @@ namespace ompl_hnt::cli
         CLI::App* cmd =
             app.add_subcommand("train", "Build the roadmap and pairs of a scene and train a time field");
         addSceneArgument(*cmd, o->scene);
-        cmd->add_option("--out", o->out, "Model file to write (.hnt)")->required();
+        cmd->add_option("--out", o->out, "Model file to write (.hnt); its roadmap goes beside it (.hntr)")
+            ->required();
         cmd->add_option("--mode", o->mode, "Losses: full, pde, roadmap or eikonal")->capture_default_str();
         cmd->add_option("--pairs", o->pairs, "Training pairs")
             ->capture_default_str()

@@ -20,6 +20,8 @@ int main(int argc, char** argv)
     ompl_hnt::cli::addTrainCommand(app);
     ompl_hnt::cli::addEvalCommand(app);
     ompl_hnt::cli::addRenderCommand(app);
+    ompl_hnt::cli::addPlanCommand(app);
+    ompl_hnt::cli::addBenchCommand(app);
     ompl_hnt::cli::addDemoCommand(app);
     try
     {

@@ -13,7 +13,8 @@ add_executable(ompl_hnt_tests
   SphereSamplerTest.cpp
   NetworkTest.cpp
   LossTest.cpp
-  TrainingTest.cpp)
+  TrainingTest.cpp
+  HNTFieldsTest.cpp)
 target_compile_options(ompl_hnt_tests PRIVATE ${OMPL_HNT_WARNINGS})
 target_link_libraries(ompl_hnt_tests PRIVATE ompl_hnt GTest::gtest_main OpenMP::OpenMP_CXX)
 gtest_discover_tests(ompl_hnt_tests DISCOVERY_TIMEOUT 60)

@@ -42,6 +42,9 @@ namespace ompl_hnt
         const Eigen::Index chunks = (n + kChunk - 1) / kChunk;
 #pragma omp parallel if (chunks > 1)
         {
+            // Threads split the batch; Eigen's own GEMM threading inside would only add overhead (a small
+            // batch of MPC rollouts otherwise pays for a thread team on every product).
+            omp_set_num_threads(1);
             nn::TimeNetwork<float>::Workspace w;
             nn::Vector<float> t;
             nn::Matrix<float> ga, gb;

@@ -155,35 +155,15 @@ namespace ompl_hnt
             path->append(s.get());
         }
         lastPath_ = path;
-        double distance = 0;
-        const bool exact = goal->isSatisfied(path->getState(path->getStateCount() - 1), &distance);
-        if (!exact && path->getStateCount() < 2)
+        if (path->getStateCount() < 2 && !goal->isSatisfied(path->getState(0)))
             return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
-        ob::PlannerSolution solution(path);
-        solution.setPlannerName(getName());
-        if (!exact)
-            solution.setApproximate(distance);
-        pdef_->addSolutionPath(solution);
-        return exact ? ob::PlannerStatus::EXACT_SOLUTION : ob::PlannerStatus::APPROXIMATE_SOLUTION;
+        return addSolution(*this, path);
     }
 
     void FMMPlanner::getPlannerData(ob::PlannerData& data) const
     {
         ob::Planner::getPlannerData(data);
-        if (!lastPath_)
-            return;
-        const std::size_t n = lastPath_->getStateCount();
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            const ob::PlannerDataVertex vertex(lastPath_->getState(i));
-            if (i == 0)
-                data.addStartVertex(vertex);
-            else if (i + 1 == n)
-                data.addGoalVertex(vertex);
-            else
-                data.addVertex(vertex);
-            if (i > 0)
-                data.addEdge(static_cast<unsigned>(i - 1), static_cast<unsigned>(i));
-        }
+        if (lastPath_)
+            addPathToPlannerData(*lastPath_, data);
     }
 }  // namespace ompl_hnt

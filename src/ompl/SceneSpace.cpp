@@ -60,4 +60,38 @@ namespace ompl_hnt
                                     " differ from the scene's");
         }
     }
+
+    void addPathToPlannerData(const ompl::geometric::PathGeometric& path, ob::PlannerData& data)
+    {
+        const std::size_t n = path.getStateCount();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const ob::PlannerDataVertex vertex(path.getState(i));
+            if (i == 0)
+                data.addStartVertex(vertex);
+            else if (i + 1 == n)
+                data.addGoalVertex(vertex);
+            else
+                data.addVertex(vertex);
+            if (i > 0)
+                data.addEdge(static_cast<unsigned>(i - 1), static_cast<unsigned>(i));
+        }
+    }
+
+    ob::PlannerStatus addSolution(const ob::Planner& planner,
+                                  const std::shared_ptr<ompl::geometric::PathGeometric>& path,
+                                  bool mayBeExact)
+    {
+        const ob::ProblemDefinitionPtr& pdef = planner.getProblemDefinition();
+        double distance = 0;
+        const bool satisfied =
+            pdef->getGoal()->isSatisfied(path->getState(path->getStateCount() - 1), &distance);
+        const bool exact = mayBeExact && satisfied;
+        ob::PlannerSolution solution(path);
+        solution.setPlannerName(planner.getName());
+        if (!exact)
+            solution.setApproximate(distance);
+        pdef->addSolutionPath(solution);
+        return exact ? ob::PlannerStatus::EXACT_SOLUTION : ob::PlannerStatus::APPROXIMATE_SOLUTION;
+    }
 }  // namespace ompl_hnt

@@ -1,6 +1,9 @@
 #pragma once
 
+#include <ompl/base/Planner.h>
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <Eigen/Core>
 #include <memory>
 #include <vector>
@@ -23,4 +26,13 @@ namespace ompl_hnt
         whose bounds match the scene's (to 1e-9 of its size). \e who names the caller in the message. */
     void checkSpaceMatchesScene(const ompl::base::SpaceInformation& si, const Scene& scene,
                                 const std::string& who);
+
+    /** \brief Adds \e path to \e data as a chain: a start vertex, the states between, a goal vertex. */
+    void addPathToPlannerData(const ompl::geometric::PathGeometric& path, ompl::base::PlannerData& data);
+
+    /** \brief Adds \e path to \e planner's problem as its solution: exact when \e mayBeExact and the path's
+        last state satisfies the goal, else approximate with that state's distance to the goal. */
+    ompl::base::PlannerStatus addSolution(const ompl::base::Planner& planner,
+                                          const std::shared_ptr<ompl::geometric::PathGeometric>& path,
+                                          bool mayBeExact = true);
 }  // namespace ompl_hnt

@@ -1,0 +1,101 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ompl_hnt/nn/TimeField.h"
+#include "ompl_hnt/roadmap/SphereRoadmap.h"
+
+namespace ompl_hnt
+{
+    /** \brief How a path is read from a time field.
+        - \c Guided (default): the roadmap's quickest route as a chain of sphere subgoals, followed by MPC on
+          T toward the first subgoal not yet in sight, always keeping the last one in sight as a safe
+          fallback (so the route itself is the worst case).
+        - \c Mpc: the paper's inference, MPC on T from both ends toward each other (no roadmap).
+        - \c Gradient: bidirectional descent along -S^2 grad T, as in NTFields (no roadmap). */
+    enum class Inference
+    {
+        Guided,
+        Mpc,
+        Gradient
+    };
+
+    /** \brief "guided", "mpc" or "gradient"; throws ArgumentError otherwise. */
+    Inference parseInference(const std::string& name);
+    std::string inferenceName(Inference inference);
+
+    /** \brief Knobs of FieldInference (the planner's parameters). Lengths are in world units. */
+    struct InferenceOptions
+    {
+        Inference inference = Inference::Guided;
+        std::size_t samples = 8;     ///< K sampled action sequences per MPC step
+        std::size_t horizon = 3;     ///< H actions per sequence
+        double step = 0;             ///< longest action; 0: 1.5% of the scene's longest side
+        double noise = 0.6;          ///< std-dev of action noise, times step
+        double temperature = 0.3;    ///< softmax temperature, in units of step (T is in length units)
+        std::size_t patience = 2;    ///< MPC steps without a better T before falling back
+        std::size_t maxSteps = 600;  ///< MPC (or gradient) steps per query and front
+        bool shortcut = true;        ///< greedy straight-line shortcutting of the final path
+        std::uint64_t seed = 1;
+
+        /** \brief Throws ArgumentError on a value out of range. */
+        void check() const;
+    };
+
+    /** \brief What one query produced: a path of states joined by valid straight motions, from the start to
+        the goal when \c reached, else the start's valid prefix that ends nearest the goal. */
+    struct InferenceResult
+    {
+        std::vector<Eigen::VectorXd> path;
+        bool reached = false;
+        std::size_t steps = 0;      ///< MPC or gradient steps taken (all fronts)
+        std::size_t fallbacks = 0;  ///< guided: times a subgoal was taken straight instead of by MPC
+        std::size_t rejected = 0;   ///< rollouts (or gradient steps) that left free space
+        std::string note;           ///< why a guided query ran without its roadmap, or empty
+    };
+
+    /** \brief Sampling-based MPC (MPPI-style) and gradient descent on a learned time field, for many
+        queries at once: every iteration evaluates the rollout ends of all active queries in one batched
+        network call. Motions are checked with \e motionValid (the OMPL planner passes the space's motion
+        validator), so every path it returns is valid by construction. Not thread-safe; cheap to build. */
+    class FieldInference
+    {
+      public:
+        using MotionCheck = std::function<bool(const Eigen::VectorXd&, const Eigen::VectorXd&)>;
+        using Clearance = std::function<double(const Eigen::VectorXd&)>;
+        using Stop = std::function<bool()>;
+
+        /** \brief \e roadmap may be null except for Inference::Guided (ArgumentError). \e clearance, when
+            given, must be a lower bound of the distance to the nearest obstacle (0 in collision): a motion
+            shorter than the clearance at its start is then free without asking \e motionValid, and MPC
+            steps grow to half the clearance where that is more than the step (open space is crossed in a
+            few steps). */
+        FieldInference(std::shared_ptr<const TimeField> field, std::shared_ptr<const SphereRoadmap> roadmap,
+                       MotionCheck motionValid, InferenceOptions options, Clearance clearance = nullptr);
+
+        struct Query
+        {
+            Eigen::VectorXd start, goal;
+        };
+
+        /** \brief Plans every query until each is done or \e stop() returns true. */
+        std::vector<InferenceResult> plan(const std::vector<Query>& queries, const Stop& stop) const;
+
+        const InferenceOptions& options() const { return options_; }
+
+      private:
+        struct Front;
+        class Run;
+
+        std::shared_ptr<const TimeField> field_;
+        std::shared_ptr<const SphereRoadmap> roadmap_;
+        MotionCheck motionValid_;
+        Clearance clearance_;
+        InferenceOptions options_;
+        double step_;
+    };
+}  // namespace ompl_hnt

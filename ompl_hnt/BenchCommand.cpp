@@ -1,0 +1,297 @@
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/informedtrees/AITstar.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <numeric>
+
+#include "Cli.h"
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/field/FastMarching.h"
+#include "ompl_hnt/geometry/FreeStateSampler.h"
+#include "ompl_hnt/geometry/SceneLoader.h"
+#include "ompl_hnt/ompl/FMMPlanner.h"
+#include "ompl_hnt/ompl/SceneSpace.h"
+#include "ompl_hnt/util/AtomicFile.h"
+#include "ompl_hnt/util/Progress.h"
+
+namespace ompl_hnt::cli
+{
+    namespace
+    {
+        namespace ob = ompl::base;
+        namespace og = ompl::geometric;
+
+        struct BenchOptions
+        {
+            std::string scene, model, roadmap, log;
+            std::string planners = "HNTFields,HNTFields-mpc,HNTFields-gradient,RRTConnect,LazyPRM,FMM";
+            int queries = 100;
+            double timeLimit = 10.0;
+            std::uint64_t seed = 1;
+            std::vector<std::string> settings;
+            bool json = false;
+        };
+
+        /** What one planner did on one query: success under DESIGN.md section 5 (exact, valid, in time). */
+        struct Outcome
+        {
+            bool success = false;
+            double time = 0, length = 0;
+        };
+
+        // Planners that OMPL users simplify (their time includes it); ours are returned shortcut already.
+        bool isSampling(const std::string& name)
+        {
+            return name.rfind("HNTFields", 0) != 0 && name != "FMM";
+        }
+
+        ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si,
+                                   const std::shared_ptr<const Scene>& scene, const BenchOptions& o)
+        {
+            if (name == "HNTFields" || name == "HNTFields-guided")
+                return makeHNTFields(si, o.model, o.roadmap, "guided", o.settings, name);
+            if (name == "HNTFields-mpc" || name == "HNTFields-gradient")
+                return makeHNTFields(si, o.model, o.roadmap, name.substr(10), o.settings, name);
+            if (name == "FMM")
+                return std::make_shared<FMMPlanner>(si, std::make_shared<const SpeedField>(scene),
+                                                    defaultFmmResolution(*scene));
+            if (name == "RRTConnect")
+                return std::make_shared<og::RRTConnect>(si);
+            if (name == "LazyPRM")
+                return std::make_shared<og::LazyPRM>(si);
+            if (name == "PRMstar")
+                return std::make_shared<og::PRMstar>(si);
+            if (name == "RRTstar")
+                return std::make_shared<og::RRTstar>(si);
+            if (name == "BITstar")
+                return std::make_shared<og::BITstar>(si);
+            if (name == "AITstar")
+                return std::make_shared<og::AITstar>(si);
+            throw ArgumentError("unknown planner '" + name +
+                                "' (choose from HNTFields, HNTFields-mpc, HNTFields-gradient, RRTConnect, "
+                                "LazyPRM, PRMstar, RRTstar, BITstar, AITstar, FMM)");
+        }
+
+        std::vector<std::string> splitList(const std::string& text)
+        {
+            std::vector<std::string> items;
+            std::size_t begin = 0;
+            while (begin <= text.size())
+            {
+                const std::size_t end = std::min(text.find(',', begin), text.size());
+                if (end > begin)
+                    items.push_back(text.substr(begin, end - begin));
+                begin = end + 1;
+            }
+            return items;
+        }
+
+        Outcome readRun(const std::string& planner, std::map<std::string, std::string>& run, double limit)
+        {
+            auto real = [&](const std::string& key) { return run.count(key) ? std::stod(run[key]) : 0.0; };
+            auto yes = [&](const std::string& key) { return run.count(key) && run[key] == "1"; };
+            Outcome o;
+            const bool simplify = isSampling(planner);
+            o.time = real("time REAL") + (simplify ? real("simplification time REAL") : 0.0);
+            o.length = simplify ? real("simplified solution length REAL") : real("solution length REAL");
+            const bool valid =
+                simplify ? yes("simplified correct solution BOOLEAN") : yes("correct solution BOOLEAN");
+            o.success = yes("solved BOOLEAN") && valid && o.time <= limit;
+            return o;
+        }
+
+        double median(std::vector<double> v)
+        {
+            if (v.empty())
+                return 0;
+            std::sort(v.begin(), v.end());
+            const std::size_t n = v.size();
+            return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+        }
+
+        /** Success rate and times over the queries in \e subset; lengths over the successes. */
+        nlohmann::json summarise(const std::vector<Outcome>& outcomes, const std::vector<std::size_t>& subset,
+                                 const std::vector<Outcome>* fmm)
+        {
+            std::vector<double> times, lengths, ratios;
+            std::size_t successes = 0;
+            for (const std::size_t q : subset)
+            {
+                const Outcome& o = outcomes[q];
+                times.push_back(o.time);
+                if (!o.success)
+                    continue;
+                ++successes;
+                lengths.push_back(o.length);
+                if (fmm && (*fmm)[q].success && (*fmm)[q].length > 0)
+                    ratios.push_back(o.length / (*fmm)[q].length);
+            }
+            auto mean = [](const std::vector<double>& v) {
+                return v.empty() ? 0.0
+                                 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+            };
+            const double m = mean(times);
+            double var = 0;
+            for (const double t : times)
+                var += (t - m) * (t - m);
+            nlohmann::json j{
+                {"queries", subset.size()},
+                {"success_rate", subset.empty() ? 0.0 : double(successes) / double(subset.size())},
+                {"time_median_s", median(times)},
+                {"time_mean_s", m},
+                {"time_sd_s", times.size() > 1 ? std::sqrt(var / double(times.size() - 1)) : 0.0},
+                {"length_mean", mean(lengths)}};
+            j["length_ratio_fmm_mean"] = ratios.empty() ? nlohmann::json() : nlohmann::json(mean(ratios));
+            return j;
+        }
+
+        void runBench(const BenchOptions& o)
+        {
+            const auto scene = loadScene(o.scene);
+            const ob::SpaceInformationPtr si = makeSpaceInformation(scene);
+            og::SimpleSetup ss(si);
+            const std::vector<std::string> names = splitList(o.planners);
+            if (names.empty())
+                throw ArgumentError("--planners is empty");
+            std::vector<ob::PlannerPtr> planners;
+            for (const auto& name : names)
+                planners.push_back(makePlanner(name, si, scene, o));
+
+            const SpeedField speed(scene);
+            FreeStateSampler sampler(scene, o.seed, speed.dMin());
+            std::vector<FieldInference::Query> queries;
+            for (int i = 0; i < o.queries; ++i)
+                queries.push_back({sampler.sample(), sampler.sample()});
+
+            auto setQuery = [&](std::size_t q)
+            {
+                ob::ScopedState<> s(si), g(si);
+                vectorToState(queries[q].start, s.get());
+                vectorToState(queries[q].goal, g.get());
+                ss.setStartAndGoalStates(s, g);
+            };
+            setQuery(0);
+            ompl::tools::Benchmark benchmark(ss, "ompl-hnt bench " + scene->name());
+            for (const auto& p : planners)
+                benchmark.addPlanner(p);
+            // Benchmark runs every planner on run indices 0..n-1 in turn: run j of planner p is query j.
+            std::size_t started = 0;
+            const std::size_t n = queries.size();
+            std::vector<std::vector<Outcome>> outcomes(planners.size(), std::vector<Outcome>(n));
+            Progress progress("bench", planners.size() * n);
+            benchmark.setPreRunEvent([&](const ob::PlannerPtr&) { setQuery(started++ % n); });
+            benchmark.setPostRunEvent(
+                [&](const ob::PlannerPtr& planner, ompl::tools::Benchmark::RunProperties& properties)
+                {
+                    const std::size_t q = (started - 1) % n;
+                    properties["query INTEGER"] = std::to_string(q);
+                    outcomes[(started - 1) / n][q] = readRun(planner->getName(), properties, o.timeLimit);
+                    progress.add();
+                });
+            ompl::tools::Benchmark::Request request(o.timeLimit, 8192.0, static_cast<unsigned>(n), 0.05,
+                                                    false, false, true);
+            benchmark.benchmark(request);
+            progress.finish();
+            if (!o.log.empty())
+                writeStreamAtomically(o.log, [&](std::ostream& out) { benchmark.saveResultsToStream(out); });
+
+            const auto fmmAt = std::find(names.begin(), names.end(), "FMM");
+            const std::vector<Outcome>* fmm =
+                fmmAt == names.end() ? nullptr : &outcomes[fmmAt - names.begin()];
+            std::vector<std::size_t> all(n), hard;
+            std::iota(all.begin(), all.end(), 0);
+            for (std::size_t q = 0; fmm && q < n; ++q)
+                if ((*fmm)[q].success &&
+                    (*fmm)[q].length >= 1.5 * (queries[q].goal - queries[q].start).norm())
+                    hard.push_back(q);
+
+            nlohmann::json results;
+            for (std::size_t p = 0; p < planners.size(); ++p)
+            {
+                nlohmann::json j = summarise(outcomes[p], all, fmm);
+                j["hard"] = fmm ? summarise(outcomes[p], hard, fmm) : nlohmann::json();
+                if (const auto hnt = std::dynamic_pointer_cast<HNTFields>(planners[p]))
+                {
+                    // The same queries in one batched call: the amortised cost per query.
+                    hnt->clear();
+                    const auto start = std::chrono::steady_clock::now();
+                    const auto batch = hnt->planBatch(
+                        queries, ob::timedPlannerTerminationCondition(o.timeLimit * double(n)));
+                    const double seconds = secondsSince(start);
+                    const auto reached =
+                        std::count_if(batch.begin(), batch.end(), [](const auto& r) { return r.reached; });
+                    j["batched_time_per_query_s"] = seconds / double(n);
+                    j["batched_success_rate"] = double(reached) / double(n);
+                }
+                results[names[p]] = j;
+            }
+            const nlohmann::json out{{"scene", scene->name()},
+                                     {"model", o.model},
+                                     {"queries", n},
+                                     {"hard_queries", hard.size()},
+                                     {"time_limit_s", o.timeLimit},
+                                     {"seed", o.seed},
+                                     {"log", o.log},
+                                     {"planners", results}};
+            if (o.json)
+            {
+                std::cout << out.dump(2) << "\n";
+                return;
+            }
+            std::printf("%s: %zu queries (%zu hard), %.0f s limit\n\n%-20s %8s %8s %11s %11s %9s %9s\n",
+                        scene->name().c_str(), n, hard.size(), o.timeLimit, "planner", "success", "hard",
+                        "median [s]", "mean [s]", "length", "vs FMM");
+            for (const auto& name : names)
+            {
+                const auto& r = results[name];
+                std::printf(
+                    "%-20s %7.1f%% %7.1f%% %11.4f %11.4f %9.3f %9s\n", name.c_str(),
+                    100 * r["success_rate"].get<double>(),
+                    r["hard"].is_null() ? 0.0 : 100 * r["hard"]["success_rate"].get<double>(),
+                    r["time_median_s"].get<double>(), r["time_mean_s"].get<double>(),
+                    r["length_mean"].get<double>(),
+                    r["length_ratio_fmm_mean"].is_null()
+                        ? "-"
+                        : std::to_string(r["length_ratio_fmm_mean"].get<double>()).substr(0, 5).c_str());
+            }
+        }
+    }  // namespace
+
+    void addBenchCommand(CLI::App& app)
+    {
+        auto o = std::make_shared<BenchOptions>();
+        CLI::App* cmd = app.add_subcommand(
+            "bench",
+            "Benchmark HNTFields against OMPL planners and FMM on random queries (ompl::tools::Benchmark)");
+        addSceneArgument(*cmd, o->scene);
+        cmd->add_option("--model", o->model, "Model file (.hnt) trained on this scene")->required();
+        cmd->add_option("--roadmap", o->roadmap, "Its roadmap (default: the model's path + r)");
+        cmd->add_option("--queries", o->queries, "Random start-goal queries")
+            ->capture_default_str()
+            ->check(CLI::Range(1, 100000));
+        cmd->add_option("--planners", o->planners,
+                        "Comma-separated: HNTFields (guided), HNTFields-mpc, HNTFields-gradient, RRTConnect, "
+                        "LazyPRM, PRMstar, RRTstar, BITstar, AITstar, FMM")
+            ->capture_default_str();
+        cmd->add_option("--time-limit", o->timeLimit, "Seconds per query and planner")
+            ->capture_default_str()
+            ->check(CLI::PositiveNumber);
+        cmd->add_option("--seed", o->seed, "Seed of the queries")->capture_default_str();
+        cmd->add_option("--log", o->log, "Write OMPL's benchmark log (for ompl_benchmark_statistics)");
+        cmd->add_option("--set", o->settings,
+                        "HNTFields parameter, PARAM=VALUE (repeatable), e.g. samples=32");
+        cmd->add_flag("--json", o->json,
+                      "Print JSON (planners.NAME.success_rate, time_median_s, time_mean_s, time_sd_s, "
+                      "length_mean, length_ratio_fmm_mean, hard, batched_time_per_query_s; queries)");
+        cmd->callback([o] { runBench(*o); });
+    }
+}  // namespace ompl_hnt::cli

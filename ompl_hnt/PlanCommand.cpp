@@ -1,0 +1,105 @@
+#include <ompl/geometric/SimpleSetup.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include "Cli.h"
+#include "ompl_hnt/geometry/SceneLoader.h"
+#include "ompl_hnt/ompl/SceneSpace.h"
+#include "ompl_hnt/render/FieldPictures.h"
+
+namespace ompl_hnt::cli
+{
+    namespace
+    {
+        namespace ob = ompl::base;
+
+        struct PlanOptions
+        {
+            std::string scene, model, roadmap, start, goal, png, inference = "guided";
+            double timeLimit = 10.0;
+            std::vector<std::string> settings;
+            bool json = false;
+        };
+
+        void runPlan(const PlanOptions& o)
+        {
+            const auto scene = loadScene(o.scene);
+            const Eigen::VectorXd start = parsePoint(o.start, "--start"), goal = parsePoint(o.goal, "--goal");
+            scene->checkFreeState(start, "start");
+            scene->checkFreeState(goal, "goal");
+            const ob::SpaceInformationPtr si = makeSpaceInformation(scene);
+            const auto planner = makeHNTFields(si, o.model, o.roadmap, o.inference, o.settings);
+
+            ompl::geometric::SimpleSetup ss(si);
+            ob::ScopedState<> s(si), g(si);
+            vectorToState(start, s.get());
+            vectorToState(goal, g.get());
+            ss.setStartAndGoalStates(s, g);
+            ss.setPlanner(planner);
+            const ob::PlannerStatus status = ss.solve(o.timeLimit);
+            std::vector<Eigen::VectorXd> path;
+            if (ss.haveSolutionPath())
+                for (std::size_t i = 0; i < ss.getSolutionPath().getStateCount(); ++i)
+                    path.push_back(stateToVector(ss.getSolutionPath().getState(i), scene->dimension()));
+            const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
+            if (!o.png.empty())
+            {
+                auto picture = drawSpeedField(
+                    SpeedField(scene, planner->timeField()->model().dMin, planner->timeField()->model().dMax),
+                    scene->dimension() == 3 ? goal[2] : 0.0);
+                if (planner->roadmap())
+                    drawRoadmap(*picture, *planner->roadmap());
+                drawPath(*picture, path, {1.0, 0.35, 0.1});
+                picture->label("HNTFields (" + o.inference + "): " + status.asString());
+                picture->save(o.png);
+            }
+            ob::PlannerData data(si);
+            planner->getPlannerData(data);
+            nlohmann::json out{{"solved", bool(status)},
+                               {"exact", exact},
+                               {"status", status.asString()},
+                               {"time_s", ss.getLastPlanComputationTime()},
+                               {"length", pathLength(path)},
+                               {"inference", o.inference},
+                               {"mpc_steps", std::stoul(data.properties["mpc steps INTEGER"])},
+                               {"fallbacks", std::stoul(data.properties["fallbacks INTEGER"])},
+                               {"path", nlohmann::json::array()}};
+            for (const auto& q : path)
+                out["path"].push_back(toJson(q));
+            if (o.json)
+            {
+                std::cout << out.dump(2) << "\n";
+                return;
+            }
+            std::printf("%s in %.4f s: %zu states, length %.3f (%s MPC steps, %s fallbacks)\n",
+                        status.asString().c_str(), ss.getLastPlanComputationTime(), path.size(),
+                        pathLength(path), data.properties["mpc steps INTEGER"].c_str(),
+                        data.properties["fallbacks INTEGER"].c_str());
+            if (!o.png.empty())
+                std::printf("picture: %s\n", o.png.c_str());
+        }
+    }  // namespace
+
+    void addPlanCommand(CLI::App& app)
+    {
+        auto o = std::make_shared<PlanOptions>();
+        CLI::App* cmd = app.add_subcommand("plan", "Plan one query with the HNTFields planner");
+        addSceneArgument(*cmd, o->scene);
+        cmd->add_option("--model", o->model, "Model file (.hnt) trained on this scene")->required();
+        cmd->add_option("--roadmap", o->roadmap,
+                        "Its roadmap (default: the model's path + r, as train writes)");
+        cmd->add_option("--start", o->start, "Start, x,y[,z]")->required();
+        cmd->add_option("--goal", o->goal, "Goal, x,y[,z]")->required();
+        cmd->add_option("--inference", o->inference, "guided (roadmap + MPC), mpc or gradient")
+            ->capture_default_str();
+        cmd->add_option("--time-limit", o->timeLimit, "Seconds")
+            ->capture_default_str()
+            ->check(CLI::PositiveNumber);
+        cmd->add_option("--png", o->png, "Draw the path over the speed field and roadmap");
+        cmd->add_option("--set", o->settings,
+                        "HNTFields parameter, PARAM=VALUE (repeatable), e.g. samples=32");
+        cmd->add_flag("--json", o->json, "Print JSON (keys: solved, exact, time_s, length, path, ...)");
+        cmd->callback([o] { runPlan(*o); });
+    }
+}  // namespace ompl_hnt::cli

@@ -1,0 +1,294 @@
+#include <gtest/gtest.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/goals/GoalStates.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+
+#include "TestUtil.h"
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/geometry/FreeStateSampler.h"
+#include "ompl_hnt/geometry/SceneLoader.h"
+#include "ompl_hnt/ompl/HNTFields.h"
+#include "ompl_hnt/ompl/SceneSpace.h"
+#include "ompl_hnt/ompl/TimeFieldObjective.h"
+#include "ompl_hnt/roadmap/PairGenerator.h"
+#include "ompl_hnt/train/Trainer.h"
+
+using namespace ompl_hnt;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+    /** A 2x2-room building with its roadmap and a briefly trained field, shared by the tests (a few
+        seconds to build). The planner must work with an imperfect field: guided inference leans on the
+        roadmap. */
+    struct Trained
+    {
+        std::shared_ptr<const Scene> scene = loadScene("gen:rooms2d?rows=2&cols=2&seed=3");
+        std::shared_ptr<const SpeedField> speed = std::make_shared<SpeedField>(scene);
+        std::shared_ptr<const SphereRoadmap> roadmap = SphereRoadmap::build(speed);
+        std::shared_ptr<const TimeField> field;
+
+        Trained()
+        {
+            PairOptions po;
+            po.pairs = 4000;
+            po.sources = 64;
+            auto data = std::make_shared<PairDataset>(PairGenerator(roadmap).generate(po));
+            nn::Architecture a;
+            a.frequencies = 16;
+            a.blocks = 1;
+            a.headWidth = 16;
+            nn::TimeNetwork<float> net(a);
+            TrainerOptions to;
+            to.epochs = 10;
+            to.batch = 500;
+            to.learningRate = 3e-3;
+            Trainer(data, Normalisation::of(scene->bounds()), to).train(net);
+            field = std::make_shared<TimeField>(
+                TimeFieldModel::fromNetwork(net, scene->bounds(), speed->dMin(), speed->dMax()));
+        }
+
+        static const Trained& get()
+        {
+            static const Trained trained;
+            return trained;
+        }
+    };
+
+    ob::ScopedState<> state(const ob::SpaceInformationPtr& si, double x, double y)
+    {
+        ob::ScopedState<> s(si);
+        s[0] = x;
+        s[1] = y;
+        return s;
+    }
+
+    /** Far corners of the building: the query crosses rooms. */
+    void setFarQuery(og::SimpleSetup& ss, const Scene& scene)
+    {
+        const auto hi = scene.bounds().hi();
+        ss.setStartAndGoalStates(state(ss.getSpaceInformation(), 1.5, 1.5),
+                                 state(ss.getSpaceInformation(), hi[0] - 1.5, hi[1] - 1.5));
+    }
+
+    std::shared_ptr<HNTFields> planner(const ob::SpaceInformationPtr& si,
+                                       const std::string& inference = "guided")
+    {
+        const Trained& t = Trained::get();
+        auto p = std::make_shared<HNTFields>(si, t.field, t.roadmap);
+        p->setInference(inference);
+        return p;
+    }
+}  // namespace
+
+TEST(HNTFields, GuidedSolvesACrossRoomQueryWithAValidPathAndAgainAfterClear)
+{
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    og::SimpleSetup ss(si);
+    auto p = planner(si);
+    ss.setPlanner(p);
+    setFarQuery(ss, *t.scene);
+    for (int round = 0; round < 2; ++round)
+    {
+        ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION) << "round " << round;
+        const og::PathGeometric& path = ss.getSolutionPath();
+        EXPECT_TRUE(path.check());
+        EXPECT_TRUE(si->equalStates(path.getState(0), ss.getProblemDefinition()->getStartState(0)));
+        EXPECT_TRUE(
+            ss.getProblemDefinition()->getGoal()->isSatisfied(path.getState(path.getStateCount() - 1)));
+        ob::PlannerData data(si);
+        p->getPlannerData(data);
+        EXPECT_EQ(data.numStartVertices(), 1u);
+        EXPECT_EQ(data.numGoalVertices(), 1u);
+        EXPECT_EQ(data.numVertices(), path.getStateCount());
+        EXPECT_TRUE(data.properties.count("mpc steps INTEGER"));
+        ss.clear();
+    }
+}
+
+TEST(HNTFields, EveryExactPathOverRandomQueriesIsValid)
+{
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    auto p = planner(si);
+    p->setup();
+    FreeStateSampler sampler(t.scene, 7, t.speed->dMin());
+    std::vector<FieldInference::Query> queries;
+    for (int i = 0; i < 30; ++i)
+        queries.push_back({sampler.sample(), sampler.sample()});
+    const auto results = p->planBatch(queries, ob::timedPlannerTerminationCondition(30.0));
+    ASSERT_EQ(results.size(), queries.size());
+    int reached = 0;
+    for (std::size_t i = 0; i < results.size(); ++i)
+    {
+        const auto& path = results[i].path;
+        ASSERT_GE(path.size(), 1u);
+        EXPECT_TRUE(path.front().isApprox(queries[i].start));
+        for (std::size_t k = 1; k < path.size(); ++k)
+            EXPECT_TRUE(t.scene->isSegmentValid(path[k - 1], path[k])) << "query " << i << " segment " << k;
+        if (results[i].reached)
+        {
+            ++reached;
+            EXPECT_TRUE(path.back().isApprox(queries[i].goal));
+        }
+    }
+    EXPECT_GE(reached, 29);  // the roadmap has one component: guided inference should always arrive
+}
+
+TEST(HNTFields, PureFieldModesReturnValidPathsOrHonestApproximations)
+{
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    for (const std::string mode : {"mpc", "gradient"})
+    {
+        og::SimpleSetup ss(si);
+        ss.setPlanner(planner(si, mode));
+        setFarQuery(ss, *t.scene);
+        const ob::PlannerStatus status = ss.solve(5.0);
+        ASSERT_TRUE(status == ob::PlannerStatus::EXACT_SOLUTION ||
+                    status == ob::PlannerStatus::APPROXIMATE_SOLUTION || status == ob::PlannerStatus::ABORT)
+            << mode << ": " << status.asString();
+        if (ss.haveSolutionPath())
+        {
+            EXPECT_TRUE(ss.getSolutionPath().check()) << mode;
+        }
+        if (status == ob::PlannerStatus::EXACT_SOLUTION)
+        {
+            EXPECT_FALSE(ss.getProblemDefinition()->hasApproximateSolution());
+        }
+    }
+}
+
+TEST(HNTFields, ParametersRoundTripAndRejectNonsense)
+{
+    auto si = makeSpaceInformation(Trained::get().scene);
+    auto p = planner(si);
+    ob::ParamSet& params = p->params();
+    for (const char* name : {"inference", "samples", "horizon", "step", "noise", "temperature", "patience",
+                             "max_steps", "shortcut", "seed", "model_path", "roadmap_path"})
+        EXPECT_TRUE(params.hasParam(name)) << name;
+    EXPECT_TRUE(params.setParam("samples", "32"));
+    EXPECT_EQ(p->getSamples(), 32u);
+    EXPECT_EQ(params.getParam("samples")->getValue(), "32");
+    EXPECT_TRUE(params.setParam("inference", "mpc"));
+    EXPECT_EQ(p->getInference(), "mpc");
+    EXPECT_THROW(params.setParam("inference", "teleport"), ArgumentError);
+    EXPECT_EQ(p->getInference(), "mpc");
+    p->setSamples(1);
+    EXPECT_THROW(p->setup(), ArgumentError);
+}
+
+TEST(HNTFields, InvalidStartAndGoalGetTheirStatuses)
+{
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    og::SimpleSetup ss(si);
+    ss.setPlanner(planner(si));
+    ss.setStartAndGoalStates(state(si, 0.05, 0.05), state(si, 3, 3));  // start inside the outer wall
+    EXPECT_EQ(ss.solve(1.0), ob::PlannerStatus::INVALID_START);
+    ss.setStartAndGoalStates(state(si, 3, 3), state(si, 0.05, 0.05));
+    EXPECT_EQ(ss.solve(1.0), ob::PlannerStatus::INVALID_GOAL);
+}
+
+TEST(HNTFields, SeveralStartsAndASampleableGoalRegion)
+{
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->addStartState(state(si, 1.5, 1.5));
+    pdef->addStartState(state(si, 3.0, 2.0));
+    auto goals = std::make_shared<ob::GoalStates>(si);
+    const auto hi = t.scene->bounds().hi();
+    goals->addState(state(si, hi[0] - 1.5, hi[1] - 1.5));
+    goals->addState(state(si, hi[0] - 2.5, 1.5));
+    pdef->setGoal(goals);
+    auto p = planner(si);
+    p->setProblemDefinition(pdef);
+    p->setup();
+    ASSERT_EQ(p->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+    EXPECT_TRUE(path->check());
+    EXPECT_TRUE(goals->isSatisfied(path->getState(path->getStateCount() - 1)));
+}
+
+TEST(HNTFields, ModelAndSpaceMismatchFailsInSetup)
+{
+    const Trained& t = Trained::get();
+    auto other = makeSpaceInformation(loadScene("gen:rooms2d?rows=3&cols=3&seed=1"));  // other bounds
+    auto p = std::make_shared<HNTFields>(other, t.field, t.roadmap);
+    EXPECT_THROW(p->setup(), ArgumentError);
+    auto threeD = makeSpaceInformation(loadScene("gen:building3d?floors=2&rows=1&cols=2&seed=1"));
+    EXPECT_THROW(std::make_shared<HNTFields>(threeD, t.field, t.roadmap)->setup(), ArgumentError);
+    auto noModel = std::make_shared<HNTFields>(makeSpaceInformation(t.scene));
+    EXPECT_THROW(noModel->setup(), ArgumentError);
+    auto missing = std::make_shared<HNTFields>(makeSpaceInformation(t.scene));
+    missing->setModelPath("/nonexistent/model.hnt");
+    EXPECT_THROW(missing->setup(), FileError);
+}
+
+TEST(HNTFields, LoadsModelAndRoadmapFromFiles)
+{
+    const Trained& t = Trained::get();
+    test::TempDir dir;
+    const std::string model = dir.path("m.hnt");
+    t.field->model().save(model);
+    t.roadmap->save(HNTFields::roadmapPathFor(model));
+    auto si = makeSpaceInformation(t.scene);
+    og::SimpleSetup ss(si);
+    auto p = std::make_shared<HNTFields>(si);
+    ASSERT_TRUE(p->params().setParam("model_path", model));
+    ss.setPlanner(p);
+    setFarQuery(ss, *t.scene);
+    EXPECT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(p->roadmap()->size(), t.roadmap->size());
+}
+
+TEST(HNTFields, BenchmarkRunsItThreeTimes)
+{
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    og::SimpleSetup ss(si);
+    setFarQuery(ss, *t.scene);
+    ompl::tools::Benchmark benchmark(ss, "test");
+    benchmark.addPlanner(planner(si));
+    benchmark.benchmark(ompl::tools::Benchmark::Request(5.0, 4096.0, 3, 0.05, false, false, false));
+    const auto& runs = benchmark.getRecordedExperimentData().planners.at(0).runs;
+    ASSERT_EQ(runs.size(), 3u);
+    for (const auto& run : runs)
+    {
+        EXPECT_EQ(run.at("solved BOOLEAN"), "1");
+        EXPECT_EQ(run.at("correct solution BOOLEAN"), "1");
+        EXPECT_TRUE(run.count("mpc steps INTEGER"));
+    }
+}
+
+TEST(TimeFieldObjective, HeuristicComesFromTheFieldAndInformedRRTstarUsesIt)
+{
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    auto objective = std::make_shared<TimeFieldObjective>(si, t.field, 1.0, true);
+    const auto a = state(si, 1.5, 1.5), b = state(si, 6.0, 6.0);
+    const double expected = std::max((Eigen::Vector2d(6, 6) - Eigen::Vector2d(1.5, 1.5)).norm(),
+                                     t.field->time(Eigen::Vector2d(1.5, 1.5), Eigen::Vector2d(6, 6)));
+    EXPECT_NEAR(objective->motionCostHeuristic(a.get(), b.get()).value(), expected, 1e-9);
+    ob::GoalState goal(si);
+    goal.setState(b);
+    EXPECT_TRUE(objective->hasCostToGoHeuristic());
+    EXPECT_NEAR(objective->costToGo(a.get(), &goal).value(), expected, 1e-9);
+    EXPECT_THROW(TimeFieldObjective(si, t.field, 0.0), ArgumentError);
+
+    EXPECT_NEAR(TimeFieldObjective(si, t.field).motionCostHeuristic(a.get(), b.get()).value(),
+                si->distance(a.get(), b.get()), 1e-9);  // edges keep the Euclidean lower bound by default
+
+    // Informed RRT* prunes with the learned cost-to-go and must still find its way.
+    og::SimpleSetup ss(si);
+    setFarQuery(ss, *t.scene);
+    ss.setOptimizationObjective(std::make_shared<TimeFieldObjective>(si, t.field));
+    ss.setPlanner(std::make_shared<og::InformedRRTstar>(si));
+    EXPECT_EQ(ss.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(ss.getSolutionPath().check());
+}
