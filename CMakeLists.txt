@@ -76,6 +76,7 @@ add_library(ompl_hnt SHARED
   src/nn/TimeField.cpp
   src/train/Loss.cpp
   src/train/Trainer.cpp
+  src/train/Pipeline.cpp
   src/train/Evaluation.cpp
   src/ompl/SceneValidityChecker.cpp
   src/ompl/ClearanceMotionValidator.cpp

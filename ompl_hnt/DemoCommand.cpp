@@ -12,8 +12,10 @@
 #include "ompl_hnt/geometry/SceneLoader.h"
 #include "ompl_hnt/geometry/SceneStatistics.h"
 #include "ompl_hnt/ompl/FMMPlanner.h"
+#include "ompl_hnt/ompl/HNTFields.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
 #include "ompl_hnt/render/FieldPictures.h"
+#include "ompl_hnt/train/Pipeline.h"
 #include "ompl_hnt/util/AtomicFile.h"
 #include "ompl_hnt/util/Progress.h"
 
@@ -24,13 +26,20 @@ namespace ompl_hnt::cli
         namespace ob = ompl::base;
         namespace og = ompl::geometric;
 
+        // Default training: the library defaults within a budget that keeps the demo under 5 minutes.
         struct DemoOptions
         {
             std::string scene = "gen:rooms2d?rows=3&cols=3&seed=1";
             std::string out = "demo-out";
-            int queries = 20;
+            int queries = 100;
             std::uint64_t seed = 1;
             double timeLimit = 10.0;
+            PipelineOptions training = []
+            {
+                PipelineOptions p;
+                p.trainer.timeBudget = 180;
+                return p;
+            }();
             bool json = false;
         };
 
@@ -97,31 +106,77 @@ namespace ompl_hnt::cli
                 {"length_mean", successes ? length / successes : 0.0}};
         }
 
+        /** Trains the default model (progress bars) and saves it with its roadmap into the output folder. */
+        TrainedField train(const std::shared_ptr<const Scene>& scene, const DemoOptions& o)
+        {
+            PipelineOptions p = o.training;
+            p.progress = !o.json;
+            TrainedField trained = trainTimeField(scene, p);
+            trained.model.save(o.out + "/model.hnt");
+            trained.roadmap->save(HNTFields::roadmapPathFor(o.out + "/model.hnt"));
+            if (!o.json)
+                std::printf("trained in %.1f s (%zu steps, %.1f ms/step), saved %s/model.hnt\n",
+                            trained.report.seconds, trained.report.steps, trained.report.stepMilliseconds,
+                            o.out.c_str());
+            return trained;
+        }
+
+        std::vector<std::string> drawPictures(const DemoOptions& o, const SpeedField& speed,
+                                              const TimeField& field, const SphereRoadmap& roadmap,
+                                              const FMMPlanner& fmm, const std::vector<Query>& queries,
+                                              const std::vector<std::vector<Outcome>>& outcomes)
+        {
+            const double z = speed.scene().dimension() == 3 ? queries.back().goal[2] : 0.0;
+            const std::vector<std::string> files{o.out + "/scene.png", o.out + "/roadmap.png",
+                                                 o.out + "/field.png", o.out + "/paths.png"};
+            drawSpeedField(speed, z)->save(files[0]);
+            auto withRoadmap = drawSpeedField(speed, z);
+            drawRoadmap(*withRoadmap, roadmap);
+            withRoadmap->label(std::to_string(roadmap.size()) + " roadmap spheres");
+            withRoadmap->save(files[1]);
+            // The FMM planner keeps the field of the last goal it solved: draw that query.
+            drawLearnedBesideFmm(field, speed, queries.back().goal)->save(files[2]);
+            auto paths = drawSpeedField(speed, z);
+            if (fmm.timeGrid())
+                drawTimeContours(*paths, *fmm.timeGrid(), z);
+            const std::vector<Colour> colours{{1.0, 0.35, 0.1}, {0.1, 0.8, 1.0}, {0.9, 0.9, 0.9}};
+            for (std::size_t p = 0; p < outcomes.size(); ++p)
+                drawPath(*paths, outcomes[p].back().path, colours[p]);
+            paths->label("HNTFields (orange), RRTConnect (cyan), FMM (white); T contours of FMM");
+            paths->save(files[3]);
+            return files;
+        }
+
         void runDemo(const DemoOptions& o)
         {
             const auto scene = loadScene(o.scene);
             const SceneStatistics stats = computeSceneStatistics(*scene);
-            auto field = std::make_shared<const SpeedField>(scene);
+            auto speed = std::make_shared<const SpeedField>(scene);
             std::filesystem::create_directories(o.out);
             if (!o.json)
                 std::printf("scene %s: %zuD, %zu obstacles, %.1f %% free, %d component(s)\n",
                             scene->name().c_str(), scene->dimension(), scene->obstacleCount(),
                             100 * stats.freeFraction, stats.components);
+            const TrainedField trained = train(scene, o);
+            const auto field = std::make_shared<const TimeField>(trained.model);
 
-            FreeStateSampler sampler(scene, o.seed, field->dMin());
+            FreeStateSampler sampler(scene, o.seed, speed->dMin());
             std::vector<Query> queries;
             for (int i = 0; i < o.queries; ++i)
                 queries.push_back({sampler.sample(), sampler.sample()});
 
             const ob::SpaceInformationPtr si = makeSpaceInformation(scene);
-            auto fmm = std::make_shared<FMMPlanner>(si, field, defaultFmmResolution(*scene));
+            auto fmm = std::make_shared<FMMPlanner>(si, speed, defaultFmmResolution(*scene));
             const std::vector<std::pair<ob::PlannerPtr, bool>> planners{
-                {fmm, false}, {std::make_shared<og::RRTConnect>(si), true}};
+                {std::make_shared<HNTFields>(si, field, trained.roadmap), false},
+                {std::make_shared<og::RRTConnect>(si), true},
+                {fmm, false}};
             nlohmann::json results;
             std::vector<std::vector<Outcome>> outcomes(planners.size());
             for (std::size_t p = 0; p < planners.size(); ++p)
             {
-                Progress progress(planners[p].first->getName(), queries.size());
+                Progress progress(planners[p].first->getName(), queries.size(),
+                                  !o.json && Progress::stderrIsTerminal());
                 for (const Query& q : queries)
                 {
                     outcomes[p].push_back(plan(si, planners[p].first, q, o.timeLimit, planners[p].second));
@@ -129,25 +184,20 @@ namespace ompl_hnt::cli
                 }
                 results[planners[p].first->getName()] = summarise(outcomes[p]);
             }
+            const auto pictures = drawPictures(o, *speed, *field, *trained.roadmap, *fmm, queries, outcomes);
 
-            // The FMM planner caches the field of the last goal it solved: draw that query.
-            const double z = scene->dimension() == 3 ? queries.back().goal[2] : 0.0;
-            auto speedPicture = drawSpeedField(*field, z);
-            speedPicture->save(o.out + "/speed.png");
-            auto picture = drawSpeedField(*field, z);
-            if (fmm->timeGrid())
-                drawTimeContours(*picture, *fmm->timeGrid(), z);
-            const std::vector<Colour> colours{{1.0, 0.35, 0.1}, {0.1, 0.8, 1.0}};
-            for (std::size_t p = 0; p < planners.size(); ++p)
-                drawPath(*picture, outcomes[p].back().path, colours[p]);
-            picture->label("FMM (orange) and RRTConnect (cyan), T contours of the FMM field");
-            picture->save(o.out + "/paths.png");
-
-            nlohmann::json summary{{"scene", scene->name()},
-                                   {"queries", o.queries},
-                                   {"time_limit_s", o.timeLimit},
-                                   {"planners", results},
-                                   {"pictures", {o.out + "/speed.png", o.out + "/paths.png"}}};
+            const nlohmann::json summary{{"scene", scene->name()},
+                                         {"queries", o.queries},
+                                         {"time_limit_s", o.timeLimit},
+                                         {"training",
+                                          {{"seconds", trained.report.seconds},
+                                           {"steps", trained.report.steps},
+                                           {"step_ms", trained.report.stepMilliseconds},
+                                           {"final_loss", trained.report.finalLoss},
+                                           {"roadmap_nodes", trained.roadmap->size()},
+                                           {"model", o.out + "/model.hnt"}}},
+                                         {"planners", results},
+                                         {"pictures", pictures}};
             writeStreamAtomically(o.out + "/summary.json",
                                   [&](std::ostream& out) { out << summary.dump(2) << "\n"; });
             if (o.json)
@@ -160,18 +210,21 @@ namespace ompl_hnt::cli
                 std::printf("%-12s %7.0f%% %12.4f %12.3f\n", name.c_str(),
                             100 * r["success_rate"].get<double>(), r["time_median_s"].get<double>(),
                             r["length_mean"].get<double>());
-            std::printf("\npictures: %s/speed.png (speed field S*), %s/paths.png (time field and paths)\n",
-                        o.out.c_str(), o.out.c_str());
+            std::printf(
+                "\npictures in %s/: scene.png (S*), roadmap.png, field.png (learned T beside FMM's), "
+                "paths.png\n",
+                o.out.c_str());
         }
     }  // namespace
 
     void addDemoCommand(CLI::App& app)
     {
         auto options = std::make_shared<DemoOptions>();
-        CLI::App* cmd =
-            app.add_subcommand("demo",
-                               "Generate a multi-room scene, plan queries with FMM and RRTConnect, "
-                               "compare them and draw pictures into demo-out/");
+        CLI::App* cmd = app.add_subcommand(
+            "demo",
+            "Generate a multi-room scene, build its roadmap, train a time field, plan "
+            "queries with HNTFields, RRTConnect and FMM, compare them and draw pictures into "
+            "demo-out/");
         cmd->add_option("--scene", options->scene, "Scene (default: the 3x3-room building)")
             ->capture_default_str();
         cmd->add_option("--out", options->out, "Output folder")->capture_default_str();
@@ -182,6 +235,15 @@ namespace ompl_hnt::cli
         cmd->add_option("--time-limit", options->timeLimit, "Seconds per query and planner")
             ->capture_default_str()
             ->check(CLI::PositiveNumber);
+        cmd->add_option("--epochs", options->training.trainer.epochs, "Training epochs")
+            ->capture_default_str()
+            ->check(CLI::Range(1, 1000000));
+        cmd->add_option("--pairs", options->training.pairs.pairs, "Training pairs")
+            ->capture_default_str()
+            ->check(CLI::Range(1, 100000000));
+        cmd->add_option("--train-seconds", options->training.trainer.timeBudget,
+                        "Training time budget (0: none)")
+            ->capture_default_str();
         cmd->add_flag("--json", options->json, "Print the summary as JSON");
         cmd->callback([options] { runDemo(*options); });
     }

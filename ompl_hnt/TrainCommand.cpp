@@ -6,9 +6,7 @@
 #include "ompl_hnt/geometry/SceneLoader.h"
 #include "ompl_hnt/nn/TimeFieldModel.h"
 #include "ompl_hnt/ompl/HNTFields.h"
-#include "ompl_hnt/roadmap/PairGenerator.h"
-#include "ompl_hnt/train/Trainer.h"
-#include "ompl_hnt/util/Progress.h"
+#include "ompl_hnt/train/Pipeline.h"
 
 namespace ompl_hnt::cli
 {
@@ -17,61 +15,27 @@ namespace ompl_hnt::cli
         struct TrainOptions
         {
             std::string scene, out, mode = "full", weighting = "uniform", output = "sigmoid";
-            std::size_t pairs = 50000, nodes = 5000;
-            TrainerOptions trainer;
-            nn::Architecture architecture;
+            PipelineOptions pipeline;
             bool json = false;
         };
 
         void runTrain(TrainOptions o)
         {
-            o.trainer.mode = parseTrainingMode(o.mode);
-            o.trainer.check();
-            const auto scene = loadScene(o.scene);
-            const auto field = std::make_shared<const SpeedField>(scene);
-            SphereRoadmapOptions ro;
-            ro.maxNodes = o.nodes;
-            ro.seed = o.trainer.seed;
-            std::shared_ptr<const SphereRoadmap> roadmap;
-            {
-                Progress progress("roadmap", ro.maxNodes);
-                roadmap = SphereRoadmap::build(field, ro, &progress);
-            }
-            PairOptions po;
-            po.pairs = o.pairs;
-            po.seed = o.trainer.seed;
+            PipelineOptions& p = o.pipeline;
+            p.trainer.mode = parseTrainingMode(o.mode);
             if (o.weighting != "uniform" && o.weighting != "volume")
                 throw ArgumentError("--weighting must be uniform or volume, not '" + o.weighting + "'");
-            po.weighting = o.weighting == "volume" ? NodeWeighting::Volume : NodeWeighting::Uniform;
-            std::shared_ptr<PairDataset> data;
-            {
-                Progress progress("pairs", po.pairs);
-                data = std::make_shared<PairDataset>(PairGenerator(roadmap).generate(po, &progress));
-            }
+            p.pairs.weighting = o.weighting == "volume" ? NodeWeighting::Volume : NodeWeighting::Uniform;
             if (o.output != "exp" && o.output != "sigmoid")
                 throw ArgumentError("--output must be exp or sigmoid, not '" + o.output + "'");
-            o.architecture.output =
+            p.architecture.output =
                 o.output == "exp" ? nn::OutputForm::Exponential : nn::OutputForm::InverseSigmoid;
-            o.architecture.dimension = static_cast<std::uint32_t>(scene->dimension());
-            o.architecture.seed = o.trainer.seed;
-            nn::TimeNetwork<float> net(o.architecture);
-            const Trainer trainer(data, Normalisation::of(scene->bounds()), o.trainer);
-            const std::size_t steps =
-                o.trainer.epochs * ((data->size() + o.trainer.batch - 1) / o.trainer.batch);
-            TrainingReport report;
-            {
-                Progress progress("train (" + o.mode + ")", steps);
-                report = trainer.train(net, &progress);
-            }
-            TimeFieldModel model =
-                TimeFieldModel::fromNetwork(net, scene->bounds(), field->dMin(), field->dMax());
-            model.scene = scene->name();
-            model.mode = o.mode;
-            model.pairs = data->size();
-            model.epochs = report.epochs;
-            model.trainSeconds = report.seconds;
-            model.save(o.out);
-            roadmap->save(HNTFields::roadmapPathFor(o.out));
+            p.progress = true;
+            const auto scene = loadScene(o.scene);
+            const TrainedField trained = trainTimeField(scene, p);
+            const TrainingReport& report = trained.report;
+            trained.model.save(o.out);
+            trained.roadmap->save(HNTFields::roadmapPathFor(o.out));
             if (report.stopReason == "diverged")
                 std::fprintf(stderr,
                              "ompl-hnt: warning: training diverged after %zu steps; saved the last good "
@@ -80,7 +44,7 @@ namespace ompl_hnt::cli
             if (o.json)
             {
                 const nlohmann::json out{{"mode", o.mode},
-                                         {"pairs", data->size()},
+                                         {"pairs", trained.pairs},
                                          {"epochs", report.epochs},
                                          {"steps", report.steps},
                                          {"train_time_s", report.seconds},
@@ -93,8 +57,8 @@ namespace ompl_hnt::cli
                                            {"roadmap", report.lastTerms.roadmap}}},
                                          {"stop_reason", report.stopReason},
                                          {"rollbacks", report.rollbacks},
-                                         {"roadmap_nodes", roadmap->size()},
-                                         {"parameters", net.parameters().size()},
+                                         {"roadmap_nodes", trained.roadmap->size()},
+                                         {"parameters", trained.model.parameters.size()},
                                          {"out", o.out},
                                          {"roadmap", HNTFields::roadmapPathFor(o.out)}};
                 std::cout << out.dump(2) << "\n";
@@ -103,7 +67,7 @@ namespace ompl_hnt::cli
             std::printf(
                 "trained %s on %s: %zu pairs, %zu epochs (%zu steps, %s) in %.1f s, %.2f ms/step, "
                 "final loss %.5g\nsaved %s and its roadmap %s\n",
-                o.mode.c_str(), scene->name().c_str(), data->size(), report.epochs, report.steps,
+                o.mode.c_str(), scene->name().c_str(), trained.pairs, report.epochs, report.steps,
                 report.stopReason.c_str(), report.seconds, report.stepMilliseconds, report.finalLoss,
                 o.out.c_str(), HNTFields::roadmapPathFor(o.out).c_str());
         }
@@ -118,7 +82,7 @@ namespace ompl_hnt::cli
         cmd->add_option("--out", o->out, "Model file to write (.hnt); its roadmap goes beside it (.hntr)")
             ->required();
         cmd->add_option("--mode", o->mode, "Losses: full, pde, roadmap or eikonal")->capture_default_str();
-        cmd->add_option("--pairs", o->pairs, "Training pairs")
+        cmd->add_option("--pairs", o->pipeline.pairs.pairs, "Training pairs")
             ->capture_default_str()
             ->check(CLI::Range(1, 100000000));
         cmd->add_option("--weighting", o->weighting,
@@ -126,25 +90,30 @@ namespace ompl_hnt::cli
             ->capture_default_str();
         cmd->add_option("--output", o->output, "Output form: exp (T = D e^y) or sigmoid (T = D / sigmoid(y))")
             ->capture_default_str();
-        cmd->add_option("--nodes", o->nodes, "Roadmap node budget")
+        cmd->add_option("--nodes", o->pipeline.roadmap.maxNodes, "Roadmap node budget")
             ->capture_default_str()
             ->check(CLI::Range(1, 10000000));
-        cmd->add_option("--epochs", o->trainer.epochs, "Passes over the pairs")
+        cmd->add_option("--epochs", o->pipeline.trainer.epochs, "Passes over the pairs")
             ->capture_default_str()
             ->check(CLI::Range(1, 1000000));
-        cmd->add_option("--batch", o->trainer.batch, "Mini-batch size")
+        cmd->add_option("--batch", o->pipeline.trainer.batch, "Mini-batch size")
             ->capture_default_str()
             ->check(CLI::Range(1, 1000000));
-        cmd->add_option("--lr", o->trainer.learningRate, "AdamW learning rate")->capture_default_str();
-        cmd->add_option("--time-budget", o->trainer.timeBudget, "Stop after this many seconds (0: none)")
+        cmd->add_option("--lr", o->pipeline.trainer.learningRate, "AdamW learning rate")
             ->capture_default_str();
-        cmd->add_option("--threads", o->trainer.threads, "Threads (0: all)")->capture_default_str();
-        cmd->add_option("--seed", o->trainer.seed, "Seed of roadmap, pairs, weights and batches")
+        cmd->add_option("--time-budget", o->pipeline.trainer.timeBudget,
+                        "Stop after this many seconds (0: none)")
             ->capture_default_str();
-        cmd->add_option("--width", o->architecture.frequencies, "Fourier frequencies (network width / 2)")
+        cmd->add_option("--threads", o->pipeline.trainer.threads, "Threads (0: all)")->capture_default_str();
+        cmd->add_option("--seed", o->pipeline.trainer.seed, "Seed of roadmap, pairs, weights and batches")
             ->capture_default_str();
-        cmd->add_option("--blocks", o->architecture.blocks, "Gated residual blocks")->capture_default_str();
-        cmd->add_option("--sigma", o->architecture.fourierSigma, "Std-dev of the Fourier frequencies")
+        cmd->add_option("--width", o->pipeline.architecture.frequencies,
+                        "Fourier frequencies (network width / 2)")
+            ->capture_default_str();
+        cmd->add_option("--blocks", o->pipeline.architecture.blocks, "Gated residual blocks")
+            ->capture_default_str();
+        cmd->add_option("--sigma", o->pipeline.architecture.fourierSigma,
+                        "Std-dev of the Fourier frequencies")
             ->capture_default_str();
         cmd->add_flag("--json", o->json,
                       "Print JSON (keys: mode, pairs, epochs, train_time_s, step_ms, final_loss)");

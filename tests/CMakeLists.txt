@@ -30,7 +30,7 @@ function(add_exit_test name code)
 endfunction()
 
 add_test(NAME cli_help COMMAND ${CLI} --help)
-foreach(cmd info fmm demo)
+foreach(cmd info fmm demo plan bench)
   add_test(NAME cli_help_${cmd} COMMAND ${CLI} ${cmd} --help)
 endforeach()
 add_test(NAME cli_info_generated COMMAND ${CLI} info "gen:rooms2d?rows=2&cols=2&seed=1" --json)
@@ -47,7 +47,8 @@ add_exit_test(cli_goal_wrong_dimension 2 ${CLI} fmm ${DATA}/empty10.json --goal 
 add_exit_test(cli_goal_malformed 2 ${CLI} fmm ${DATA}/empty10.json --goal 1,x)
 add_exit_test(cli_unknown_option 2 ${CLI} info ${DATA}/empty10.json --colour)
 add_exit_test(cli_bad_png_folder 2 ${CLI} fmm ${DATA}/empty10.json --goal 1,1 --png /nonexistent/dir/x.png)
-add_test(NAME cli_demo_smoke COMMAND ${CLI} demo --queries 3 --out ${CMAKE_CURRENT_BINARY_DIR}/demo-smoke)
+add_test(NAME cli_demo_smoke COMMAND ${CLI} demo --queries 3 --epochs 1 --pairs 2000 --json --out ${CMAKE_CURRENT_BINARY_DIR}/demo-smoke)
+set_tests_properties(cli_demo_smoke PROPERTIES PASS_REGULAR_EXPRESSION "field.png.*paths.png.*\"HNTFields\".*\"RRTConnect\"")
 if(EXISTS ${SHARED}/mapf/room-64-64-16.map)
   add_test(NAME cli_info_room64 COMMAND ${CLI} info ${SHARED}/mapf/room-64-64-16.map --json)
   set_tests_properties(cli_info_room64 PROPERTIES PASS_REGULAR_EXPRESSION "\"free_fraction\": 0\\.89013671875")
@@ -89,3 +90,24 @@ add_exit_test(cli_render_goal_in_wall 2 ${CLI} render "gen:rooms2d?rows=2&cols=2
               --goal 0.1,0.1 --png ${CMAKE_CURRENT_BINARY_DIR}/bad.png)
 set_tests_properties(cli_render_goal_in_wall PROPERTIES FIXTURES_REQUIRED small_model)
 add_test(NAME cli_help_render COMMAND ${CLI} render --help)
+
+set(SMALL_SCENE "gen:rooms2d?rows=2&cols=2&seed=1")
+set(SMALL_MODEL ${CMAKE_CURRENT_BINARY_DIR}/small.hnt)
+add_test(NAME cli_plan_json COMMAND ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL} --start 2,2 --goal 18,18 --json
+         --png ${CMAKE_CURRENT_BINARY_DIR}/plan.png)
+set_tests_properties(cli_plan_json PROPERTIES FIXTURES_REQUIRED small_model
+  PASS_REGULAR_EXPRESSION "\"exact\": true.*\"length\".*\"path\".*\"solved\": true.*\"time_s\"")
+add_exit_test(cli_plan_start_in_collision 2 ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL} --start 0.05,0.05 --goal 18,18)
+add_exit_test(cli_plan_other_scene 2 ${CLI} plan "gen:rooms2d?rows=3&cols=3&seed=1" --model ${SMALL_MODEL} --start 2,2 --goal 18,18)
+add_exit_test(cli_plan_missing_roadmap 2 ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL} --roadmap /nonexistent.hntr --start 2,2 --goal 18,18)
+add_exit_test(cli_plan_bad_parameter 2 ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL} --start 2,2 --goal 18,18 --set samples=0)
+add_exit_test(cli_plan_zero_time 2 ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL} --start 2,2 --goal 18,18 --time-limit 0)
+add_test(NAME cli_bench_json COMMAND ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL} --queries 5 --time-limit 2
+         --planners HNTFields,HNTFields-mpc,RRTConnect,FMM --log ${CMAKE_CURRENT_BINARY_DIR}/bench.log --json)
+set_tests_properties(cli_bench_json PROPERTIES FIXTURES_REQUIRED small_model
+  PASS_REGULAR_EXPRESSION "\"planners\".*\"HNTFields\".*\"batched_time_per_query_s\".*\"length_ratio_fmm_mean\".*\"success_rate\": 1\\.0.*\"time_median_s\".*\"queries\": 5")
+add_exit_test(cli_bench_unknown_planner 2 ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL} --planners RRTConnect,Teleport)
+foreach(t cli_plan_start_in_collision cli_plan_other_scene cli_plan_missing_roadmap cli_plan_bad_parameter
+          cli_bench_unknown_planner)
+  set_tests_properties(${t} PROPERTIES FIXTURES_REQUIRED small_model)
+endforeach()

@@ -45,9 +45,11 @@ namespace ompl_hnt
             // Threads split the batch; Eigen's own GEMM threading inside would only add overhead (a small
             // batch of MPC rollouts otherwise pays for a thread team on every product).
             omp_set_num_threads(1);
-            nn::TimeNetwork<float>::Workspace w;
-            nn::Vector<float> t;
-            nn::Matrix<float> ga, gb;
+            // Scratch kept per thread across calls: MPC asks for many small batches, and fresh buffers each
+            // time cost more in page faults than the network itself.
+            thread_local nn::TimeNetwork<float>::Workspace w;
+            thread_local nn::Vector<float> t;
+            thread_local nn::Matrix<float> ga, gb;
 #pragma omp for schedule(dynamic, 1)
             for (Eigen::Index c = 0; c < chunks; ++c)
             {

@@ -5,6 +5,7 @@
 
 #include "ompl_hnt/field/FastMarching.h"
 #include "ompl_hnt/field/SpeedField.h"
+#include "ompl_hnt/nn/TimeField.h"
 #include "ompl_hnt/render/Picture.h"
 #include "ompl_hnt/roadmap/SphereRoadmap.h"
 
@@ -25,4 +26,9 @@ namespace ompl_hnt
 
     /** \brief \e q2 lifted to the scene's dimension: (x, y) in 2D, (x, y, z) in 3D. */
     Eigen::VectorXd liftToScene(const Eigen::Vector2d& q2, std::size_t dimension, double z);
+
+    /** \brief The paper's Figure 2 for one goal: the learned field's speed 1/|grad T| and T contours (left)
+        beside S* and FMM's T (right), on the x-y window (the slice at the goal's height in 3D). */
+    std::unique_ptr<Picture> drawLearnedBesideFmm(const TimeField& field, const SpeedField& speed,
+                                                  const Eigen::VectorXd& goal, int resolution = 256);
 }  // namespace ompl_hnt

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <memory>
+
+#include "ompl_hnt/nn/TimeFieldModel.h"
+#include "ompl_hnt/roadmap/PairGenerator.h"
+#include "ompl_hnt/roadmap/SphereRoadmap.h"
+#include "ompl_hnt/train/Trainer.h"
+
+namespace ompl_hnt
+{
+    /** \brief Everything trainTimeField() does, with the library's defaults. The seeds of the roadmap, the
+        pairs and the network follow \c trainer.seed. */
+    struct PipelineOptions
+    {
+        SphereRoadmapOptions roadmap;
+        PairOptions pairs;
+        nn::Architecture architecture;  ///< its dimension is taken from the scene
+        TrainerOptions trainer;
+        bool progress = false;  ///< progress bars on stderr when it is a terminal (roadmap, pairs, training)
+    };
+
+    /** \brief What trainTimeField() produced: the model (ready to save or to wrap in a TimeField), the
+        roadmap it was trained with (the planner's guide) and the training report. */
+    struct TrainedField
+    {
+        TimeFieldModel model;
+        std::shared_ptr<const SphereRoadmap> roadmap;
+        std::size_t pairs = 0;
+        TrainingReport report;
+    };
+
+    /** \brief The whole H-NTFields training pipeline on a scene: sphere roadmap, training pairs with their
+        roadmap bounds, then the network. Throws ArgumentError on bad options (see the parts). */
+    TrainedField trainTimeField(const std::shared_ptr<const Scene>& scene, PipelineOptions options);
+}  // namespace ompl_hnt
