@@ -180,3 +180,20 @@ TEST(ClearanceMotionValidator, CatchesAThinWallThatCoarseStepsMiss)
     EXPECT_TRUE(si->isValid(last.first));
     si->freeState(last.first);
 }
+
+TEST(ClearanceMotionValidator, AMotionThatLeavesTheBoundsIsInvalid)
+{
+    // Open space beyond the bounds has no obstacles: the clearance alone would let the motion through.
+    test::TempDir dir;
+    const auto scene =
+        test::jsonScene(dir, R"({"dimension": 2, "bounds": [[0,10],[0,10]], "obstacles": []})");
+    const Eigen::Vector2d inside(5, 5), outside(5, 10.5);
+    EXPECT_FALSE(scene->isSegmentValid(inside, outside));
+    EXPECT_NEAR(scene->segmentValidFraction(inside, outside, 1e-9), 5.0 / 5.5, 1e-9);
+    EXPECT_TRUE(scene->isSegmentValid(inside, Eigen::Vector2d(5, 10)));
+    auto si = makeSpaceInformation(scene);
+    ob::ScopedState<> a(si), b(si);
+    vectorToState(inside, a.get());
+    vectorToState(outside, b.get());
+    EXPECT_FALSE(si->checkMotion(a.get(), b.get()));
+}

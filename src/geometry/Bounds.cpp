@@ -1,5 +1,6 @@
 #include "ompl_hnt/geometry/Bounds.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -27,6 +28,21 @@ namespace ompl_hnt
     bool Bounds::contains(const Eigen::Ref<const Eigen::VectorXd>& q) const
     {
         return q.size() == lo_.size() && (q.array() >= lo_.array()).all() && (q.array() <= hi_.array()).all();
+    }
+
+    double Bounds::exitFraction(const Eigen::Ref<const Eigen::VectorXd>& a,
+                                const Eigen::Ref<const Eigen::VectorXd>& b) const
+    {
+        double t = 1.0;
+        for (Eigen::Index i = 0; i < a.size(); ++i)
+        {
+            const double step = b[i] - a[i];
+            if (b[i] > hi_[i])
+                t = std::min(t, (hi_[i] - a[i]) / step);
+            else if (b[i] < lo_[i])
+                t = std::min(t, (lo_[i] - a[i]) / step);
+        }
+        return std::max(0.0, t);
     }
 
     void Bounds::checkPoint(const Eigen::Ref<const Eigen::VectorXd>& q, const std::string& what) const

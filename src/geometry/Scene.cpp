@@ -36,6 +36,8 @@ namespace ompl_hnt
                                        const Eigen::Ref<const Eigen::VectorXd>& b, double tolerance) const
     {
         const double length = (b - a).norm();
+        // The bounds are a box, so the segment leaves them at most once: free space ends there.
+        const double end = length * bounds_.exitFraction(a, b);
         double s = 0.0;  // arc length reached so far; everything before it is free
         while (true)
         {
@@ -46,8 +48,8 @@ namespace ompl_hnt
             const double radius = robot_->freeRadius(clearance(q));
             if (radius < tolerance)
                 return length > 0 ? s / length : 0.0;
-            if (s + radius >= length)
-                return 1.0;
+            if (s + radius >= end)
+                return end >= length ? 1.0 : end / length;
             s += radius;
         }
     }

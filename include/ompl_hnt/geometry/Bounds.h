@@ -27,6 +27,10 @@ namespace ompl_hnt
 
         bool contains(const Eigen::Ref<const Eigen::VectorXd>& q) const;
 
+        /** \brief For \e a inside: the largest t in [0, 1] with a + t (b - a) inside (1 when b is). */
+        double exitFraction(const Eigen::Ref<const Eigen::VectorXd>& a,
+                            const Eigen::Ref<const Eigen::VectorXd>& b) const;
+
         /** \brief Throws ArgumentError naming \e what unless q has this dimension, is finite and lies inside.
          */
         void checkPoint(const Eigen::Ref<const Eigen::VectorXd>& q, const std::string& what) const;
