@@ -110,6 +110,21 @@ TEST(HNTFields, GuidedSolvesACrossRoomQueryWithAValidPathAndAgainAfterClear)
     }
 }
 
+TEST(HNTFields, SolvesAgainWithoutClearAndTimesOutOnAZeroOrNegativeLimit)
+{
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    og::SimpleSetup ss(si);
+    ss.setPlanner(planner(si));
+    setFarQuery(ss, *t.scene);
+    EXPECT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ss.clear();
+    EXPECT_EQ(ss.solve(0.0), ob::PlannerStatus::TIMEOUT);
+    EXPECT_EQ(ss.solve(-1.0), ob::PlannerStatus::TIMEOUT);
+    EXPECT_FALSE(ss.haveExactSolutionPath());
+}
+
 TEST(HNTFields, EveryExactPathOverRandomQueriesIsValid)
 {
     const Trained& t = Trained::get();

@@ -203,6 +203,7 @@ namespace ompl_hnt
     ob::PlannerStatus HNTFields::solve(const ob::PlannerTerminationCondition& ptc)
     {
         checkValidity();
+        pis_.restart();  // every solve plans afresh from all starts
         auto* goal = dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get());
         if (!goal)
             return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
