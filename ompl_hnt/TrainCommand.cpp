@@ -19,6 +19,16 @@ namespace ompl_hnt::cli
             bool json = false;
         };
 
+        nlohmann::json validationJson(const std::vector<ValidationPoint>& points)
+        {
+            nlohmann::json j = nlohmann::json::array();
+            for (const auto& p : points)
+                j.push_back({{"epoch", p.epoch},
+                             {"median_rel_error", p.medianRelativeError},
+                             {"direction_agreement", p.directionAgreement}});
+            return j;
+        }
+
         void runTrain(TrainOptions o)
         {
             PipelineOptions& p = o.pipeline;
@@ -41,6 +51,11 @@ namespace ompl_hnt::cli
                              "ompl-hnt: warning: training diverged after %zu steps; saved the last good "
                              "weights to %s\n",
                              report.steps, o.out.c_str());
+            for (const auto& v : trained.validation)
+                if (!o.json)
+                    std::printf(
+                        "epoch %zu: median error %.1f %%, direction agreement %.1f %% (against FMM)\n",
+                        v.epoch, 100 * v.medianRelativeError, 100 * v.directionAgreement);
             if (o.json)
             {
                 const nlohmann::json out{{"mode", o.mode},
@@ -59,6 +74,7 @@ namespace ompl_hnt::cli
                                          {"rollbacks", report.rollbacks},
                                          {"roadmap_nodes", trained.roadmap->size()},
                                          {"parameters", trained.model.parameters.size()},
+                                         {"validation", validationJson(trained.validation)},
                                          {"out", o.out},
                                          {"roadmap", HNTFields::roadmapPathFor(o.out)}};
                 std::cout << out.dump(2) << "\n";
@@ -114,6 +130,9 @@ namespace ompl_hnt::cli
             ->capture_default_str();
         cmd->add_option("--sigma", o->pipeline.architecture.fourierSigma,
                         "Std-dev of the Fourier frequencies")
+            ->capture_default_str();
+        cmd->add_option("--validate-every", o->pipeline.validateEvery,
+                        "Check the field against FMM every K epochs (0: never; 200 pairs, 10 FMM solves)")
             ->capture_default_str();
         cmd->add_flag("--json", o->json,
                       "Print JSON (keys: mode, pairs, epochs, train_time_s, step_ms, final_loss)");

@@ -111,3 +111,6 @@ foreach(t cli_plan_start_in_collision cli_plan_other_scene cli_plan_missing_road
           cli_bench_unknown_planner)
   set_tests_properties(${t} PROPERTIES FIXTURES_REQUIRED small_model)
 endforeach()
+add_test(NAME cli_train_validation COMMAND ${CLI} train ${TRAIN_ARGS} --validate-every 1 --out ${CMAKE_CURRENT_BINARY_DIR}/validated.hnt --json)
+set_tests_properties(cli_train_validation PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"validation\": \\[.*\"direction_agreement\".*\"epoch\": 1,.*\"median_rel_error\".*\"epoch\": 2,")

@@ -1,5 +1,6 @@
 #include "ompl_hnt/train/Pipeline.h"
 
+#include "ompl_hnt/train/Evaluation.h"
 #include "ompl_hnt/util/Progress.h"
 
 namespace ompl_hnt
@@ -27,7 +28,16 @@ namespace ompl_hnt
                 o.trainer.epochs * ((data->size() + o.trainer.batch - 1) / o.trainer.batch);
             Progress progress("train (" + toString(o.trainer.mode) + ")", steps,
                               o.progress && Progress::stderrIsTerminal());
-            out.report = trainer.train(net, &progress);
+            auto validate = [&](const TrainingReport& r)
+            {
+                if (!o.validateEvery || r.epochs % o.validateEvery)
+                    return;
+                const TimeField current(
+                    TimeFieldModel::fromNetwork(net, scene->bounds(), speed->dMin(), speed->dMax()));
+                const FieldAccuracy a = evaluateField(current, *speed, o.validationPairs, 10).all;
+                out.validation.push_back({r.epochs, a.medianRelativeError, a.directionAgreement});
+            };
+            out.report = trainer.train(net, &progress, validate);
         }
         out.model = TimeFieldModel::fromNetwork(net, scene->bounds(), speed->dMin(), speed->dMax());
         out.model.scene = scene->name();

@@ -70,7 +70,7 @@ namespace ompl_hnt
         if (net.architecture().dimension != data_->dimension())
             throw ArgumentError("trainer: network dimension " + std::to_string(net.architecture().dimension) +
                                 " differs from the dataset's " + std::to_string(data_->dimension()));
-        const auto start = std::chrono::steady_clock::now();
+        auto start = std::chrono::steady_clock::now();
         const int threads = options_.threads > 0 ? options_.threads : omp_get_max_threads();
         const std::size_t n = data_->size(), batch = std::min(options_.batch, n);
         const std::size_t perEpoch = (n + batch - 1) / batch, total = perEpoch * options_.epochs;
@@ -188,7 +188,12 @@ namespace ompl_hnt
             }
             report.epochs = epoch + 1;
             if (onEpoch)
+            {
+                // The callback's time (validation, say) is not training time.
+                const auto before = std::chrono::steady_clock::now();
                 onEpoch(report);
+                start += std::chrono::steady_clock::now() - before;
+            }
         }
         report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         report.stepMilliseconds =

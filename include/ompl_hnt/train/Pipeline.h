@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "ompl_hnt/nn/TimeFieldModel.h"
 #include "ompl_hnt/roadmap/PairGenerator.h"
@@ -18,6 +19,15 @@ namespace ompl_hnt
         nn::Architecture architecture;  ///< its dimension is taken from the scene
         TrainerOptions trainer;
         bool progress = false;  ///< progress bars on stderr when it is a terminal (roadmap, pairs, training)
+        std::size_t validateEvery = 0;      ///< check the field against FMM every K epochs (0: never)
+        std::size_t validationPairs = 200;  ///< pairs per check (the same ones each time, 10 goals)
+    };
+
+    /** \brief One check of the field against FMM during training. */
+    struct ValidationPoint
+    {
+        std::size_t epoch = 0;
+        double medianRelativeError = 0, directionAgreement = 0;
     };
 
     /** \brief What trainTimeField() produced: the model (ready to save or to wrap in a TimeField), the
@@ -28,6 +38,7 @@ namespace ompl_hnt
         std::shared_ptr<const SphereRoadmap> roadmap;
         std::size_t pairs = 0;
         TrainingReport report;
+        std::vector<ValidationPoint> validation;
     };
 
     /** \brief The whole H-NTFields training pipeline on a scene: sphere roadmap, training pairs with their

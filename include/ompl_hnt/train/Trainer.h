@@ -59,7 +59,8 @@ namespace ompl_hnt
         /** \brief Throws ArgumentError on an empty dataset or a dimension that differs from the network's. */
         Trainer(std::shared_ptr<const PairDataset> data, Normalisation normalisation, TrainerOptions options);
 
-        /** \brief Trains \e net in place. \e onEpoch (if set) sees each finished epoch's report so far. */
+        /** \brief Trains \e net in place. \e onEpoch (if set) sees each finished epoch's report so far; its
+            time is left out of the report's seconds and the time budget. */
         TrainingReport train(nn::TimeNetwork<float>& net, Progress* progress = nullptr,
                              const std::function<void(const TrainingReport&)>& onEpoch = {}) const;
 
