@@ -151,3 +151,23 @@ TEST(TimeFieldModel, SaveLoadGivesBitIdenticalOutputsAndBadFilesAreNamed)
     EXPECT_THROW(evaluateField(*loaded, SpeedField(loadScene("gen:rooms2d?rows=3&cols=2&seed=1")), 10, 2),
                  ArgumentError);
 }
+
+TEST(Trainer, BoundsFirstTrainsOnTheRoadmapBoundsBeforeThePhysics)
+{
+    Small s;
+    TrainerOptions o = s.options(4);
+    o.boundsFirst = 0.5;
+    nn::TimeNetwork<float> net(Small::architecture());
+    std::vector<LossTerms> terms;
+    const TrainingReport report =
+        Trainer(s.data, Normalisation::of(s.scene->bounds()), o)
+            .train(net, nullptr, [&](const TrainingReport& r) { terms.push_back(r.lastTerms); });
+    ASSERT_EQ(terms.size(), 4u);
+    EXPECT_EQ(terms[0].eikonal, 0.0);
+    EXPECT_EQ(terms[1].eikonal, 0.0);
+    EXPECT_GT(terms[1].roadmap, 0.0);
+    EXPECT_GT(terms[2].eikonal, 0.0);
+    EXPECT_EQ(report.stopReason, "epochs");
+    o.boundsFirst = 1.0;
+    EXPECT_THROW(Trainer(s.data, Normalisation::of(s.scene->bounds()), o), ArgumentError);
+}

@@ -20,6 +20,8 @@ namespace ompl_hnt
         if (!(learningRate > 0) || !std::isfinite(learningRate))
             throw ArgumentError("trainer: the learning rate must be > 0, got " +
                                 std::to_string(learningRate));
+        if (!(boundsFirst >= 0) || !(boundsFirst < 1))
+            throw ArgumentError("trainer: the bounds-first share of epochs must be in [0, 1)");
         if (!(weightDecay >= 0) || !(timeBudget >= 0) || !(divergenceFactor > 1) || threads < 0)
             throw ArgumentError("trainer: weight decay and time budget must be >= 0, divergence factor > 1");
     }
@@ -96,8 +98,13 @@ namespace ompl_hnt
         bool restored = false;  // the current weights are restored ones: accepting them proves nothing
         std::size_t t = 0;
         bool stop = false;
+        const auto boundsEpochs =
+            static_cast<std::size_t>(options_.boundsFirst * static_cast<double>(options_.epochs));
         for (std::size_t epoch = 0; epoch < options_.epochs && !stop; ++epoch)
         {
+            const TrainingMode mode = epoch < boundsEpochs ? TrainingMode::Roadmap : options_.mode;
+            if (epoch == boundsEpochs && epoch > 0)
+                running = -1;  // the physics terms join: the loss is a new quantity
             for (std::size_t i = n; i > 1; --i)
                 std::swap(order[i - 1],
                           order[static_cast<std::size_t>(rng.uniform() * static_cast<double>(i))]);
@@ -118,8 +125,8 @@ namespace ompl_hnt
                         continue;
                     fill(order, from, size, parts[kk]);
                     const double share = static_cast<double>(size) / static_cast<double>(count);
-                    const LossTerms terms = evaluateLoss(net, parts[kk], options_.mode, options_.weights,
-                                                         work[kk], &grads[kk], share);
+                    const LossTerms terms =
+                        evaluateLoss(net, parts[kk], mode, options_.weights, work[kk], &grads[kk], share);
                     partTerms[kk] = {terms.total * share, terms.eikonal * share, terms.td * share,
                                      terms.normal * share, terms.roadmap * share};
                 }

@@ -34,6 +34,7 @@ namespace ompl_hnt
         std::uint64_t seed = 1;       ///< batch order
         int threads = 0;              ///< 0 = all OpenMP threads
         double divergenceFactor = 5;  ///< a step whose loss exceeds this x the running mean is rolled back
+        double boundsFirst = 0;       ///< share of the epochs trained on the roadmap bounds alone, first
 
         /** \brief Throws ArgumentError on values that cannot train. */
         void check() const;
