@@ -1,22 +1,19 @@
 #!/usr/bin/env bash
 # Trains and evaluates time fields side by side, one configuration per line, and writes
-# benchmarks/results/field.json and field.md. Each line: a label, then `ompl-hnt train` arguments.
-# Usage: benchmarks/field_experiments.sh [SCENE] [EPOCHS]   (run from the repository root after scripts/setup)
+# benchmarks/results/NAME.json and NAME.md. Each line of a configuration file: a label, then `ompl-hnt train`
+# arguments. Usage (from the repository root after scripts/setup):
+#   benchmarks/field_experiments.sh [SCENE] [EPOCHS] [CONFIGS] [NAME]
+# defaults: the 3x3 rooms, 80 epochs, benchmarks/field_modes.configs, field
+# (benchmarks/field_sweep.configs with 60 epochs and NAME field_sweep is the architecture/schedule sweep).
 set -euo pipefail
 scene=${1:-"gen:rooms2d?rows=3&cols=3&seed=1"}
 epochs=${2:-80}
-out=benchmarks/results/field
+config_file=${3:-benchmarks/field_modes.configs}
+out=benchmarks/results/${4:-field}
 ompl_hnt=${OMPL_HNT:-build/ompl-hnt}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-configs=(
-  "full --mode full"
-  "pde --mode pde"
-  "roadmap --mode roadmap"
-  "eikonal --mode eikonal"
-  "full+volume --mode full --weighting volume"
-  "full+exp --mode full --output exp"
-)
+mapfile -t configs < <(grep -v '^#' "$config_file" | grep -v '^$')
 echo "[" > "$work/rows.json"
 first=1
 for config in "${configs[@]}"; do
@@ -32,12 +29,12 @@ for config in "${configs[@]}"; do
 done
 echo "]" >> "$work/rows.json"
 cp "$work/rows.json" "$out.json.tmp" && mv "$out.json.tmp" "$out.json"
-python3 - "$out.json" "$scene" "$epochs" > "$out.md.tmp" <<'PY'
+python3 - "$out.json" "$scene" "$epochs" "'$scene'" "$epochs" "$config_file" "${4:-field}" > "$out.md.tmp" <<'PY'
 import json, sys
 rows = json.load(open(sys.argv[1]))
 print(f"# Time-field accuracy against FMM\n\nScene `{sys.argv[2]}`, {sys.argv[3]} epochs of 50,000 pairs "
-      "(batch 2000), width 128, 3 blocks; 400 random free pairs (40 goals). near: FMM geodesic < 1.5 x straight "
-      "line; far: >= 1.5 x. Command: `benchmarks/field_experiments.sh`\n")
+      "(batch 2000), width 128, 3 blocks, sigma 3 unless the config says otherwise; 400 random free pairs (40 goals). near: FMM geodesic < 1.5 x straight "
+      "line; far: >= 1.5 x. Command: `benchmarks/field_experiments.sh " + " ".join(sys.argv[4:]) + "`\n")
 print("| config | train [s] | step [ms] | median err | p90 err | bias | direction | near median | near bias | far median | far bias | far direction |")
 print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
 pct = lambda x: f"{100*x:.1f}%"

@@ -131,6 +131,9 @@ namespace ompl_hnt::cli
         cmd->add_option("--sigma", o->pipeline.architecture.fourierSigma,
                         "Std-dev of the Fourier frequencies")
             ->capture_default_str();
+        cmd->add_option("--sigma-low", o->pipeline.architecture.fourierSigmaLow,
+                        "Draw every second Fourier frequency with this std-dev (0: one scale)")
+            ->capture_default_str();
         cmd->add_option("--bounds-first", o->pipeline.trainer.boundsFirst,
                         "Share of the epochs spent on the roadmap bounds alone before the chosen losses")
             ->capture_default_str();

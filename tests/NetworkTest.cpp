@@ -211,3 +211,20 @@ TEST(TimeNetwork, SymmetricAndPositive)
         EXPECT_THROW(net.forward(xs.topRows(1), xg, w, ab), ArgumentError);
     }
 }
+
+TEST(TimeNetwork, MultiScaleFourierFeaturesAlternateRows)
+{
+    Architecture a = small(2);
+    a.frequencies = 400;
+    const TimeNetwork<double> single(a);
+    a.fourierSigmaLow = a.fourierSigma;  // the same scale twice draws the same matrix
+    EXPECT_EQ(TimeNetwork<double>(a).fourier(), single.fourier());
+    a.fourierSigmaLow = a.fourierSigma / 10;
+    const Matrix<double> f = TimeNetwork<double>(a).fourier();
+    double even = 0, odd = 0;
+    for (Eigen::Index r = 0; r < f.rows(); ++r)
+        (r % 2 ? odd : even) += f.row(r).squaredNorm();
+    EXPECT_NEAR(std::sqrt(odd / even), 0.1, 0.02);  // rows alternate between the two std-devs
+    a.fourierSigmaLow = -1;
+    EXPECT_THROW(TimeNetwork<double> bad(a), ArgumentError);
+}

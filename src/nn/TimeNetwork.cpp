@@ -17,7 +17,8 @@ namespace ompl_hnt::nn
             throw ArgumentError("network: frequencies, blocks and head width must be positive and sensible");
         if (output != OutputForm::InverseSigmoid && output != OutputForm::Exponential)
             throw ArgumentError("network: unknown output form");
-        if (!(fourierSigma > 0) || !std::isfinite(fourierSigma) || !(epsilon > 0) || !std::isfinite(epsilon))
+        if (!(fourierSigma > 0) || !std::isfinite(fourierSigma) || !(epsilon > 0) ||
+            !std::isfinite(epsilon) || !(fourierSigmaLow >= 0) || !std::isfinite(fourierSigmaLow))
             throw ArgumentError("network: Fourier sigma and epsilon must be finite and > 0");
     }
 
@@ -78,8 +79,12 @@ namespace ompl_hnt::nn
     {
         SplitMix64 rng(architecture_.seed);
         fourier_.resize(architecture_.frequencies, architecture_.dimension);
-        for (Eigen::Index i = 0; i < fourier_.size(); ++i)
-            fourier_.data()[i] = static_cast<S>(architecture_.fourierSigma * rng.normal());
+        // Rows (frequencies) alternate between the two scales when a low one is given.
+        const double low =
+            architecture_.fourierSigmaLow > 0 ? architecture_.fourierSigmaLow : architecture_.fourierSigma;
+        for (Eigen::Index c = 0; c < fourier_.cols(); ++c)
+            for (Eigen::Index r = 0; r < fourier_.rows(); ++r)
+                fourier_(r, c) = static_cast<S>((r % 2 ? low : architecture_.fourierSigma) * rng.normal());
         // Glorot-uniform weights, zero biases but the output's.
         for (const Slot* s : {&wu_, &wv_, &h1w_, &h2w_})
         {

@@ -24,8 +24,11 @@ namespace ompl_hnt::nn
         std::uint32_t blocks = 3;        ///< gated residual blocks of the encoder
         std::uint32_t headWidth = 64;    ///< hidden width of the head
         double fourierSigma = 3.0;       ///< std-dev of the Fourier frequencies (normalised coordinates)
-        double epsilon = 1e-4;           ///< smooths |x_s - x_g| so T is differentiable at x_s = x_g
-        std::uint64_t seed = 1;          ///< initial weights and Fourier matrix
+        /// If > 0, every second frequency is drawn with this std-dev instead (multi-scale features). Used
+        /// only to draw the Fourier matrix, which the model file stores; not itself saved.
+        double fourierSigmaLow = 0.0;
+        double epsilon = 1e-4;   ///< smooths |x_s - x_g| so T is differentiable at x_s = x_g
+        std::uint64_t seed = 1;  ///< initial weights and Fourier matrix
 
         std::uint32_t width() const { return 2 * frequencies; }
         /** \brief Throws ArgumentError on a shape that cannot work. */
