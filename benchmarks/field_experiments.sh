@@ -33,7 +33,7 @@ python3 - "$out.json" "$scene" "$epochs" "'$scene'" "$epochs" "$config_file" "${
 import json, sys
 rows = json.load(open(sys.argv[1]))
 print(f"# Time-field accuracy against FMM\n\nScene `{sys.argv[2]}`, {sys.argv[3]} epochs of 50,000 pairs "
-      "(batch 2000), width 128, 3 blocks, sigma 3 unless the config says otherwise; 400 random free pairs (40 goals). near: FMM geodesic < 1.5 x straight "
+      "(batch 2000), width 128, 3 blocks, default sigma unless the config says otherwise; 400 random free pairs (40 goals). near: FMM geodesic < 1.5 x straight "
       "line; far: >= 1.5 x. Command: `benchmarks/field_experiments.sh " + " ".join(sys.argv[4:]) + "`\n")
 print("| config | train [s] | step [ms] | median err | p90 err | bias | direction | near median | near bias | far median | far bias | far direction |")
 print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")

@@ -33,6 +33,7 @@ namespace
             a.frequencies = 16;
             a.blocks = 2;
             a.headWidth = 16;
+            a.fourierSigma = 3.0;  // pinned: the tests' thresholds should not move with the library default
             return a;
         }
 

@@ -23,7 +23,8 @@ namespace ompl_hnt::nn
         std::uint32_t frequencies = 64;  ///< random Fourier features per endpoint (width = 2 x this)
         std::uint32_t blocks = 3;        ///< gated residual blocks of the encoder
         std::uint32_t headWidth = 64;    ///< hidden width of the head
-        double fourierSigma = 3.0;       ///< std-dev of the Fourier frequencies (normalised coordinates)
+        double fourierSigma = 2.0;       ///< std-dev of the Fourier frequencies (normalised coordinates); 2
+                                         ///< beat 3, 1.5 and mixed scales (benchmarks/results/field_sweep.md)
         /// If > 0, every second frequency is drawn with this std-dev instead (multi-scale features). Used
         /// only to draw the Fourier matrix, which the model file stores; not itself saved.
         double fourierSigmaLow = 0.0;
