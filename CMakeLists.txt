@@ -94,6 +94,12 @@ add_library(ompl_hnt SHARED
   src/util/BinaryFile.cpp
 )
 add_library(ompl_hnt::ompl_hnt ALIAS ompl_hnt)
+# Eigen's templates are instantiated both here and inside libompl, and the dynamic linker would let our
+# copies serve libompl too: built with -march=native (64-byte AVX-512 alignment, Eigen's own aligned malloc),
+# a matrix libompl allocates with malloc was then freed by our copy (a crash in OMPL's projection destructor
+# on 3D spaces). The library exports only its own symbols.
+target_link_options(ompl_hnt PRIVATE "-Wl,--version-script=${PROJECT_SOURCE_DIR}/cmake/ompl_hnt.map")
+set_target_properties(ompl_hnt PROPERTIES LINK_DEPENDS ${PROJECT_SOURCE_DIR}/cmake/ompl_hnt.map)
 if(OMPL_HNT_NATIVE AND OMPL_HNT_HAS_MARCH_NATIVE)
   # Eigen's AVX-512 float sin/cos (the Fourier features) use _mm512_undefined_epi32, which GCC 12 reports
   # as "used uninitialized" inside its own intrinsics header: a false positive, silenced for this file only.

@@ -33,6 +33,7 @@ namespace ompl_hnt::cli
         struct BenchOptions
         {
             std::string scene, model, roadmap, log;
+            std::vector<std::string> extraModels;  // LABEL=PATH, for planners named HNTFields...@LABEL
             std::string planners = "HNTFields,HNTFields-mpc,HNTFields-gradient,RRTConnect,LazyPRM,FMM";
             int queries = 100;
             double timeLimit = 10.0;
@@ -54,13 +55,29 @@ namespace ompl_hnt::cli
             return name.rfind("HNTFields", 0) != 0 && name != "FMM";
         }
 
+        /** The model of a planner named BASE@LABEL (from --extra-model LABEL=PATH), else --model. */
+        std::string modelFor(const std::string& name, const BenchOptions& o)
+        {
+            const std::size_t at = name.find('@');
+            if (at == std::string::npos)
+                return o.model;
+            const std::string label = name.substr(at + 1) + "=";
+            for (const auto& entry : o.extraModels)
+                if (entry.compare(0, label.size(), label) == 0)
+                    return entry.substr(label.size());
+            throw ArgumentError("planner '" + name + "': no --extra-model " + label + "PATH");
+        }
+
         ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si,
                                    const std::shared_ptr<const Scene>& scene, const BenchOptions& o)
         {
-            if (name == "HNTFields" || name == "HNTFields-guided")
-                return makeHNTFields(si, o.model, o.roadmap, "guided", o.settings, name);
-            if (name == "HNTFields-mpc" || name == "HNTFields-gradient")
-                return makeHNTFields(si, o.model, o.roadmap, name.substr(10), o.settings, name);
+            const std::string base = name.substr(0, name.find('@'));
+            // A model's roadmap sits beside it, except for --model when --roadmap says otherwise.
+            const std::string model = modelFor(name, o), roadmap = model == o.model ? o.roadmap : "";
+            if (base == "HNTFields" || base == "HNTFields-guided")
+                return makeHNTFields(si, model, roadmap, "guided", o.settings, name);
+            if (base == "HNTFields-mpc" || base == "HNTFields-gradient")
+                return makeHNTFields(si, model, roadmap, base.substr(10), o.settings, name);
             if (name == "FMM")
                 return std::make_shared<FMMPlanner>(si, std::make_shared<const SpeedField>(scene),
                                                     defaultFmmResolution(*scene));
@@ -275,12 +292,17 @@ namespace ompl_hnt::cli
         addSceneArgument(*cmd, o->scene);
         cmd->add_option("--model", o->model, "Model file (.hnt) trained on this scene")->required();
         cmd->add_option("--roadmap", o->roadmap, "Its roadmap (default: the model's path + r)");
+        cmd->add_option(
+            "--extra-model", o->extraModels,
+            "LABEL=PATH: another model, for planners named e.g. HNTFields-mpc@LABEL (repeatable)");
         cmd->add_option("--queries", o->queries, "Random start-goal queries")
             ->capture_default_str()
             ->check(CLI::Range(1, 100000));
-        cmd->add_option("--planners", o->planners,
-                        "Comma-separated: HNTFields (guided), HNTFields-mpc, HNTFields-gradient, RRTConnect, "
-                        "LazyPRM, PRMstar, RRTstar, BITstar, AITstar, FMM")
+        cmd->add_option(
+               "--planners", o->planners,
+               "Comma-separated: HNTFields (guided), HNTFields-mpc, HNTFields-gradient (each with an "
+               "optional "
+               "@LABEL of --extra-model), RRTConnect, LazyPRM, PRMstar, RRTstar, BITstar, AITstar, FMM")
             ->capture_default_str();
         cmd->add_option("--time-limit", o->timeLimit, "Seconds per query and planner")
             ->capture_default_str()

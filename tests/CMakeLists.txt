@@ -114,3 +114,9 @@ endforeach()
 add_test(NAME cli_train_validation COMMAND ${CLI} train ${TRAIN_ARGS} --validate-every 1 --out ${CMAKE_CURRENT_BINARY_DIR}/validated.hnt --json)
 set_tests_properties(cli_train_validation PROPERTIES
   PASS_REGULAR_EXPRESSION "\"validation\": \\[.*\"direction_agreement\".*\"epoch\": 1,.*\"median_rel_error\".*\"epoch\": 2,")
+add_test(NAME cli_bench_extra_model COMMAND ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL} --extra-model again=${SMALL_MODEL}
+         --queries 2 --time-limit 2 --planners HNTFields,HNTFields-mpc@again --json)
+set_tests_properties(cli_bench_extra_model PROPERTIES FIXTURES_REQUIRED small_model
+  PASS_REGULAR_EXPRESSION "\"HNTFields-mpc@again\"")
+add_exit_test(cli_bench_unknown_model_label 2 ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL} --planners HNTFields-mpc@nothing)
+set_tests_properties(cli_bench_unknown_model_label PROPERTIES FIXTURES_REQUIRED small_model)

@@ -226,6 +226,17 @@ namespace ompl_hnt
                 succeed(f.path);
                 return;
             }
+            // Far from the subgoal in sight the straight way there is free and shortest: take it up to the
+            // MPC's reach of the subgoal, and leave MPC the corner.
+            const Eigen::VectorXd& anchor = waypoints_[anchor_];
+            const double reach = static_cast<double>(o_.horizon) * owner_.step_;
+            const double distance = (anchor - f.x).norm();
+            if (distance > 2 * reach)
+            {
+                f.moveTo(anchor + (f.x - anchor) * (reach / distance));
+                f.reset();
+                return requestGuided(batch);
+            }
             propose(f, waypoints_[anchor_ + 1], batch);
         }
 

@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# The benchmark suite (DESIGN.md section 5) over generated and real scenes: per scene it trains the models it
+# needs (full, pde, roadmap, eikonal; cached by a hash of scene + settings in build/suite-models/: delete it
+# after changing the trainer), runs every
+# planner on the same queries in one `ompl-hnt bench` process, and keeps OMPL's log. A scene whose results
+# exist is skipped, so an interrupted run resumes where it stopped. Writes benchmarks/results/suite/
+# (SCENE.log, SCENE.json), results.json and suite.md.
+# Usage: benchmarks/suite.sh [--quick] [--fresh]   (from the repository root, after scripts/setup)
+#   --quick: 2 scenes, 20 queries, 20 epochs (about 5 minutes on 2 cores); default: all scenes, 100 queries,
+#            the default training (hours).
+set -euo pipefail
+quick=0 fresh=0
+for arg in "$@"; do
+  case $arg in
+    --quick) quick=1 ;;
+    --fresh) fresh=1 ;;
+    *) echo "usage: $0 [--quick] [--fresh]" >&2; exit 2 ;;
+  esac
+done
+bin=${OMPL_HNT_BUILD:-build}
+data=${OMPL_HNT_DATA:-../shared/data/movingai_hog2}
+out=benchmarks/results/suite$([ $quick -eq 1 ] && echo -quick || true)
+cache=$bin/suite-models
+mkdir -p "$out" "$cache"
+if [ $quick -eq 1 ]; then
+  queries=20 train_args="--epochs 20"
+  scenes=("rooms3x3 gen:rooms2d?rows=3&cols=3&seed=1" "room-64-64-16 $data/mapf/room-64-64-16.map")
+else
+  queries=100 train_args=""
+  scenes=("rooms3x3 gen:rooms2d?rows=3&cols=3&seed=1" "rooms5x5 gen:rooms2d?rows=5&cols=5&seed=1"
+          "building3d gen:building3d?floors=2&rows=2&cols=2&seed=1"
+          "room-64-64-16 $data/mapf/room-64-64-16.map" "room-64-64-8 $data/mapf/room-64-64-8.map"
+          "den312d $data/mapf/den312d.map" "ht_chantry $data/da2/ht_chantry.map"
+          "ht_mansion_n $data/da2/ht_mansion_n.map" "maze-128-128-10 $data/mapf/maze-128-128-10.map"
+          "64room_000 $data/rooms/64room_000.map")
+fi
+planners="HNTFields,HNTFields-mpc,HNTFields-mpc@pde,HNTFields-mpc@roadmap,HNTFields-mpc@eikonal,RRTConnect,LazyPRM,PRMstar,FMM"
+for entry in "${scenes[@]}"; do
+  read -r label scene <<< "$entry"
+  result=$out/$label.json
+  if [ -f "$result" ] && [ $fresh -eq 0 ]; then
+    echo "== $label: done already ($result)" >&2
+    continue
+  fi
+  extra=()
+  for mode in full pde roadmap eikonal; do
+    key=$(printf '%s|%s|%s' "$scene" "$mode" "$train_args" | sha1sum | cut -c1-16)
+    model=$cache/$key.hnt
+    if [ ! -f "$model" ]; then
+      echo "== $label: train $mode" >&2
+      # shellcheck disable=SC2086
+      "$bin/ompl-hnt" train "$scene" --mode "$mode" $train_args --out "$model" --json > "$cache/$key.train.json"
+    fi
+    [ "$mode" = full ] && full=$model || extra+=(--extra-model "$mode=$model")
+  done
+  echo "== $label: bench" >&2
+  "$bin/ompl-hnt" bench "$scene" --model "$full" "${extra[@]}" --queries "$queries" --planners "$planners" \
+    --log "$out/$label.log" --json > "$result.tmp"
+  mv "$result.tmp" "$result"
+done
+python3 - "$out" "${scenes[@]}" <<'PY'
+import json, os, sys
+out, entries = sys.argv[1], [e.split(" ", 1)[0] for e in sys.argv[2:]]
+results = {l: json.load(open(os.path.join(out, l + ".json"))) for l in entries if os.path.exists(os.path.join(out, l + ".json"))}
+tmp = os.path.join(out, "results.json.tmp")
+json.dump(results, open(tmp, "w"), indent=2)
+os.replace(tmp, os.path.join(out, "results.json"))
+lines = ["# Benchmark suite", "", f"Command: `benchmarks/suite.sh{' --quick' if out.endswith('-quick') else ''}`. "
+         "Success: exact, valid, within the limit; hard: FMM path >= 1.5 x straight line; times include OMPL's "
+         "simplification for sampling planners; length relative to FMM over queries both solved. "
+         "HNTFields-mpc@MODE is the pure-field planner on the model trained with that loss mode.", ""]
+for label, r in results.items():
+    lines += [f"## {label} ({r['queries']} queries, {r['hard_queries']} hard)", "",
+              "| planner | success | hard success | median [ms] | mean ± sd [ms] | length / FMM |", "|---|---:|---:|---:|---:|---:|"]
+    for name, p in r["planners"].items():
+        hard = f"{100*p['hard']['success_rate']:.0f}%" if p.get("hard") else "-"
+        ratio = f"{p['length_ratio_fmm_mean']:.3f}" if p["length_ratio_fmm_mean"] is not None else "-"
+        lines.append(f"| {name} | {100*p['success_rate']:.0f}% | {hard} | {1000*p['time_median_s']:.2f} | "
+                     f"{1000*p['time_mean_s']:.1f} ± {1000*p['time_sd_s']:.1f} | {ratio} |")
+    lines.append("")
+open(os.path.join(out, "suite.md.tmp"), "w").write("\n".join(lines) + "\n")
+os.replace(os.path.join(out, "suite.md.tmp"), os.path.join(out, "suite.md"))
+print("\n".join(lines))
+PY
