@@ -6,8 +6,8 @@
 # exist is skipped, so an interrupted run resumes where it stopped. Writes benchmarks/results/suite/
 # (SCENE.log, SCENE.json), results.json and suite.md.
 # Usage: benchmarks/suite.sh [--quick] [--fresh]   (from the repository root, after scripts/setup)
-#   --quick: 2 scenes, 20 queries, 20 epochs (about 5 minutes on 2 cores); default: all scenes, 100 queries,
-#            the default training (hours).
+#   --quick: 2 scenes, 20 queries, 20 epochs, no PRM* (about 5 minutes on 2 cores); default: all scenes,
+#            100 queries, the default training, PRM* too (hours).
 set -euo pipefail
 quick=0 fresh=0
 for arg in "$@"; do
@@ -34,7 +34,9 @@ else
           "ht_mansion_n $data/da2/ht_mansion_n.map" "maze-128-128-10 $data/mapf/maze-128-128-10.map"
           "64room_000 $data/rooms/64room_000.map")
 fi
-planners="HNTFields,HNTFields-mpc,HNTFields-mpc@pde,HNTFields-mpc@roadmap,HNTFields-mpc@eikonal,RRTConnect,LazyPRM,PRMstar,FMM"
+planners="HNTFields,HNTFields-mpc,HNTFields-mpc@pde,HNTFields-mpc@roadmap,HNTFields-mpc@eikonal,RRTConnect,LazyPRM,FMM"
+# PRM* optimises until the limit: 10 s for every query, so only the full run has it.
+[ $quick -eq 1 ] || planners="$planners,PRMstar"
 for entry in "${scenes[@]}"; do
   read -r label scene <<< "$entry"
   result=$out/$label.json
