@@ -12,9 +12,11 @@
 namespace ompl_hnt
 {
     /** \brief How a path is read from a time field.
-        - \c Guided (default): the roadmap's quickest route as a chain of sphere subgoals, followed by MPC on
-          T toward the first subgoal not yet in sight, always keeping the last one in sight as a safe
-          fallback (so the route itself is the worst case).
+        - \c Guided (default): the roadmap's quickest route as a chain of sphere subgoals. The walk goes
+          straight toward the last subgoal in sight (that segment is known free) until within the MPC's
+          reach of it, then MPC on T steers toward the first subgoal not yet in sight while the one in
+          sight stays visible; when T stops improving it falls back to that subgoal, so the route itself
+          is the worst case.
         - \c Mpc: the paper's inference, MPC on T from both ends toward each other (no roadmap).
         - \c Gradient: bidirectional descent along -S^2 grad T, as in NTFields (no roadmap). */
     enum class Inference
