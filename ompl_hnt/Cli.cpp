@@ -84,4 +84,39 @@ namespace ompl_hnt::cli
             length += (path[i] - path[i - 1]).norm();
         return length;
     }
+
+    void saveTrainedField(const TrainedField& trained, const std::string& modelPath)
+    {
+        trained.model.save(modelPath);
+        trained.roadmap->save(HNTFields::roadmapPathFor(modelPath));
+    }
+
+    nlohmann::json trainingJson(const TrainedField& trained, const std::string& modelPath)
+    {
+        const TrainingReport& r = trained.report;
+        nlohmann::json validation = nlohmann::json::array();
+        for (const auto& v : trained.validation)
+            validation.push_back({{"epoch", v.epoch},
+                                  {"median_rel_error", v.medianRelativeError},
+                                  {"direction_agreement", v.directionAgreement}});
+        return {{"mode", trained.model.mode},
+                {"pairs", trained.pairs},
+                {"epochs", r.epochs},
+                {"steps", r.steps},
+                {"train_time_s", r.seconds},
+                {"step_ms", r.stepMilliseconds},
+                {"final_loss", r.finalLoss},
+                {"final_terms",
+                 {{"eikonal", r.lastTerms.eikonal},
+                  {"td", r.lastTerms.td},
+                  {"normal", r.lastTerms.normal},
+                  {"roadmap", r.lastTerms.roadmap}}},
+                {"stop_reason", r.stopReason},
+                {"rollbacks", r.rollbacks},
+                {"roadmap_nodes", trained.roadmap->size()},
+                {"parameters", trained.model.parameters.size()},
+                {"validation", validation},
+                {"out", modelPath},
+                {"roadmap", HNTFields::roadmapPathFor(modelPath)}};
+    }
 }  // namespace ompl_hnt::cli

@@ -8,6 +8,7 @@
 
 #include "ompl_hnt/geometry/Scene.h"
 #include "ompl_hnt/ompl/HNTFields.h"
+#include "ompl_hnt/train/Pipeline.h"
 
 namespace ompl_hnt::cli
 {
@@ -34,6 +35,14 @@ namespace ompl_hnt::cli
                                              const std::string& inference,
                                              const std::vector<std::string>& settings = {},
                                              const std::string& name = "HNTFields");
+
+    /** \brief Writes the model to \e modelPath and its roadmap beside it (HNTFields::roadmapPathFor). */
+    void saveTrainedField(const TrainedField& trained, const std::string& modelPath);
+
+    /** \brief What a training run did, as `train --json` prints it (mode, pairs, epochs, steps, train_time_s,
+        step_ms, final_loss, final_terms, stop_reason, rollbacks, roadmap_nodes, parameters, validation, out,
+        roadmap). */
+    nlohmann::json trainingJson(const TrainedField& trained, const std::string& modelPath);
 
     /** \brief Straight-line length of a path. */
     double pathLength(const std::vector<Eigen::VectorXd>& path);

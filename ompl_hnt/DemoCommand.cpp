@@ -112,8 +112,7 @@ namespace ompl_hnt::cli
             PipelineOptions p = o.training;
             p.progress = !o.json;
             TrainedField trained = trainTimeField(scene, p);
-            trained.model.save(o.out + "/model.hnt");
-            trained.roadmap->save(HNTFields::roadmapPathFor(o.out + "/model.hnt"));
+            saveTrainedField(trained, o.out + "/model.hnt");
             if (!o.json)
                 std::printf("trained in %.1f s (%zu steps, %.1f ms/step), saved %s/model.hnt\n",
                             trained.report.seconds, trained.report.steps, trained.report.stepMilliseconds,
@@ -186,18 +185,10 @@ namespace ompl_hnt::cli
             }
             const auto pictures = drawPictures(o, *speed, *field, *trained.roadmap, *fmm, queries, outcomes);
 
-            const nlohmann::json summary{{"scene", scene->name()},
-                                         {"queries", o.queries},
-                                         {"time_limit_s", o.timeLimit},
-                                         {"training",
-                                          {{"seconds", trained.report.seconds},
-                                           {"steps", trained.report.steps},
-                                           {"step_ms", trained.report.stepMilliseconds},
-                                           {"final_loss", trained.report.finalLoss},
-                                           {"roadmap_nodes", trained.roadmap->size()},
-                                           {"model", o.out + "/model.hnt"}}},
-                                         {"planners", results},
-                                         {"pictures", pictures}};
+            const nlohmann::json summary{
+                {"scene", scene->name()},      {"queries", o.queries},
+                {"time_limit_s", o.timeLimit}, {"training", trainingJson(trained, o.out + "/model.hnt")},
+                {"planners", results},         {"pictures", pictures}};
             writeStreamAtomically(o.out + "/summary.json",
                                   [&](std::ostream& out) { out << summary.dump(2) << "\n"; });
             if (o.json)

@@ -4,7 +4,6 @@
 #include "Cli.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/geometry/SceneLoader.h"
-#include "ompl_hnt/nn/TimeFieldModel.h"
 #include "ompl_hnt/ompl/HNTFields.h"
 #include "ompl_hnt/train/Pipeline.h"
 
@@ -18,16 +17,6 @@ namespace ompl_hnt::cli
             PipelineOptions pipeline;
             bool json = false;
         };
-
-        nlohmann::json validationJson(const std::vector<ValidationPoint>& points)
-        {
-            nlohmann::json j = nlohmann::json::array();
-            for (const auto& p : points)
-                j.push_back({{"epoch", p.epoch},
-                             {"median_rel_error", p.medianRelativeError},
-                             {"direction_agreement", p.directionAgreement}});
-            return j;
-        }
 
         void runTrain(TrainOptions o)
         {
@@ -44,42 +33,20 @@ namespace ompl_hnt::cli
             const auto scene = loadScene(o.scene);
             const TrainedField trained = trainTimeField(scene, p);
             const TrainingReport& report = trained.report;
-            trained.model.save(o.out);
-            trained.roadmap->save(HNTFields::roadmapPathFor(o.out));
+            saveTrainedField(trained, o.out);
             if (report.stopReason == "diverged")
                 std::fprintf(stderr,
                              "ompl-hnt: warning: training diverged after %zu steps; saved the last good "
                              "weights to %s\n",
                              report.steps, o.out.c_str());
-            for (const auto& v : trained.validation)
-                if (!o.json)
-                    std::printf(
-                        "epoch %zu: median error %.1f %%, direction agreement %.1f %% (against FMM)\n",
-                        v.epoch, 100 * v.medianRelativeError, 100 * v.directionAgreement);
             if (o.json)
             {
-                const nlohmann::json out{{"mode", o.mode},
-                                         {"pairs", trained.pairs},
-                                         {"epochs", report.epochs},
-                                         {"steps", report.steps},
-                                         {"train_time_s", report.seconds},
-                                         {"step_ms", report.stepMilliseconds},
-                                         {"final_loss", report.finalLoss},
-                                         {"final_terms",
-                                          {{"eikonal", report.lastTerms.eikonal},
-                                           {"td", report.lastTerms.td},
-                                           {"normal", report.lastTerms.normal},
-                                           {"roadmap", report.lastTerms.roadmap}}},
-                                         {"stop_reason", report.stopReason},
-                                         {"rollbacks", report.rollbacks},
-                                         {"roadmap_nodes", trained.roadmap->size()},
-                                         {"parameters", trained.model.parameters.size()},
-                                         {"validation", validationJson(trained.validation)},
-                                         {"out", o.out},
-                                         {"roadmap", HNTFields::roadmapPathFor(o.out)}};
-                std::cout << out.dump(2) << "\n";
+                std::cout << trainingJson(trained, o.out).dump(2) << "\n";
                 return;
             }
+            for (const auto& v : trained.validation)
+                std::printf("epoch %zu: median error %.1f %%, direction agreement %.1f %% (against FMM)\n",
+                            v.epoch, 100 * v.medianRelativeError, 100 * v.directionAgreement);
             std::printf(
                 "trained %s on %s: %zu pairs, %zu epochs (%zu steps, %s) in %.1f s, %.2f ms/step, "
                 "final loss %.5g\nsaved %s and its roadmap %s\n",
