@@ -24,6 +24,8 @@ find_package(assimp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(yaml-cpp REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 # OMPL >= 1.7 exports ompl::ompl; 1.5.2 (Debian 12) only sets variables. One interface target hides it.
@@ -62,6 +64,10 @@ add_library(ompl_hnt SHARED
   src/geometry/MovingAIMap.cpp
   src/geometry/SceneFile.cpp
   src/geometry/MeshLoader.cpp
+  src/geometry/FclGeometry.cpp
+  src/geometry/UrdfRobot.cpp
+  src/geometry/PlanningSceneFile.cpp
+  src/render/Charts.cpp
   src/geometry/Generators.cpp
   src/geometry/SceneStatistics.cpp
   src/geometry/FreeStateSampler.cpp
@@ -113,7 +119,8 @@ target_include_directories(ompl_hnt PUBLIC
 target_compile_options(ompl_hnt PRIVATE ${OMPL_HNT_WARNINGS})
 target_link_libraries(ompl_hnt
   PUBLIC Eigen3::Eigen $<BUILD_INTERFACE:ompl_hnt_ompl> $<INSTALL_INTERFACE:ompl_hnt::ompl>
-  PRIVATE fcl assimp::assimp nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX PkgConfig::CAIRO)
+  PRIVATE fcl assimp::assimp nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX PkgConfig::CAIRO PkgConfig::URDFDOM
+          yaml-cpp)
 
 # ---- the ompl-hnt program ---------------------------------------------------------------------
 find_package(CLI11 REQUIRED)

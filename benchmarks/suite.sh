@@ -5,17 +5,25 @@
 # planner on the same queries in one `ompl-hnt bench` process, and keeps OMPL's log. A scene whose results
 # exist is skipped, so an interrupted run resumes where it stopped. Writes benchmarks/results/suite/
 # (SCENE.log, SCENE.json), results.json and suite.md.
-# Usage: benchmarks/suite.sh [--quick] [--fresh]   (from the repository root, after scripts/setup)
+# Usage: benchmarks/suite.sh [--quick] [--fresh] [--queries N] [--epochs E] [--no-prmstar]
+#   (from the repository root, after scripts/setup)
 #   --quick: 2 scenes, 20 queries, 20 epochs, no PRM* (about 5 minutes on 2 cores); default: all scenes,
-#            100 queries, the default training, PRM* too (hours).
+#            100 queries, the default training, PRM* too (hours). --queries, --epochs and --no-prmstar shrink
+#            the full run (the settings are written into suite.md).
 set -euo pipefail
-quick=0 fresh=0
-for arg in "$@"; do
-  case $arg in
+all_args="$*"
+quick=0 fresh=0 queries_arg="" epochs_arg="" prmstar=1
+usage() { echo "usage: $0 [--quick] [--fresh] [--queries N] [--epochs E] [--no-prmstar]" >&2; exit 2; }
+while [ $# -gt 0 ]; do
+  case $1 in
     --quick) quick=1 ;;
     --fresh) fresh=1 ;;
-    *) echo "usage: $0 [--quick] [--fresh]" >&2; exit 2 ;;
+    --queries) queries_arg=${2:?}; shift ;;
+    --epochs) epochs_arg=${2:?}; shift ;;
+    --no-prmstar) prmstar=0 ;;
+    *) usage ;;
   esac
+  shift
 done
 bin=${OMPL_HNT_BUILD:-build}
 data=${OMPL_HNT_DATA:-../shared/data/movingai_hog2}
@@ -34,9 +42,11 @@ else
           "ht_mansion_n $data/da2/ht_mansion_n.map" "maze-128-128-10 $data/mapf/maze-128-128-10.map"
           "64room_000 $data/rooms/64room_000.map")
 fi
+[ -n "$queries_arg" ] && queries=$queries_arg
+[ -n "$epochs_arg" ] && train_args="--epochs $epochs_arg"
 planners="HNTFields,HNTFields-mpc,HNTFields-mpc@pde,HNTFields-mpc@roadmap,HNTFields-mpc@eikonal,RRTConnect,LazyPRM,FMM"
 # PRM* optimises until the limit: 10 s for every query, so only the full run has it.
-[ $quick -eq 1 ] || planners="$planners,PRMstar"
+[ $quick -eq 1 ] || [ $prmstar -eq 0 ] || planners="$planners,PRMstar"
 for entry in "${scenes[@]}"; do
   read -r label scene <<< "$entry"
   result=$out/$label.json
@@ -60,14 +70,14 @@ for entry in "${scenes[@]}"; do
     --log "$out/$label.log" --json > "$result.tmp"
   mv "$result.tmp" "$result"
 done
-python3 - "$out" "${scenes[@]}" <<'PY'
+python3 - "$out" "$all_args" "${scenes[@]}" <<'PY'
 import json, os, sys
-out, entries = sys.argv[1], [e.split(" ", 1)[0] for e in sys.argv[2:]]
+out, args, entries = sys.argv[1], sys.argv[2], [e.split(" ", 1)[0] for e in sys.argv[3:]]
 results = {l: json.load(open(os.path.join(out, l + ".json"))) for l in entries if os.path.exists(os.path.join(out, l + ".json"))}
 tmp = os.path.join(out, "results.json.tmp")
 json.dump(results, open(tmp, "w"), indent=2)
 os.replace(tmp, os.path.join(out, "results.json"))
-lines = ["# Benchmark suite", "", f"Command: `benchmarks/suite.sh{' --quick' if out.endswith('-quick') else ''}`. "
+lines = ["# Benchmark suite", "", f"Command: `benchmarks/suite.sh {args}`. "
          "Success: exact, valid, within the limit; hard: FMM path >= 1.5 x straight line; times include OMPL's "
          "simplification for sampling planners; length relative to FMM over queries both solved. "
          "HNTFields-mpc@MODE is the pure-field planner on the model trained with that loss mode.", ""]

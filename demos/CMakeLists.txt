@@ -1,5 +1,5 @@
 # Each demo is built and run by ctest as a smoke test.
-foreach(demo fmm_simple_setup simple_setup benchmark informed_heuristic sphere_sampler)
+foreach(demo fmm_simple_setup simple_setup benchmark informed_heuristic sphere_sampler arm_trajectory)
   add_executable(${demo} ${demo}.cpp)
   target_compile_options(${demo} PRIVATE ${OMPL_HNT_WARNINGS})
   target_link_libraries(${demo} PRIVATE ompl_hnt)
@@ -7,6 +7,8 @@ foreach(demo fmm_simple_setup simple_setup benchmark informed_heuristic sphere_s
     add_test(NAME demo_${demo} COMMAND ${demo})
   endif()
 endforeach()
+
+target_compile_definitions(arm_trajectory PRIVATE OMPL_HNT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/data/robots")
 
 if(OMPL_HNT_BUILD_TESTS)
   set_tests_properties(demo_benchmark PROPERTIES FIXTURES_SETUP benchmark_log)

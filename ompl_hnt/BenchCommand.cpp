@@ -20,6 +20,8 @@
 #include "ompl_hnt/geometry/SceneLoader.h"
 #include "ompl_hnt/ompl/FMMPlanner.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
+#include "ompl_hnt/render/Charts.h"
+#include "ompl_hnt/render/FieldPictures.h"
 #include "ompl_hnt/util/AtomicFile.h"
 #include "ompl_hnt/util/Progress.h"
 
@@ -32,8 +34,10 @@ namespace ompl_hnt::cli
 
         struct BenchOptions
         {
-            std::string scene, model, roadmap, log;
+            std::string scene, model, roadmap, log, pathsPng;
+            RobotArguments robot;
             std::vector<std::string> extraModels;  // LABEL=PATH, for planners named HNTFields...@LABEL
+            std::vector<std::string> requests;     // motion-plan request files instead of random queries
             std::string planners = "HNTFields,HNTFields-mpc,HNTFields-gradient,RRTConnect,LazyPRM,FMM";
             int queries = 100;
             double timeLimit = 10.0;
@@ -171,9 +175,40 @@ namespace ompl_hnt::cli
             return j;
         }
 
+        using Path = std::vector<Eigen::VectorXd>;
+
+        Path solutionPath(const ob::PlannerPtr& planner, std::size_t dimension)
+        {
+            Path path;
+            const auto solution = planner->getProblemDefinition()->getSolutionPath();
+            if (const auto* geometric = dynamic_cast<const og::PathGeometric*>(solution.get()))
+                for (std::size_t i = 0; i < geometric->getStateCount(); ++i)
+                    path.push_back(stateToVector(geometric->getState(i), dimension));
+            return path;
+        }
+
+        // The paper's Figure 3: every planner's path for one query over the speed field, with a legend.
+        void drawQueryPaths(const std::string& png, const std::shared_ptr<const Scene>& scene,
+                            const std::vector<std::string>& names, const std::vector<Path>& paths,
+                            const FieldInference::Query& query, std::size_t index)
+        {
+            auto picture = drawSpeedField(SpeedField(scene), scene->dimension() == 3 ? query.goal[2] : 0.0);
+            for (std::size_t p = 0; p < names.size(); ++p)
+            {
+                drawPath(*picture, paths[p], categoricalColour(p));
+                picture->label(names[p] + (paths[p].empty() ? ": no path" : ""), categoricalColour(p),
+                               static_cast<int>(p) + 1);
+            }
+            picture->label("query " + std::to_string(index), {1, 1, 1});
+            picture->save(png);
+        }
+
         void runBench(const BenchOptions& o)
         {
-            const auto scene = loadScene(o.scene);
+            const auto scene = loadCliScene(o.scene, o.robot);
+            if (!o.pathsPng.empty() && scene->dimension() > 3)
+                throw ArgumentError("--paths-png draws 2D and 3D scenes only, not a " +
+                                    std::to_string(scene->dimension()) + "-joint arm");
             const ob::SpaceInformationPtr si = makeSpaceInformation(scene);
             og::SimpleSetup ss(si);
             const std::vector<std::string> names = splitList(o.planners);
@@ -186,7 +221,13 @@ namespace ompl_hnt::cli
             const SpeedField speed(scene);
             FreeStateSampler sampler(scene, o.seed, speed.dMin());
             std::vector<FieldInference::Query> queries;
-            for (int i = 0; i < o.queries; ++i)
+            for (const auto& path : o.requests)
+            {
+                queries.push_back(loadRequest(*scene, path));
+                scene->checkFreeState(queries.back().start, path + ": start");
+                scene->checkFreeState(queries.back().goal, path + ": goal");
+            }
+            for (int i = 0; o.requests.empty() && i < o.queries; ++i)
                 queries.push_back({sampler.sample(), sampler.sample()});
 
             auto setQuery = [&](std::size_t q)
@@ -204,6 +245,7 @@ namespace ompl_hnt::cli
             std::size_t started = 0;
             const std::size_t n = queries.size();
             std::vector<std::vector<Outcome>> outcomes(planners.size(), std::vector<Outcome>(n));
+            std::vector<std::vector<Path>> paths(planners.size(), std::vector<Path>(n));
             Progress progress("bench", planners.size() * n);
             benchmark.setPreRunEvent([&](const ob::PlannerPtr&) { setQuery(started++ % n); });
             benchmark.setPostRunEvent(
@@ -212,6 +254,8 @@ namespace ompl_hnt::cli
                     const std::size_t q = (started - 1) % n;
                     properties["query INTEGER"] = std::to_string(q);
                     outcomes[(started - 1) / n][q] = readRun(planner->getName(), properties, o.timeLimit);
+                    if (!o.pathsPng.empty())
+                        paths[(started - 1) / n][q] = solutionPath(planner, scene->dimension());
                     progress.add();
                 });
             ompl::tools::Benchmark::Request request(o.timeLimit, 8192.0, static_cast<unsigned>(n), 0.05,
@@ -230,6 +274,15 @@ namespace ompl_hnt::cli
                 if ((*fmm)[q].success &&
                     (*fmm)[q].length >= 1.5 * (queries[q].goal - queries[q].start).norm())
                     hard.push_back(q);
+
+            if (!o.pathsPng.empty())
+            {
+                const std::size_t q = hard.empty() ? 0 : hard.front();
+                std::vector<Path> ofQuery;
+                for (const auto& perPlanner : paths)
+                    ofQuery.push_back(perPlanner[q]);
+                drawQueryPaths(o.pathsPng, scene, names, ofQuery, queries[q], q);
+            }
 
             nlohmann::json results;
             for (std::size_t p = 0; p < planners.size(); ++p)
@@ -290,14 +343,20 @@ namespace ompl_hnt::cli
             "bench",
             "Benchmark HNTFields against OMPL planners and FMM on random queries (ompl::tools::Benchmark)");
         addSceneArgument(*cmd, o->scene);
+        addRobotOptions(*cmd, o->robot);
         cmd->add_option("--model", o->model, "Model file (.hnt) trained on this scene")->required();
         cmd->add_option("--roadmap", o->roadmap, "Its roadmap (default: the model's path + r)");
         cmd->add_option(
             "--extra-model", o->extraModels,
             "LABEL=PATH: another model, for planners named e.g. HNTFields-mpc@LABEL (repeatable)");
-        cmd->add_option("--queries", o->queries, "Random start-goal queries")
-            ->capture_default_str()
-            ->check(CLI::Range(1, 100000));
+        auto* queries = cmd->add_option("--queries", o->queries, "Random start-goal queries")
+                            ->capture_default_str()
+                            ->check(CLI::Range(1, 100000));
+        cmd->add_option(
+               "--request", o->requests,
+               "MoveIt motion-plan request YAML as a query instead of random ones (repeatable; with --robot)")
+            ->excludes(queries)
+            ->needs(cmd->get_option("--robot"));
         cmd->add_option(
                "--planners", o->planners,
                "Comma-separated: HNTFields (guided), HNTFields-mpc, HNTFields-gradient (each with an "
@@ -309,6 +368,9 @@ namespace ompl_hnt::cli
             ->check(CLI::PositiveNumber);
         cmd->add_option("--seed", o->seed, "Seed of the queries")->capture_default_str();
         cmd->add_option("--log", o->log, "Write OMPL's benchmark log (for ompl_benchmark_statistics)");
+        cmd->add_option(
+            "--paths-png", o->pathsPng,
+            "Draw every planner's path for the first hard query (else query 0) over the speed field");
         cmd->add_option("--set", o->settings,
                         "HNTFields parameter, PARAM=VALUE (repeatable), e.g. samples=32");
         cmd->add_flag("--json", o->json,

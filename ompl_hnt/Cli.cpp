@@ -3,6 +3,9 @@
 #include <sstream>
 
 #include "ompl_hnt/Error.h"
+#include "ompl_hnt/geometry/PlanningSceneFile.h"
+#include "ompl_hnt/geometry/SceneLoader.h"
+#include "ompl_hnt/geometry/UrdfRobot.h"
 #include "ompl_hnt/util/Parse.h"
 
 namespace ompl_hnt::cli
@@ -49,8 +52,40 @@ namespace ompl_hnt::cli
     {
         cmd.add_option("scene", scene,
                        "Scene: a Moving AI .map file, a JSON scene file, or a generator string such as "
-                       "gen:rooms2d?rows=3&cols=3&seed=1")
+                       "gen:rooms2d?rows=3&cols=3&seed=1 (with --robot: the obstacles, a MoveIt "
+                       "planning-scene YAML, a "
+                       "3D JSON scene or 'none')")
             ->required();
+    }
+
+    void addRobotOptions(CLI::App& cmd, RobotArguments& robot)
+    {
+        cmd.add_option(
+            "--robot", robot.urdf,
+            "URDF of an arm to plan for in joint space; SCENE is then a MoveIt planning-scene YAML, a 3D "
+            "JSON scene or 'none'");
+        cmd.add_option("--srdf", robot.srdf, "SRDF whose disable_collisions pairs skip self-collision checks")
+            ->needs(cmd.get_option("--robot"));
+    }
+
+    std::shared_ptr<const Scene> loadCliScene(const std::string& scene, const RobotArguments& robot)
+    {
+        if (robot.urdf.empty())
+            return loadScene(scene);
+        UrdfRobotOptions options;
+        options.urdf = robot.urdf;
+        options.srdf = robot.srdf;
+        options.disableDefaultCollisions = true;
+        return loadArmScene(std::make_shared<const UrdfRobot>(options), scene == "none" ? "" : scene);
+    }
+
+    FieldInference::Query loadRequest(const Scene& scene, const std::string& path)
+    {
+        const auto* robot = dynamic_cast<const UrdfRobot*>(&scene.robot());
+        if (!robot)
+            throw ArgumentError("--request needs --robot (a motion-plan request gives joint positions)");
+        const JointQuery q = loadMotionPlanRequest(path, *robot);
+        return {q.start, q.goal};
     }
 
     std::shared_ptr<HNTFields> makeHNTFields(const ompl::base::SpaceInformationPtr& si,
@@ -114,6 +149,8 @@ namespace ompl_hnt::cli
                 {"stop_reason", r.stopReason},
                 {"rollbacks", r.rollbacks},
                 {"roadmap_nodes", trained.roadmap->size()},
+                {"roadmap_time_s", trained.roadmap->stats().seconds},
+                {"pairs_time_s", trained.pairSeconds},
                 {"parameters", trained.model.parameters.size()},
                 {"validation", validation},
                 {"out", modelPath},

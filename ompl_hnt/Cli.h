@@ -27,6 +27,23 @@ namespace ompl_hnt::cli
     /** \brief The positional SCENE argument every scene command takes. */
     void addSceneArgument(CLI::App& cmd, std::string& scene);
 
+    /** \brief --robot URDF [--srdf FILE]: plan for an arm among SCENE's obstacles. */
+    struct RobotArguments
+    {
+        std::string urdf, srdf;
+    };
+
+    /** \brief Adds --robot and --srdf. */
+    void addRobotOptions(CLI::App& cmd, RobotArguments& robot);
+
+    /** \brief loadScene(scene), or with --robot the arm (UrdfRobot, SRDF pairs and default collisions left
+       out) among the obstacles of \e scene: a planning-scene YAML, a 3D JSON scene, or "none". */
+    std::shared_ptr<const Scene> loadCliScene(const std::string& scene, const RobotArguments& robot);
+
+    /** \brief Start and goal of a MoveIt motion-plan request file, for the arm of \e scene; throws
+        ArgumentError when the scene has no URDF robot. */
+    FieldInference::Query loadRequest(const Scene& scene, const std::string& path);
+
     /** \brief An HNTFields planner for \e si from a model file and its roadmap (HNTFields::roadmapPathFor
         when \e roadmap is empty), named \e name, with \e inference and the "param=value" \e settings, set up
         (so a mismatch throws here). */

@@ -12,6 +12,7 @@ namespace ompl_hnt::cli
         struct InfoOptions
         {
             std::string scene;
+            RobotArguments robot;
             int resolution = 0;
             bool json = false;
         };
@@ -19,7 +20,7 @@ namespace ompl_hnt::cli
         void runInfo(const InfoOptions& o)
         {
             const auto start = std::chrono::steady_clock::now();
-            const auto scene = loadScene(o.scene);
+            const auto scene = loadCliScene(o.scene, o.robot);
             const SceneStatistics stats = computeSceneStatistics(*scene, o.resolution);
             if (o.json)
             {
@@ -31,6 +32,7 @@ namespace ompl_hnt::cli
                                    {"obstacles", scene->obstacleCount()},
                                    {"components", stats.components},
                                    {"statistics_resolution", stats.resolution},
+                                   {"statistics_samples", stats.samples},
                                    {"time_s", secondsSince(start)}};
                 std::cout << out.dump(2) << "\n";
                 return;
@@ -44,10 +46,12 @@ namespace ompl_hnt::cli
             std::printf("\nrobot       %s\n", scene->robot().description().c_str());
             std::printf("obstacles   %zu%s\n", scene->obstacleCount(),
                         scene->occupancyGrid() ? " (merged rectangles of blocked cells)" : "");
-            std::printf(
-                "free        %.2f %% (%s)\n", 100.0 * stats.freeFraction,
-                stats.resolution ? ("grid " + std::to_string(stats.resolution)).c_str() : "exact, map cells");
-            std::printf("components  %d\n", stats.components);
+            std::printf("free        %.2f %% (%s)\n", 100.0 * stats.freeFraction,
+                        stats.samples      ? (std::to_string(stats.samples) + " uniform draws").c_str()
+                        : stats.resolution ? ("grid " + std::to_string(stats.resolution)).c_str()
+                                           : "exact, map cells");
+            if (stats.components >= 0)
+                std::printf("components  %d\n", stats.components);
         }
     }  // namespace
 
@@ -57,6 +61,7 @@ namespace ompl_hnt::cli
         CLI::App* cmd =
             app.add_subcommand("info", "Describe a scene: dimension, bounds, free space, components");
         addSceneArgument(*cmd, options->scene);
+        addRobotOptions(*cmd, options->robot);
         cmd->add_option("--resolution", options->resolution,
                         "Grid cells along the longest side for free space and components (0: exact for maps, "
                         "else 512 in 2D, 96 in 3D)")

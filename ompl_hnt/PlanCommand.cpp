@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "Cli.h"
+#include "ompl_hnt/Error.h"
 #include "ompl_hnt/geometry/SceneLoader.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
 #include "ompl_hnt/render/FieldPictures.h"
@@ -16,7 +17,8 @@ namespace ompl_hnt::cli
 
         struct PlanOptions
         {
-            std::string scene, model, roadmap, start, goal, png, inference = "guided";
+            std::string scene, model, roadmap, start, goal, request, png, inference = "guided";
+            RobotArguments robot;
             double timeLimit = 10.0;
             std::vector<std::string> settings;
             bool json = false;
@@ -24,8 +26,14 @@ namespace ompl_hnt::cli
 
         void runPlan(const PlanOptions& o)
         {
-            const auto scene = loadScene(o.scene);
-            const Eigen::VectorXd start = parsePoint(o.start, "--start"), goal = parsePoint(o.goal, "--goal");
+            const auto scene = loadCliScene(o.scene, o.robot);
+            if (o.request.empty() && (o.start.empty() || o.goal.empty()))
+                throw ArgumentError("give --start and --goal, or --request");
+            const FieldInference::Query query =
+                o.request.empty()
+                    ? FieldInference::Query{parsePoint(o.start, "--start"), parsePoint(o.goal, "--goal")}
+                    : loadRequest(*scene, o.request);
+            const Eigen::VectorXd &start = query.start, &goal = query.goal;
             scene->checkFreeState(start, "start");
             scene->checkFreeState(goal, "goal");
             const ob::SpaceInformationPtr si = makeSpaceInformation(scene);
@@ -43,6 +51,9 @@ namespace ompl_hnt::cli
                 for (std::size_t i = 0; i < ss.getSolutionPath().getStateCount(); ++i)
                     path.push_back(stateToVector(ss.getSolutionPath().getState(i), scene->dimension()));
             const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
+            if (!o.png.empty() && scene->dimension() > 3)
+                throw ArgumentError("--png draws 2D and 3D scenes only, not a " +
+                                    std::to_string(scene->dimension()) + "-joint arm");
             if (!o.png.empty())
             {
                 auto picture = drawSpeedField(
@@ -86,11 +97,18 @@ namespace ompl_hnt::cli
         auto o = std::make_shared<PlanOptions>();
         CLI::App* cmd = app.add_subcommand("plan", "Plan one query with the HNTFields planner");
         addSceneArgument(*cmd, o->scene);
+        addRobotOptions(*cmd, o->robot);
         cmd->add_option("--model", o->model, "Model file (.hnt) trained on this scene")->required();
         cmd->add_option("--roadmap", o->roadmap,
                         "Its roadmap (default: the model's path + r, as train writes)");
-        cmd->add_option("--start", o->start, "Start, x,y[,z]")->required();
-        cmd->add_option("--goal", o->goal, "Goal, x,y[,z]")->required();
+        auto* start = cmd->add_option("--start", o->start, "Start, x,y[,z] (joint positions with --robot)");
+        auto* goal = cmd->add_option("--goal", o->goal, "Goal, x,y[,z] (joint positions with --robot)");
+        cmd->add_option(
+               "--request", o->request,
+               "MoveIt motion-plan request YAML (MotionBenchMaker requestNNNN.yaml) giving start and goal")
+            ->excludes(start)
+            ->excludes(goal)
+            ->needs(cmd->get_option("--robot"));
         cmd->add_option("--inference", o->inference, "guided (roadmap + MPC), mpc or gradient")
             ->capture_default_str();
         cmd->add_option("--time-limit", o->timeLimit, "Seconds")

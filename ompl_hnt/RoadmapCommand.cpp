@@ -14,13 +14,14 @@ namespace ompl_hnt::cli
         struct RoadmapOptions
         {
             std::string scene, out, png;
+            RobotArguments robot;
             SphereRoadmapOptions build;
             bool json = false;
         };
 
         void runRoadmap(const RoadmapOptions& o)
         {
-            const auto scene = loadScene(o.scene);
+            const auto scene = loadCliScene(o.scene, o.robot);
             const auto field = std::make_shared<const SpeedField>(scene);
             std::shared_ptr<const SphereRoadmap> roadmap;
             {
@@ -71,6 +72,7 @@ namespace ompl_hnt::cli
         auto o = std::make_shared<RoadmapOptions>();
         CLI::App* cmd = app.add_subcommand("roadmap", "Build the sparse sphere-packing roadmap of a scene");
         addSceneArgument(*cmd, o->scene);
+        addRobotOptions(*cmd, o->robot);
         cmd->add_option("--nodes", o->build.maxNodes, "Node budget")
             ->capture_default_str()
             ->check(CLI::Range(1, 10000000));

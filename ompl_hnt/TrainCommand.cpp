@@ -14,6 +14,7 @@ namespace ompl_hnt::cli
         struct TrainOptions
         {
             std::string scene, out, mode = "full", weighting = "uniform", output = "sigmoid";
+            RobotArguments robot;
             PipelineOptions pipeline;
             bool json = false;
         };
@@ -30,7 +31,7 @@ namespace ompl_hnt::cli
             p.architecture.output =
                 o.output == "exp" ? nn::OutputForm::Exponential : nn::OutputForm::InverseSigmoid;
             p.progress = true;
-            const auto scene = loadScene(o.scene);
+            const auto scene = loadCliScene(o.scene, o.robot);
             const TrainedField trained = trainTimeField(scene, p);
             const TrainingReport& report = trained.report;
             saveTrainedField(trained, o.out);
@@ -62,6 +63,7 @@ namespace ompl_hnt::cli
         CLI::App* cmd =
             app.add_subcommand("train", "Build the roadmap and pairs of a scene and train a time field");
         addSceneArgument(*cmd, o->scene);
+        addRobotOptions(*cmd, o->robot);
         cmd->add_option("--out", o->out, "Model file to write (.hnt); its roadmap goes beside it (.hntr)")
             ->required();
         cmd->add_option("--mode", o->mode, "Losses: full, pde, roadmap or eikonal")->capture_default_str();

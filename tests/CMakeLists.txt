@@ -14,8 +14,11 @@ add_executable(ompl_hnt_tests
   NetworkTest.cpp
   LossTest.cpp
   TrainingTest.cpp
-  HNTFieldsTest.cpp)
+  HNTFieldsTest.cpp
+  ArmTest.cpp)
 target_compile_options(ompl_hnt_tests PRIVATE ${OMPL_HNT_WARNINGS})
+target_compile_definitions(ompl_hnt_tests PRIVATE OMPL_HNT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/data/robots"
+                                                  OMPL_HNT_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 target_link_libraries(ompl_hnt_tests PRIVATE ompl_hnt GTest::gtest_main OpenMP::OpenMP_CXX)
 gtest_discover_tests(ompl_hnt_tests DISCOVERY_TIMEOUT 60)
 
@@ -120,3 +123,28 @@ set_tests_properties(cli_bench_extra_model PROPERTIES FIXTURES_REQUIRED small_mo
   PASS_REGULAR_EXPRESSION "\"HNTFields-mpc@again\"")
 add_exit_test(cli_bench_unknown_model_label 2 ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL} --planners HNTFields-mpc@nothing)
 set_tests_properties(cli_bench_unknown_model_label PROPERTIES FIXTURES_REQUIRED small_model)
+
+# ---- arms (URDF robots in joint space) -----------------------------------------------------------
+set(ROBOTS ${PROJECT_SOURCE_DIR}/data/robots)
+set(ARM ${ROBOTS}/planar3_scene.yaml --robot ${ROBOTS}/planar3.urdf)
+set(ARM_MODEL ${CMAKE_CURRENT_BINARY_DIR}/arm.hnt)
+add_test(NAME cli_arm_info COMMAND ${CLI} info ${ARM} --json)
+set_tests_properties(cli_arm_info PROPERTIES PASS_REGULAR_EXPRESSION "\"dimension\": 3.*\"robot\": \"URDF robot 'planar3'")
+add_test(NAME cli_arm_train COMMAND ${CLI} train ${ARM} --nodes 300 --pairs 4000 --epochs 5 --width 32 --blocks 2
+                                    --out ${ARM_MODEL} --json)
+set_tests_properties(cli_arm_train PROPERTIES FIXTURES_SETUP arm_model PASS_REGULAR_EXPRESSION "\"roadmap_nodes\"")
+add_test(NAME cli_arm_plan_request COMMAND ${CLI} plan ${ARM} --model ${ARM_MODEL} --request ${ROBOTS}/planar3_request.yaml --json)
+set_tests_properties(cli_arm_plan_request PROPERTIES FIXTURES_REQUIRED arm_model
+  PASS_REGULAR_EXPRESSION "\"exact\": true.*\"solved\": true")
+add_test(NAME cli_arm_bench_request COMMAND ${CLI} bench ${ARM} --model ${ARM_MODEL} --request ${ROBOTS}/planar3_request.yaml
+                                            --planners HNTFields,RRTConnect --json)
+set_tests_properties(cli_arm_bench_request PROPERTIES FIXTURES_REQUIRED arm_model
+  PASS_REGULAR_EXPRESSION "\"HNTFields\": {.*\"success_rate\": 1.0")
+add_exit_test(cli_arm_plan_in_collision 2 ${CLI} plan ${ARM} --model ${ARM_MODEL} --start 1.57,0,0 --goal 0.6,0.4,0.4)
+# Three joints: the picture is a slice of the C-space at the goal's third joint.
+add_exit_test(cli_arm_plan_png 0 ${CLI} plan ${ARM} --model ${ARM_MODEL} --request ${ROBOTS}/planar3_request.yaml
+              --png ${CMAKE_CURRENT_BINARY_DIR}/arm.png)
+set_tests_properties(cli_arm_plan_png PROPERTIES FIXTURES_REQUIRED arm_model)
+add_exit_test(cli_arm_missing_urdf 2 ${CLI} info ${ROBOTS}/planar3_scene.yaml --robot /nonexistent.urdf)
+add_exit_test(cli_arm_request_without_robot 2 ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL} --request ${ROBOTS}/planar3_request.yaml)
+add_exit_test(cli_arm_bad_scene 2 ${CLI} info ${ROBOTS}/planar3.urdf --robot ${ROBOTS}/planar3.urdf)

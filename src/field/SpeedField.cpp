@@ -76,8 +76,9 @@ namespace ompl_hnt
         {
             if (checkFree && robot.freeRadius(c) < tolerance)
                 return std::numeric_limits<double>::infinity();
-            // Clearance stays above d_max for (c - d_max) ahead: cross that stretch at speed 1 in one go.
-            const double free = c - dMax_;
+            // Clearance stays above d_max for freeRadius(c - d_max) ahead (the robot's Lipschitz bound; 1 for
+            // a point): cross that stretch at speed 1 in one go.
+            const double free = c > dMax_ ? robot.freeRadius(c - dMax_) : c - dMax_;
             double ds = std::min(length - s, std::max(step, free));
             if (checkFree)
                 ds = std::min(ds, robot.freeRadius(c));

@@ -1,66 +1,17 @@
 #include "ompl_hnt/geometry/CollisionWorld.h"
 
-#include <fcl/fcl.h>
-
 #include <limits>
 
+#include "FclGeometry.h"
 #include "ompl_hnt/Error.h"
 
 namespace ompl_hnt
 {
     namespace
     {
-        // 2D obstacles are prisms this tall, far beyond any scene, so that the z = 0 plane never sees
-        // their caps.
-        constexpr double kExtrusion = 1e6;
         // FCL distances need a shape on both sides; a vanishing sphere stands in for a query point.
         constexpr double kPointRadius = 1e-9;
-
-        std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(int dimension, const Obstacle& o)
-        {
-            const bool planar = dimension == 2;
-            switch (o.type)
-            {
-                case Obstacle::Type::Box:
-                    if ((o.size.head(dimension).array() <= 0).any() || !o.size.allFinite())
-                        throw ArgumentError("box obstacle with a non-positive size");
-                    return std::make_shared<fcl::Boxd>(o.size.x(), o.size.y(),
-                                                       planar ? kExtrusion : o.size.z());
-                case Obstacle::Type::Sphere:
-                case Obstacle::Type::Cylinder:
-                    if (!(o.radius > 0) || !std::isfinite(o.radius))
-                        throw ArgumentError("sphere or cylinder obstacle with a non-positive radius");
-                    if (planar)
-                        return std::make_shared<fcl::Cylinderd>(o.radius, kExtrusion);
-                    if (o.type == Obstacle::Type::Sphere)
-                        return std::make_shared<fcl::Sphered>(o.radius);
-                    if (!(o.height > 0) || !std::isfinite(o.height))
-                        throw ArgumentError("cylinder obstacle with a non-positive height");
-                    return std::make_shared<fcl::Cylinderd>(o.radius, o.height);
-                case Obstacle::Type::Mesh:
-                {
-                    if (planar)
-                        throw ArgumentError("mesh obstacles need a 3D scene");
-                    if (!o.mesh || o.mesh->triangles.empty())
-                        throw ArgumentError("mesh obstacle without triangles");
-                    auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-                    model->beginModel();
-                    for (const auto& t : o.mesh->triangles)
-                        model->addTriangle(o.mesh->vertices[t[0]], o.mesh->vertices[t[1]],
-                                           o.mesh->vertices[t[2]]);
-                    model->endModel();
-                    return model;
-                }
-            }
-            throw ArgumentError("unknown obstacle type");
-        }
     }  // namespace
-
-    struct CollisionWorld::Fcl
-    {
-        std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
-        fcl::DynamicAABBTreeCollisionManagerd manager;
-    };
 
     CollisionWorld::CollisionWorld(int dimension, std::vector<Obstacle> obstacles)
         : dimension_(dimension), obstacles_(std::move(obstacles)), fcl_(std::make_unique<Fcl>())
@@ -74,15 +25,13 @@ namespace ompl_hnt
             std::shared_ptr<fcl::CollisionGeometryd> geometry;
             try
             {
-                geometry = makeGeometry(dimension, o);
+                geometry = makeFclGeometry(dimension, o);
             }
             catch (const ArgumentError& e)
             {
                 throw ArgumentError("obstacle " + std::to_string(i) + ": " + e.what());
             }
-            auto object = std::make_unique<fcl::CollisionObjectd>(geometry);
-            if (o.type != Obstacle::Type::Mesh)
-                object->setTranslation(planar(o.center));
+            auto object = std::make_unique<fcl::CollisionObjectd>(geometry, fclPose(dimension, o));
             object->computeAABB();
             raw.push_back(object.get());
             fcl_->objects.push_back(std::move(object));

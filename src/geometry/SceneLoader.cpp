@@ -2,6 +2,8 @@
 
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/geometry/Generators.h"
+#include "ompl_hnt/geometry/PlanningSceneFile.h"
+#include "ompl_hnt/geometry/UrdfRobot.h"
 
 namespace ompl_hnt
 {
@@ -24,5 +26,29 @@ namespace ompl_hnt
             return loadSceneFile(spec);
         throw ArgumentError("scene '" + spec +
                             "': expected a .map or .json file, or a gen:... generator string");
+    }
+
+    std::shared_ptr<const Scene> loadArmScene(std::shared_ptr<const UrdfRobot> robot,
+                                              const std::string& obstacles)
+    {
+        if (!robot)
+            throw ArgumentError("arm scene: no robot");
+        std::vector<Obstacle> world;
+        if (endsWith(obstacles, ".yaml") || endsWith(obstacles, ".yml"))
+            world = loadPlanningScene(obstacles);
+        else if (endsWith(obstacles, ".json"))
+        {
+            const auto scene = loadSceneFile(obstacles);
+            if (scene->world().dimension() != 3)
+                throw ArgumentError("arm scene '" + obstacles + "': the JSON scene must be 3D");
+            world = scene->world().obstacles();
+        }
+        else if (!obstacles.empty())
+            throw ArgumentError("arm scene '" + obstacles +
+                                "': expected a planning-scene .yaml or a 3D .json file");
+        const std::string name =
+            (obstacles.empty() ? std::string("empty") : obstacles) + " + " + robot->name();
+        return std::make_shared<Scene>(name, robot->jointBounds(),
+                                       std::make_shared<CollisionWorld>(3, std::move(world)), robot);
     }
 }  // namespace ompl_hnt

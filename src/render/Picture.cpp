@@ -172,13 +172,40 @@ namespace ompl_hnt
         cairo_stroke(cr);
     }
 
-    void Picture::label(const std::string& text, const Colour& colour)
+    void Picture::rectangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Colour& colour)
     {
         cairo_t* cr = cairo_->context;
+        const Eigen::Vector2d p = toPixel(a), q = toPixel(b);
+        cairo_set_source_rgb(cr, colour[0], colour[1], colour[2]);
+        cairo_rectangle(cr, std::min(p.x(), q.x()), std::min(p.y(), q.y()), std::abs(q.x() - p.x()),
+                        std::abs(q.y() - p.y()));
+        cairo_fill(cr);
+    }
+
+    void Picture::text(const Eigen::Vector2d& p, const std::string& text, const Colour& colour,
+                       double sizePixels, bool vertical)
+    {
+        cairo_t* cr = cairo_->context;
+        const Eigen::Vector2d at = toPixel(p);
+        cairo_save(cr);
+        cairo_set_source_rgb(cr, colour[0], colour[1], colour[2]);
+        cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+        cairo_set_font_size(cr, sizePixels);
+        cairo_move_to(cr, at.x(), at.y());
+        if (vertical)
+            cairo_rotate(cr, -M_PI / 2);
+        cairo_show_text(cr, text.c_str());
+        cairo_restore(cr);
+    }
+
+    void Picture::label(const std::string& text, const Colour& colour, int line)
+    {
+        cairo_t* cr = cairo_->context;
+        const double size = std::max(12.0, width_ / 40.0);
         cairo_set_source_rgb(cr, colour[0], colour[1], colour[2]);
         cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-        cairo_set_font_size(cr, std::max(12.0, width_ / 40.0));
-        cairo_move_to(cr, 8, 8 + std::max(12.0, width_ / 40.0));
+        cairo_set_font_size(cr, size);
+        cairo_move_to(cr, 8, 8 + size * (1 + 1.25 * line));
         cairo_show_text(cr, text.c_str());
     }
 

@@ -1,5 +1,7 @@
 #include "ompl_hnt/train/Pipeline.h"
 
+#include <chrono>
+
 #include "ompl_hnt/train/Evaluation.h"
 #include "ompl_hnt/util/Progress.h"
 
@@ -18,8 +20,10 @@ namespace ompl_hnt
         }
         std::shared_ptr<PairDataset> data;
         {
+            const auto start = std::chrono::steady_clock::now();
             Progress progress("pairs", o.pairs.pairs, o.progress && Progress::stderrIsTerminal());
             data = std::make_shared<PairDataset>(PairGenerator(out.roadmap).generate(o.pairs, &progress));
+            out.pairSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         }
         nn::TimeNetwork<float> net(o.architecture);
         const Trainer trainer(data, Normalisation::of(scene->bounds()), o.trainer);

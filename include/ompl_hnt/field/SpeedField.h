@@ -46,7 +46,8 @@ namespace ompl_hnt
 
         /** \brief Travel time of the straight segment a -> b under S*, the integral of ds / S*: trapezoids
             no longer than d_min / 2 where S* < 1, and one jump across every stretch where the clearance
-            exceeds d_max by a margin (S* = 1 there, since clearance is 1-Lipschitz). */
+            exceeds d_max by a margin (S* = 1 there: clearance changes by at most c - d_max within
+            Robot::freeRadius(c - d_max)). */
         double segmentTime(const Eigen::Ref<const Eigen::VectorXd>& a,
                            const Eigen::Ref<const Eigen::VectorXd>& b) const;
 

@@ -29,11 +29,15 @@ namespace ompl_hnt
             point (p itself when inside). */
         double distance(const Eigen::Vector3d& p, Eigen::Vector3d* nearest = nullptr) const;
 
+        /** \brief FCL's side of the world, defined in the library-internal src/geometry/FclGeometry.h, for
+           the library's own robots. */
+        struct Fcl;
+        const Fcl& fcl() const { return *fcl_; }
+
       private:
         /** \brief \e p with z = 0 in 2D, where every query lives in the plane. */
         Eigen::Vector3d planar(const Eigen::Vector3d& p) const;
 
-        struct Fcl;
         int dimension_;
         std::vector<Obstacle> obstacles_;
         std::unique_ptr<Fcl> fcl_;

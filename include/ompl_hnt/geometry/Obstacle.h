@@ -17,7 +17,8 @@ namespace ompl_hnt
 
     /** \brief One obstacle of a scene, described in world coordinates. In a 2D scene only x and y of
         \c center and \c size are used: a box is a rectangle, a sphere or cylinder is a disc. Cylinders
-        stand along z. */
+        stand along z, then turn by \c rotation about their centre (3D only; 2D scenes and the pictures
+        ignore it). */
     struct Obstacle
     {
         enum class Type
@@ -30,10 +31,11 @@ namespace ompl_hnt
 
         Type type = Type::Box;
         Eigen::Vector3d center = Eigen::Vector3d::Zero();
-        Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< full side lengths of a box
-        double radius = 0.0;                             ///< sphere and cylinder
-        double height = 0.0;                             ///< cylinder, along z
-        std::shared_ptr<const TriangleMesh> mesh;        ///< mesh, already scaled and placed
+        Eigen::Vector3d size = Eigen::Vector3d::Zero();          ///< full side lengths of a box
+        double radius = 0.0;                                     ///< sphere and cylinder
+        double height = 0.0;                                     ///< cylinder, along z
+        Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< box and cylinder orientation (3D)
+        std::shared_ptr<const TriangleMesh> mesh;                ///< mesh, already scaled and placed
 
         static Obstacle box(const Eigen::Vector3d& center, const Eigen::Vector3d& size);
         static Obstacle sphere(const Eigen::Vector3d& center, double radius);

@@ -21,6 +21,15 @@ namespace ompl_hnt
         relative to the scene file. Errors name the file, line or field. */
     std::shared_ptr<const Scene> loadSceneFile(const std::string& path);
 
+    class UrdfRobot;
+
+    /** \brief A robot arm among obstacles: the configuration space is the robot's active joints with their
+        limits, the obstacles come from \e obstacles: a MoveIt planning-scene YAML (".yaml"/".yml", see
+        loadPlanningScene()), a 3D JSON scene (its obstacles; its robot is ignored), or "" for none.
+        The scene is named "<obstacles> + <robot name>". */
+    std::shared_ptr<const Scene> loadArmScene(std::shared_ptr<const UrdfRobot> robot,
+                                              const std::string& obstacles);
+
     /** \brief Reads an STL, OBJ or DAE (anything assimp reads) as one triangle surface, node transforms
         applied, then scaled by \e scale and moved by \e position. */
     TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale,

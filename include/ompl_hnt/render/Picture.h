@@ -43,7 +43,14 @@ namespace ompl_hnt
         /** \brief A circle of world radius \e radius, outlined. */
         void circle(const Eigen::Vector2d& center, double radius, const Colour& colour,
                     double widthPixels = 1.0);
-        void label(const std::string& text, const Colour& colour = {1, 1, 1});
+        /** \brief A filled axis-aligned rectangle between world corners \e a and \e b. */
+        void rectangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Colour& colour);
+        /** \brief \e text with its baseline starting at world point \e p, \e sizePixels high; turned a
+            quarter anticlockwise when \e vertical. */
+        void text(const Eigen::Vector2d& p, const std::string& text, const Colour& colour, double sizePixels,
+                  bool vertical = false);
+        /** \brief A caption in the top-left corner; \e line stacks several (a legend). */
+        void label(const std::string& text, const Colour& colour = {1, 1, 1}, int line = 0);
 
         /** \brief Writes the PNG atomically; throws FileError. */
         void save(const std::string& path) const;

@@ -37,6 +37,8 @@ namespace ompl_hnt
         TimeFieldModel model;
         std::shared_ptr<const SphereRoadmap> roadmap;
         std::size_t pairs = 0;
+        double pairSeconds =
+            0;  ///< generating the pairs and their bounds (the roadmap's time is roadmap->stats())
         TrainingReport report;
         std::vector<ValidationPoint> validation;
     };

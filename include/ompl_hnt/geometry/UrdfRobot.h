@@ -1,0 +1,96 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ompl_hnt/geometry/Bounds.h"
+#include "ompl_hnt/geometry/Robot.h"
+
+namespace ompl_hnt
+{
+    /** \brief What to load for a UrdfRobot. */
+    struct UrdfRobotOptions
+    {
+        std::string urdf;  ///< URDF file path
+        std::string srdf;  ///< optional SRDF: its disable_collisions pairs are left out of self-collision
+        /** Active joints, in C-space order. Empty: the movable joints of the chain baseLink -> tipLink when
+            tipLink is set, else every movable joint of the tree (depth first, in file order). */
+        std::vector<std::string> activeJoints;
+        std::string baseLink;  ///< chain start (default: the root link); only with tipLink
+        std::string tipLink;   ///< chain end
+        /** Positions of movable joints that are not active (default 0), by name. */
+        std::vector<std::pair<std::string, double>> fixedPositions;
+        bool selfCollision = true;  ///< check link pairs that can move relative to each other
+        /** Leave out self-collision pairs already touching at the default configuration (every joint at 0,
+            clamped into its limits; MoveIt's setup assistant's "Default" rule: sphere models overlap by
+            design), and pairs whose distance is the same in 32 sampled configurations (they cannot collide,
+            and would cap every clearance at their gap). */
+        bool disableDefaultCollisions = false;
+    };
+
+    /** \brief A robot arm from a URDF (urdfdom): revolute, continuous and prismatic joints, forward
+        kinematics in Eigen, link collision geometry from URDF boxes, cylinders, spheres and meshes (STL/DAE
+        via assimp into FCL BVH models). Its configuration is the vector of active joint positions.
+
+        Clearance is the smallest FCL distance between a link and an obstacle, or half the smallest distance
+        between two links that can move relative to each other (both move, so half keeps freeRadius()
+        valid), skipping parent/child links and the SRDF's disabled pairs. Its gradient maps the nearest
+        points' separation direction through the link Jacobians. freeRadius(c) = c / L, with L a Lipschitz
+        bound of link-point motion per unit of joint motion: no point of any link moves more than L |dq|.
+
+        Mesh paths: "package://p/rest" and plain relative paths resolve against the URDF's directory
+        ("rest" relative to it, then "p/rest"), "file://" is absolute. Continuous joints get [-pi, pi]
+        (no wrap-around); mimic tags are ignored (such a joint is an independent joint). Immutable; const
+       methods are thread-safe. */
+    class UrdfRobot final : public Robot
+    {
+      public:
+        /** \brief Throws FileError for an unreadable URDF/SRDF or a missing mesh (naming the link and the
+            file), ArgumentError for an unknown or fixed active joint, a chain that does not exist, an
+            unsupported joint type (floating, planar) or inverted joint limits (naming the joint). */
+        explicit UrdfRobot(const UrdfRobotOptions& options);
+        ~UrdfRobot() override;
+        UrdfRobot(const UrdfRobot&) = delete;
+        UrdfRobot& operator=(const UrdfRobot&) = delete;
+
+        std::size_t dimension() const override;
+        std::string description() const override;
+        double clearance(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q,
+                         Eigen::VectorXd* gradient = nullptr) const override;
+        double freeRadius(double clearance) const override { return clearance / lipschitz_; }
+
+        /** \brief The robot's name in the URDF. */
+        const std::string& name() const;
+        /** \brief Active joint names, in C-space order. */
+        const std::vector<std::string>& jointNames() const;
+        /** \brief The active joints' limits: the configuration space. */
+        const Bounds& jointBounds() const;
+        /** \brief Every link name, parents before children. */
+        std::vector<std::string> linkNames() const;
+        /** \brief World pose of a link at \e q. Throws ArgumentError for an unknown link or a wrong-sized q.
+         */
+        Eigen::Isometry3d linkPose(const std::string& link, const Eigen::Ref<const Eigen::VectorXd>& q) const;
+        /** \brief Link pairs checked for self-collision. */
+        std::vector<std::pair<std::string, std::string>> selfCollisionPairs() const;
+        /** \brief The bound L of freeRadius(). */
+        double lipschitz() const { return lipschitz_; }
+        /** \brief \e q in the order of jointNames() from (name, position) pairs; joints not listed are
+            ignored, and an active joint that is missing throws ArgumentError naming it. */
+        Eigen::VectorXd configuration(const std::vector<std::pair<std::string, double>>& positions) const;
+
+      private:
+        /** \brief Throws ArgumentError unless q has dimension() values. */
+        void checkConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+
+        struct Model;
+        std::unique_ptr<Model> model_;
+        double lipschitz_ = 1.0;
+    };
+
+    /** \brief The link pairs of an SRDF's disable_collisions elements. Throws FileError when the file is
+        unreadable or not XML, or an element lacks link1/link2. */
+    std::vector<std::pair<std::string, std::string>> loadDisabledCollisions(const std::string& srdfPath);
+}  // namespace ompl_hnt

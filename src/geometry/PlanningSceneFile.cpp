@@ -1,0 +1,195 @@
+#include "ompl_hnt/geometry/PlanningSceneFile.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Geometry>
+#include <filesystem>
+
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/geometry/UrdfRobot.h"
+
+namespace ompl_hnt
+{
+    namespace
+    {
+        YAML::Node loadYaml(const std::string& path)
+        {
+            if (!std::filesystem::is_regular_file(path))
+                throw FileError(path, "file not found");
+            try
+            {
+                return YAML::LoadFile(path);
+            }
+            catch (const YAML::Exception& e)
+            {
+                throw FileError(path, "malformed YAML: " + e.msg, e.mark.line + 1);
+            }
+        }
+
+        // Reads a node, turning yaml-cpp's conversion errors into FileErrors that say what was expected.
+        class Reader
+        {
+          public:
+            explicit Reader(std::string path) : path_(std::move(path)) {}
+
+            const YAML::Node& need(const YAML::Node& node, const std::string& what) const
+            {
+                if (!node)
+                    throw FileError(path_, "missing " + what);
+                return node;
+            }
+
+            std::vector<double> numbers(const YAML::Node& node, std::size_t count,
+                                        const std::string& what) const
+            {
+                need(node, what);
+                try
+                {
+                    auto values = node.as<std::vector<double>>();
+                    if (values.size() == count)
+                        return values;
+                }
+                catch (const YAML::Exception&)
+                {
+                }
+                throw FileError(path_, what + ": expected " + std::to_string(count) + " numbers",
+                                node.Mark().line + 1);
+            }
+
+            double number(const YAML::Node& node, const std::string& what) const
+            {
+                need(node, what);
+                try
+                {
+                    return node.as<double>();
+                }
+                catch (const YAML::Exception&)
+                {
+                    throw FileError(path_, what + ": expected a number", node.Mark().line + 1);
+                }
+            }
+
+            std::string text(const YAML::Node& node, const std::string& what) const
+            {
+                need(node, what);
+                try
+                {
+                    return node.as<std::string>();
+                }
+                catch (const YAML::Exception&)
+                {
+                    throw FileError(path_, what + ": expected a string", node.Mark().line + 1);
+                }
+            }
+
+            Eigen::Isometry3d pose(const YAML::Node& node, const std::string& what) const
+            {
+                const auto p = numbers(node["position"], 3, what + " position");
+                const auto o = numbers(node["orientation"], 4, what + " orientation");
+                const Eigen::Quaterniond rotation(o[3], o[0], o[1], o[2]);
+                if (!(rotation.norm() > 0))
+                    throw FileError(path_, what + ": zero orientation quaternion", node.Mark().line + 1);
+                Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+                t.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+                t.linear() = rotation.normalized().toRotationMatrix();
+                return t;
+            }
+
+            [[noreturn]] void fail(const YAML::Node& node, const std::string& what) const
+            {
+                throw FileError(path_, what, node.Mark().line + 1);
+            }
+
+          private:
+            std::string path_;
+        };
+
+        Obstacle primitive(const Reader& r, const YAML::Node& shape, const Eigen::Isometry3d& pose,
+                           const std::string& id)
+        {
+            const std::string type = r.text(shape["type"], "object '" + id + "' primitive type");
+            const std::string what = "object '" + id + "' " + type + " dimensions";
+            Obstacle o;
+            if (type == "box")
+            {
+                const auto d = r.numbers(shape["dimensions"], 3, what);
+                o = Obstacle::box(Eigen::Vector3d::Zero(), Eigen::Vector3d(d[0], d[1], d[2]));
+            }
+            else if (type == "cylinder")
+            {
+                const auto d = r.numbers(shape["dimensions"], 2, what);
+                o = Obstacle::cylinder(Eigen::Vector3d::Zero(), d[1], d[0]);
+            }
+            else if (type == "sphere")
+                o = Obstacle::sphere(Eigen::Vector3d::Zero(), r.numbers(shape["dimensions"], 1, what)[0]);
+            else
+                r.fail(shape,
+                       "object '" + id + "': unknown shape type '" + type + "' (box, cylinder or sphere)");
+            if (!(o.size.minCoeff() > 0 || o.radius > 0))
+                r.fail(shape, what + " must be positive");
+            o.center = pose.translation();
+            o.rotation = pose.linear();
+            return o;
+        }
+
+        Eigen::VectorXd configuration(const std::string& path, const UrdfRobot& robot,
+                                      const std::vector<std::pair<std::string, double>>& positions,
+                                      const std::string& what)
+        {
+            try
+            {
+                return robot.configuration(positions);
+            }
+            catch (const ArgumentError& e)
+            {
+                throw FileError(path, what + ": " + e.what());
+            }
+        }
+    }  // namespace
+
+    std::vector<Obstacle> loadPlanningScene(const std::string& path)
+    {
+        const YAML::Node root = loadYaml(path);
+        const Reader r(path);
+        std::vector<Obstacle> obstacles;
+        const YAML::Node objects = root["world"]["collision_objects"];
+        if (!objects)
+            return obstacles;
+        for (const auto& object : objects)
+        {
+            const std::string id = object["id"] ? r.text(object["id"], "object id") : "?";
+            if (object["meshes"] && object["meshes"].size() > 0)
+                r.fail(object, "object '" + id + "': meshes are not supported (box, cylinder or sphere)");
+            const Eigen::Isometry3d base = object["pose"] ? r.pose(object["pose"], "object '" + id + "' pose")
+                                                          : Eigen::Isometry3d::Identity();
+            const YAML::Node shapes = r.need(object["primitives"], "object '" + id + "' primitives");
+            const YAML::Node poses = r.need(object["primitive_poses"], "object '" + id + "' primitive_poses");
+            if (shapes.size() != poses.size())
+                r.fail(object, "object '" + id + "': " + std::to_string(shapes.size()) + " primitives but " +
+                                   std::to_string(poses.size()) + " primitive_poses");
+            for (std::size_t i = 0; i < shapes.size(); ++i)
+                obstacles.push_back(
+                    primitive(r, shapes[i], base * r.pose(poses[i], "object '" + id + "' pose"), id));
+        }
+        return obstacles;
+    }
+
+    JointQuery loadMotionPlanRequest(const std::string& path, const UrdfRobot& robot)
+    {
+        const YAML::Node root = loadYaml(path);
+        const Reader r(path);
+        const YAML::Node state = r.need(root["start_state"]["joint_state"], "start_state.joint_state");
+        const auto names = r.need(state["name"], "start_state.joint_state.name");
+        const auto positions = r.numbers(state["position"], names.size(), "start_state.joint_state.position");
+        std::vector<std::pair<std::string, double>> start, goal;
+        for (std::size_t i = 0; i < names.size(); ++i)
+            start.emplace_back(r.text(names[i], "joint name"), positions[i]);
+        const YAML::Node goals = r.need(root["goal_constraints"], "goal_constraints");
+        if (!goals.IsSequence() || goals.size() == 0)
+            r.fail(goals, "goal_constraints: expected at least one constraint set");
+        for (const auto& c : r.need(goals[0]["joint_constraints"], "goal_constraints[0].joint_constraints"))
+            goal.emplace_back(r.text(c["joint_name"], "joint_constraints joint_name"),
+                              r.number(c["position"], "joint_constraints position"));
+        return {configuration(path, robot, start, "start"), configuration(path, robot, goal, "goal")};
+    }
+}  // namespace ompl_hnt

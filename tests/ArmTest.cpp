@@ -1,0 +1,355 @@
+// URDF arms: parsing, kinematics, clearance and its gradient, the free-radius guarantee, self-collision,
+// MoveIt scene and request files, and the errors bad input gets.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <random>
+#include <sstream>
+
+#include "TestUtil.h"
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/geometry/PlanningSceneFile.h"
+#include "ompl_hnt/geometry/SceneLoader.h"
+#include "ompl_hnt/geometry/UrdfRobot.h"
+
+namespace ompl_hnt
+{
+    namespace
+    {
+        const std::string kRobots = OMPL_HNT_ROBOTS_DIR;
+        const std::string kPlanar = kRobots + "/planar3.urdf";
+        const std::string kUr5 = std::string(OMPL_HNT_SHARED_DATA) + "/vamp_mbm/ur5";
+
+        std::string readFile(const std::string& path)
+        {
+            std::ifstream in(path);
+            std::stringstream s;
+            s << in.rdbuf();
+            return s.str();
+        }
+
+        UrdfRobotOptions options(const std::string& urdf, const std::string& srdf = "")
+        {
+            UrdfRobotOptions o;
+            o.urdf = urdf;
+            o.srdf = srdf;
+            return o;
+        }
+
+        std::shared_ptr<const UrdfRobot> planar(bool selfCollision = true, const std::string& srdf = "")
+        {
+            UrdfRobotOptions o = options(kPlanar, srdf);
+            o.selfCollision = selfCollision;
+            return std::make_shared<const UrdfRobot>(o);
+        }
+
+        std::shared_ptr<const Scene> planarScene(std::vector<Obstacle> obstacles, bool selfCollision = true)
+        {
+            auto robot = planar(selfCollision);
+            return std::make_shared<Scene>("test", robot->jointBounds(),
+                                           std::make_shared<CollisionWorld>(3, std::move(obstacles)), robot);
+        }
+
+        // A copy of the planar arm's URDF with one substring replaced, for the bad-input tests.
+        std::string brokenUrdf(const test::TempDir& dir, const std::string& from, const std::string& to)
+        {
+            std::string text = readFile(kPlanar);
+            const auto at = text.find(from);
+            EXPECT_NE(at, std::string::npos) << from;
+            text.replace(at, from.size(), to);
+            return dir.file("broken.urdf", text);
+        }
+
+        template <typename E>
+        std::string errorOf(const std::function<void()>& f)
+        {
+            try
+            {
+                f();
+            }
+            catch (const E& e)
+            {
+                return e.what();
+            }
+            return "(no error)";
+        }
+    }  // namespace
+
+    TEST(UrdfRobot, ParsesJointsLimitsAndLinks)
+    {
+        const auto robot = planar();
+        EXPECT_EQ(robot->name(), "planar3");
+        EXPECT_EQ(robot->dimension(), 3u);
+        EXPECT_EQ(robot->jointNames(), (std::vector<std::string>{"joint1", "joint2", "joint3"}));
+        EXPECT_NEAR(robot->jointBounds().lo()[1], -2.6, 1e-12);
+        EXPECT_NEAR(robot->jointBounds().hi()[0], M_PI, 1e-6);
+        EXPECT_EQ(robot->linkNames().front(), "base_link");
+        // link1-link3, base-link2 and base-link3 can meet; parent/child pairs are skipped.
+        EXPECT_EQ(robot->selfCollisionPairs().size(), 3u);
+    }
+
+    TEST(UrdfRobot, ForwardKinematics)
+    {
+        const auto robot = planar();
+        const Eigen::Vector3d q0(0, 0, 0), q1(M_PI / 2, 0, 0), q2(0, M_PI / 2, -M_PI / 2);
+        EXPECT_TRUE(robot->linkPose("tool", q0).translation().isApprox(Eigen::Vector3d(3, 0, 0), 1e-12));
+        EXPECT_TRUE(robot->linkPose("tool", q1).translation().isApprox(Eigen::Vector3d(0, 3, 0), 1e-12));
+        EXPECT_TRUE(robot->linkPose("tool", q2).translation().isApprox(Eigen::Vector3d(2, 1, 0), 1e-12));
+        EXPECT_THROW(robot->linkPose("nope", q0), ArgumentError);
+        EXPECT_THROW(robot->linkPose("tool", Eigen::Vector2d(0, 0)), ArgumentError);
+    }
+
+    TEST(UrdfRobot, ClearanceIsTheLinkObstacleDistance)
+    {
+        // Straight arm, link 3 ends at x = 3; a ball of radius 0.25 at x = 3.5 leaves 0.25.
+        const auto scene = planarScene({Obstacle::sphere({3.5, 0, 0}, 0.25)}, false);
+        EXPECT_NEAR(scene->clearance(Eigen::Vector3d(0, 0, 0)), 0.25, 1e-6);
+        // Turned by 90 degrees the fixed base (radius 0.1) is nearest: 3.5 - 0.1 - 0.25.
+        EXPECT_NEAR(scene->clearance(Eigen::Vector3d(M_PI / 2, 0, 0)), 3.15, 1e-6);
+        const auto hit = planarScene({Obstacle::sphere({2.5, 0, 0}, 0.25)});
+        EXPECT_LE(hit->clearance(Eigen::Vector3d(0, 0, 0)), 0.0);
+        EXPECT_FALSE(hit->isValid(Eigen::Vector3d(0, 0, 0)));
+    }
+
+    TEST(UrdfRobot, ClearanceGradientMatchesFiniteDifferences)
+    {
+        const auto scene =
+            planarScene({Obstacle::sphere({1.5, 1.8, 0}, 0.3), Obstacle::box({2.5, -1, 0}, {0.4, 0.4, 1})});
+        std::mt19937 rng(3);
+        std::uniform_real_distribution<double> angle(-2.0, 2.0);
+        int checked = 0;
+        for (int trial = 0; trial < 40 && checked < 10; ++trial)
+        {
+            const Eigen::Vector3d q(angle(rng), angle(rng), angle(rng));
+            Eigen::VectorXd g;
+            const double c = scene->clearance(q, &g);
+            if (!(c > 0.05))
+                continue;
+            for (int k = 0; k < 3; ++k)
+            {
+                Eigen::Vector3d a = q, b = q;
+                a[k] += 1e-6;
+                b[k] -= 1e-6;
+                const double fd = (scene->clearance(a) - scene->clearance(b)) / 2e-6;
+                // FCL's nearest points (GJK) are good to about 1e-4.
+                EXPECT_NEAR(g[k], fd, 1e-3 + 1e-3 * std::abs(fd)) << "joint " << k << " at " << q.transpose();
+            }
+            ++checked;
+        }
+        EXPECT_GE(checked, 5);
+    }
+
+    TEST(UrdfRobot, FreeRadiusIsCollisionFreeAndBoundsLinkMotion)
+    {
+        const auto scene =
+            planarScene({Obstacle::sphere({1.5, 1.8, 0}, 0.3), Obstacle::box({2.5, -1, 0}, {0.4, 0.4, 1})});
+        const auto& robot = static_cast<const UrdfRobot&>(scene->robot());
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<double> angle(-2.5, 2.5), unit(-1, 1);
+        int tested = 0;
+        for (int trial = 0; trial < 300; ++trial)
+        {
+            const Eigen::Vector3d q(angle(rng), angle(rng), angle(rng));
+            const double c = scene->clearance(q);
+            Eigen::Vector3d u(unit(rng), unit(rng), unit(rng));
+            u.normalize();
+            const double step = 0.3 * unit(rng) + 0.3;
+            const Eigen::Vector3d moved = robot.linkPose("tool", q + step * u).translation();
+            EXPECT_LE((moved - robot.linkPose("tool", q).translation()).norm(),
+                      robot.lipschitz() * step + 1e-9);
+            if (!(c > 0))
+                continue;
+            const double r = robot.freeRadius(c);
+            EXPECT_GT(scene->clearance(q + 0.999 * r * u), 0.0) << q.transpose();
+            ++tested;
+        }
+        EXPECT_GT(tested, 50);
+        EXPECT_NEAR(robot.lipschitz(),
+                    std::sqrt(std::pow(3.005, 2) + std::pow(2.005, 2) + std::pow(1.005, 2)), 0.01);
+    }
+
+    TEST(UrdfRobot, SelfCollisionAndSrdfPairs)
+    {
+        // Folded back, link 3 crosses link 1.
+        const Eigen::Vector3d folded(0, 2.6, 2.6);
+        EXPECT_LE(planarScene({})->clearance(folded), 0.0);
+        EXPECT_GT(planarScene({}, false)->clearance(folded), 0.0);
+        const test::TempDir dir;
+        const std::string srdf = dir.file("planar3.srdf", R"(<?xml version="1.0"?>
+<robot name="planar3">
+  <disable_collisions link1="link3" link2="link1" reason="Test"/>
+</robot>)");
+        const auto robot = planar(true, srdf);
+        EXPECT_EQ(robot->selfCollisionPairs().size(), 2u);
+        const auto scene = std::make_shared<Scene>(
+            "t", robot->jointBounds(), std::make_shared<CollisionWorld>(3, std::vector<Obstacle>{}), robot);
+        EXPECT_GT(scene->clearance(folded), 0.0);
+        // Self-collision distances count half (both links move): straight, link 1 and link 3 are 1 apart.
+        EXPECT_NEAR(planarScene({})->clearance(Eigen::Vector3d(0, 0, 0)), 0.45, 1e-6);
+    }
+
+    TEST(UrdfRobot, BadInputNamesTheProblem)
+    {
+        const test::TempDir dir;
+        EXPECT_NE(errorOf<FileError>([&] { UrdfRobot r(options(dir.file("missing", "") + "x")); })
+                      .find("not found"),
+                  std::string::npos);
+        EXPECT_NE(
+            errorOf<FileError>([&] { UrdfRobot r(options(dir.file("bad.urdf", "<robot name='x'><link"))); })
+                .find("not a valid URDF"),
+            std::string::npos);
+        UrdfRobotOptions unknown = options(kPlanar);
+        unknown.activeJoints = {"joint1", "elbow"};
+        EXPECT_NE(errorOf<ArgumentError>([&] { UrdfRobot r(unknown); }).find("unknown joint 'elbow'"),
+                  std::string::npos);
+        UrdfRobotOptions fixed = options(kPlanar);
+        fixed.activeJoints = {"tool_joint"};
+        EXPECT_NE(errorOf<ArgumentError>([&] { UrdfRobot r(fixed); }).find("'tool_joint' is fixed"),
+                  std::string::npos);
+        UrdfRobotOptions chain = options(kPlanar);
+        chain.baseLink = "link2";
+        chain.tipLink = "link1";
+        EXPECT_NE(
+            errorOf<ArgumentError>([&] { UrdfRobot r(chain); }).find("no chain from 'link2' to 'link1'"),
+            std::string::npos);
+        chain.tipLink = "gripper";
+        EXPECT_NE(errorOf<ArgumentError>([&] { UrdfRobot r(chain); }).find("unknown link 'gripper'"),
+                  std::string::npos);
+        const std::string inverted =
+            brokenUrdf(dir, R"(lower="-2.6" upper="2.6")", R"(lower="2.6" upper="-2.6")");
+        EXPECT_NE(errorOf<ArgumentError>([&] { UrdfRobot r(options(inverted)); })
+                      .find("joint 'joint2': limits inverted"),
+                  std::string::npos);
+        const std::string mesh =
+            brokenUrdf(dir, R"(<geometry><box size="1 0.1 0.1"/></geometry>)",
+                       R"(<geometry><mesh filename="package://arm/meshes/gone.stl"/></geometry>)");
+        EXPECT_NE(errorOf<FileError>([&] { UrdfRobot r(options(mesh)); })
+                      .find("link 'link1': mesh 'package://arm/meshes/gone.stl' not found"),
+                  std::string::npos);
+        const std::string floating = brokenUrdf(dir, R"(<joint name="joint3" type="revolute">)",
+                                                R"(<joint name="joint3" type="floating">)");
+        EXPECT_NE(errorOf<ArgumentError>([&] { UrdfRobot r(options(floating)); })
+                      .find("joint 'joint3': unsupported type"),
+                  std::string::npos);
+        UrdfRobotOptions badSrdf = options(kPlanar);
+        badSrdf.srdf = dir.file("bad.srdf", "<robot><disable_collisions link1='a'/></robot>");
+        EXPECT_NE(errorOf<FileError>([&] { UrdfRobot r(badSrdf); }).find("without link1 and link2"),
+                  std::string::npos);
+    }
+
+    TEST(UrdfRobot, ChainAndFixedPositions)
+    {
+        UrdfRobotOptions o = options(kPlanar);
+        o.baseLink = "link1";
+        o.tipLink = "tool";
+        o.fixedPositions = {{"joint1", M_PI / 2}};
+        const UrdfRobot robot(o);
+        EXPECT_EQ(robot.jointNames(), (std::vector<std::string>{"joint2", "joint3"}));
+        EXPECT_TRUE(robot.linkPose("tool", Eigen::Vector2d(0, 0))
+                        .translation()
+                        .isApprox(Eigen::Vector3d(0, 3, 0), 1e-12));
+    }
+
+    TEST(PlanningSceneFile, LoadsRotatedPrimitivesAndRequests)
+    {
+        const auto obstacles = loadPlanningScene(kRobots + "/planar3_scene.yaml");
+        ASSERT_EQ(obstacles.size(), 2u);
+        EXPECT_EQ(obstacles[0].type, Obstacle::Type::Cylinder);
+        EXPECT_DOUBLE_EQ(obstacles[0].radius, 0.25);
+        EXPECT_DOUBLE_EQ(obstacles[0].height, 1.0);
+        // The box is turned 45 degrees about z: a corner now points along the box's diagonal.
+        const CollisionWorld world(3, obstacles);
+        const Eigen::Vector3d c(2.2, -0.9, 0);
+        const Eigen::Vector3d along =
+            Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d(1, 0, 0);
+        EXPECT_NEAR(world.distance(c + along), 1.0 - 0.15, 1e-6);
+
+        const test::TempDir dir;
+        const auto robot = planar();
+        const std::string request = dir.file("request.yaml", R"(start_state:
+  joint_state:
+    name: [joint3, joint1, joint2, gripper]
+    position: [0.3, 0.1, 0.2, 9]
+goal_constraints:
+  - joint_constraints:
+      - joint_name: joint1
+        position: -1
+      - joint_name: joint2
+        position: -2
+      - joint_name: joint3
+        position: -3
+)");
+        const JointQuery q = loadMotionPlanRequest(request, *robot);
+        EXPECT_TRUE(q.start.isApprox(Eigen::Vector3d(0.1, 0.2, 0.3)));
+        EXPECT_TRUE(q.goal.isApprox(Eigen::Vector3d(-1, -2, -3)));
+    }
+
+    TEST(PlanningSceneFile, BadInputNamesTheProblem)
+    {
+        const test::TempDir dir;
+        auto sceneWith = [&](const std::string& shape)
+        {
+            return dir.file("scene.yaml",
+                            "world:\n  collision_objects:\n    - id: thing\n      primitives:\n        - " +
+                                shape +
+                                "\n      primitive_poses:\n        - position: [0, 0, 0]\n          "
+                                "orientation: [0, 0, 0, 1]\n");
+        };
+        EXPECT_NE(
+            errorOf<FileError>([&] { loadPlanningScene(sceneWith("{type: cone, dimensions: [1, 1]}")); })
+                .find("object 'thing': unknown shape type 'cone'"),
+            std::string::npos);
+        EXPECT_NE(errorOf<FileError>([&] { loadPlanningScene(sceneWith("{type: box, dimensions: [1, 1]}")); })
+                      .find("expected 3 numbers"),
+                  std::string::npos);
+        EXPECT_NE(
+            errorOf<FileError>([&] { loadPlanningScene(sceneWith("{type: box, dimensions: [1, -1, 1]}")); })
+                .find("must be positive"),
+            std::string::npos);
+        EXPECT_NE(errorOf<FileError>([&] { loadPlanningScene(dir.file("m.yaml", "world: [1, 2\n")); })
+                      .find("malformed YAML"),
+                  std::string::npos);
+        const std::string request = dir.file("r.yaml", R"(start_state:
+  joint_state:
+    name: [joint1, joint2]
+    position: [0, 0]
+goal_constraints:
+  - joint_constraints:
+      - joint_name: joint1
+        position: 0
+)");
+        EXPECT_NE(errorOf<FileError>([&] { loadMotionPlanRequest(request, *planar()); })
+                      .find("start: no position for joint 'joint3'"),
+                  std::string::npos);
+        EXPECT_THROW(loadArmScene(planar(), "obstacles.txt"), ArgumentError);
+    }
+
+    TEST(UrdfRobot, Ur5BoxProblemsHaveFreeStartsAndGoals)
+    {
+        if (!std::filesystem::exists(kUr5 + "/ur5_spherized.urdf"))
+            GTEST_SKIP() << "no " << kUr5;
+        UrdfRobotOptions o = options(kUr5 + "/ur5_spherized.urdf", kRobots + "/ur5_spherized.srdf");
+        o.disableDefaultCollisions = true;
+        const auto robot = std::make_shared<const UrdfRobot>(o);
+        EXPECT_EQ(robot->dimension(), 6u);
+        const std::string problems = kUr5 + "/problems_extracted/problems/box_ur5/";
+        for (const char* id : {"0001", "0002", "0003", "0050", "0100"})
+        {
+            const auto scene = loadArmScene(robot, problems + "scene" + id + ".yaml");
+            EXPECT_EQ(scene->obstacleCount(), 7u);
+            const JointQuery q = loadMotionPlanRequest(problems + "request" + id + ".yaml", *robot);
+            EXPECT_TRUE(scene->isValid(q.start)) << id;
+            EXPECT_TRUE(scene->isValid(q.goal)) << id;
+        }
+        // The mesh model (STL through assimp) agrees on problem 1 and reaches into the box at the goal.
+        const auto meshes =
+            std::make_shared<const UrdfRobot>(options(kUr5 + "/ur5.urdf", kUr5 + "/ur5.srdf"));
+        const auto scene = loadArmScene(meshes, problems + "scene0001.yaml");
+        const JointQuery q = loadMotionPlanRequest(problems + "request0001.yaml", *meshes);
+        EXPECT_TRUE(scene->isValid(q.start));
+        EXPECT_TRUE(scene->isValid(q.goal));
+    }
+}  // namespace ompl_hnt
