@@ -256,10 +256,12 @@ namespace ompl_hnt
             std::vector<std::pair<double, std::uint32_t>> byDistance;
             for (std::uint32_t i = 0; i < size(); ++i)
                 byDistance.emplace_back((centers_.col(i) - q).squaredNorm(), i);
-            const std::size_t k = std::min<std::size_t>(16, byDistance.size());
+            // The 16 nearest first; a query in a narrow passage (an arm's goal inside a box) may need more,
+            // so widen by 16 at a time up to 64 while none is reachable.
+            const std::size_t k = std::min<std::size_t>(64, byDistance.size());
             std::partial_sort(byDistance.begin(), byDistance.begin() + static_cast<std::ptrdiff_t>(k),
                               byDistance.end());
-            for (std::size_t m = 0; m < k; ++m)
+            for (std::size_t m = 0; m < k && !(best && m % 16 == 0); ++m)
                 consider(byDistance[m].second, false);
         }
         if (time)

@@ -87,8 +87,8 @@ namespace ompl_hnt
         std::vector<double> shortestTimes(std::uint32_t source) const;
 
         /** \brief The node reached from \e q by the quickest straight free segment among its containing
-            spheres, or else among the nearest nodes; the segment's travel time in \e time. Nothing when no
-            node is reachable that way. */
+            spheres, or else among the 16 nearest nodes (then the next 16, up to 64, while none is
+            reachable); the segment's travel time in \e time. Nothing when no node is reachable that way. */
         std::optional<std::uint32_t> join(const Eigen::Ref<const Eigen::VectorXd>& q,
                                           double* time = nullptr) const;
 
