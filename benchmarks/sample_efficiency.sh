@@ -55,13 +55,15 @@ for label in labels:
                      "hard_success_rate": p["hard"]["success_rate"] if p.get("hard") else None,
                      "hard_queries": bench["hard_queries"], "roadmap_time_s": t.get("roadmap_time_s"),
                      "pairs_time_s": t.get("pairs_time_s"), "train_time_s": t["train_time_s"]})
+rows.sort(key=lambda r: (labels.index(r["scene"]), r["mode"], r["pairs"]))
 json.dump({"epochs": int(epochs), "queries": int(queries), "rows": rows}, open(out + ".json.tmp", "w"), indent=2)
 os.replace(out + ".json.tmp", out + ".json")
 lines = ["# Sample efficiency (the paper's Table II)", "",
          f"Command: `benchmarks/sample_efficiency.sh {epochs} {queries}`. Pure-field planner (HNTFields-mpc) on "
          f"{queries} random queries per scene, every model in one bench process; {epochs} epochs whatever the "
          "pair count. Data generation = pairs and their roadmap bounds; the roadmap is built once per model "
-         "(same seed, same roadmap).", "",
+         "(same seed, same roadmap). Times were measured while other benchmarks shared the 2 cores: compare "
+         "within a row group only.", "",
          "| scene | mode | pairs | mpc success | mpc hard success | roadmap [s] | pairs [s] | training [s] |",
          "|---|---|---:|---:|---:|---:|---:|---:|"]
 for r in rows:

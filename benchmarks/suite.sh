@@ -5,15 +5,16 @@
 # planner on the same queries in one `ompl-hnt bench` process, and keeps OMPL's log. A scene whose results
 # exist is skipped, so an interrupted run resumes where it stopped. Writes benchmarks/results/suite/
 # (SCENE.log, SCENE.json), results.json and suite.md.
-# Usage: benchmarks/suite.sh [--quick] [--fresh] [--queries N] [--epochs E] [--no-prmstar]
+# Usage: benchmarks/suite.sh [--quick] [--fresh] [--queries N] [--epochs E] [--no-prmstar] [--report]
 #   (from the repository root, after scripts/setup)
 #   --quick: 2 scenes, 20 queries, 20 epochs, no PRM* (about 5 minutes on 2 cores); default: all scenes,
 #            100 queries, the default training, PRM* too (hours). --queries, --epochs and --no-prmstar shrink
-#            the full run (the settings are written into suite.md).
+#            the full run (the settings are written into suite.md). --report only rewrites results.json and
+#            suite.md from the scenes done so far.
 set -euo pipefail
 all_args="$*"
-quick=0 fresh=0 queries_arg="" epochs_arg="" prmstar=1
-usage() { echo "usage: $0 [--quick] [--fresh] [--queries N] [--epochs E] [--no-prmstar]" >&2; exit 2; }
+quick=0 fresh=0 queries_arg="" epochs_arg="" prmstar=1 report=0
+usage() { echo "usage: $0 [--quick] [--fresh] [--queries N] [--epochs E] [--no-prmstar] [--report]" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case $1 in
     --quick) quick=1 ;;
@@ -21,6 +22,7 @@ while [ $# -gt 0 ]; do
     --queries) queries_arg=${2:?}; shift ;;
     --epochs) epochs_arg=${2:?}; shift ;;
     --no-prmstar) prmstar=0 ;;
+    --report) report=1 ;;
     *) usage ;;
   esac
   shift
@@ -48,6 +50,7 @@ planners="HNTFields,HNTFields-mpc,HNTFields-mpc@pde,HNTFields-mpc@roadmap,HNTFie
 # PRM* optimises until the limit: 10 s for every query, so only the full run has it.
 [ $quick -eq 1 ] || [ $prmstar -eq 0 ] || planners="$planners,PRMstar"
 for entry in "${scenes[@]}"; do
+  [ $report -eq 1 ] && break
   read -r label scene <<< "$entry"
   result=$out/$label.json
   if [ -f "$result" ] && [ $fresh -eq 0 ]; then
@@ -70,9 +73,10 @@ for entry in "${scenes[@]}"; do
     --log "$out/$label.log" --json > "$result.tmp"
   mv "$result.tmp" "$result"
 done
-python3 - "$out" "$all_args" "${scenes[@]}" <<'PY'
+python3 - "$out" "${all_args/ --report/}" "${scenes[@]}" <<'PY'
 import json, os, sys
 out, args, entries = sys.argv[1], sys.argv[2], [e.split(" ", 1)[0] for e in sys.argv[3:]]
+missing = [l for l in entries if not os.path.exists(os.path.join(out, l + ".json"))]
 results = {l: json.load(open(os.path.join(out, l + ".json"))) for l in entries if os.path.exists(os.path.join(out, l + ".json"))}
 tmp = os.path.join(out, "results.json.tmp")
 json.dump(results, open(tmp, "w"), indent=2)
@@ -81,6 +85,8 @@ lines = ["# Benchmark suite", "", f"Command: `benchmarks/suite.sh {args}`. "
          "Success: exact, valid, within the limit; hard: FMM path >= 1.5 x straight line; times include OMPL's "
          "simplification for sampling planners; length relative to FMM over queries both solved. "
          "HNTFields-mpc@MODE is the pure-field planner on the model trained with that loss mode.", ""]
+if missing:
+    lines += ["Not run yet (the script resumes with them): " + ", ".join(missing) + ".", ""]
 for label, r in results.items():
     lines += [f"## {label} ({r['queries']} queries, {r['hard_queries']} hard)", "",
               "| planner | success | hard success | median [ms] | mean ± sd [ms] | length / FMM |", "|---|---:|---:|---:|---:|---:|"]
