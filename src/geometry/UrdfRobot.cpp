@@ -182,7 +182,7 @@ namespace ompl_hnt
 
     struct UrdfRobot::Model
     {
-        std::string name, urdfPath;
+        std::string name;
         std::vector<Body> bodies;  // parents before children
         std::vector<std::string> joints;
         Bounds bounds;
@@ -486,7 +486,6 @@ namespace ompl_hnt
             throw FileError(o.urdf, "not a valid URDF (urdfdom could not parse it)");
         Model& m = *model_;
         m.name = urdf->getName();
-        m.urdfPath = o.urdf;
         GeometryBuilder builder(o.urdf);
         addBody(*urdf, *urdf->getRoot(), -1, builder, m.bodies, o.urdf);
 
