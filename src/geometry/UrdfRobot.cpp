@@ -185,6 +185,7 @@ namespace ompl_hnt
         std::string name;
         std::vector<Body> bodies;  // parents before children
         std::vector<std::string> joints;
+        std::vector<int> carriers;  // the body each active joint moves
         Bounds bounds;
         std::vector<std::pair<int, int>> selfPairs;
 
@@ -221,7 +222,7 @@ namespace ompl_hnt
         {
             for (int j : bodies[body].movedBy)
             {
-                const int carrier = activeBody(j);
+                const int carrier = carriers[j];
                 const Eigen::Vector3d axis = poses[carrier].linear() * bodies[carrier].axis;
                 const Eigen::Vector3d velocity =
                     bodies[carrier].kind == JointKind::Revolute
@@ -307,14 +308,6 @@ namespace ompl_hnt
             };
             selfPairs.erase(std::remove_if(selfPairs.begin(), selfPairs.end(), isStatic), selfPairs.end());
         }
-
-        int activeBody(int joint) const
-        {
-            for (std::size_t i = 0; i < bodies.size(); ++i)
-                if (bodies[i].active == joint)
-                    return static_cast<int>(i);
-            return -1;
-        }
     };
 
     namespace
@@ -324,8 +317,8 @@ namespace ompl_hnt
             throw ArgumentError(urdf + ": " + what);
         }
 
-        void addBody(const urdf::ModelInterface& urdf, const urdf::Link& link, int parent,
-                     GeometryBuilder& builder, std::vector<Body>& bodies, const std::string& path)
+        void addBody(const urdf::Link& link, int parent, GeometryBuilder& builder, std::vector<Body>& bodies,
+                     const std::string& path)
         {
             Body b;
             b.name = link.name;
@@ -361,7 +354,7 @@ namespace ompl_hnt
             bodies.push_back(std::move(b));
             const int self = static_cast<int>(bodies.size()) - 1;
             for (const auto& child : link.child_links)
-                addBody(urdf, *child, self, builder, bodies, path);
+                addBody(*child, self, builder, bodies, path);
         }
 
         std::pair<double, double> jointLimits(const urdf::ModelInterface& urdf, const Body& b,
@@ -487,7 +480,7 @@ namespace ompl_hnt
         Model& m = *model_;
         m.name = urdf->getName();
         GeometryBuilder builder(o.urdf);
-        addBody(*urdf, *urdf->getRoot(), -1, builder, m.bodies, o.urdf);
+        addBody(*urdf->getRoot(), -1, builder, m.bodies, o.urdf);
 
         const std::vector<int> active =
             pickActive(o, m.bodies, [&](const std::string& l) { return m.bodyIndex(l); });
@@ -497,6 +490,7 @@ namespace ompl_hnt
             Body& b = m.bodies[active[i]];
             b.active = static_cast<int>(i);
             m.joints.push_back(b.joint);
+            m.carriers.push_back(active[i]);
             std::tie(lo[i], hi[i]) = jointLimits(*urdf, b, o.urdf);
         }
         m.bounds = Bounds(lo, hi);
