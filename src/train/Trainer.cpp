@@ -116,6 +116,9 @@ namespace ompl_hnt
 #pragma omp parallel for num_threads(threads) schedule(static, 1)
                 for (int k = 0; k < threads; ++k)
                 {
+                    // With one thread the region is inactive and Eigen would thread each product itself:
+                    // 8x slower per step when another process holds a core (spinning on its barriers).
+                    omp_set_num_threads(1);
                     const auto kk = static_cast<std::size_t>(k);
                     const std::size_t from = first + kk * chunk,
                                       size = std::min(chunk, first + count - std::min(from, first + count));
