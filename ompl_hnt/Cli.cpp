@@ -151,6 +151,8 @@ namespace ompl_hnt::cli
                 {"roadmap_nodes", trained.roadmap->size()},
                 {"roadmap_time_s", trained.roadmap->stats().seconds},
                 {"pairs_time_s", trained.pairSeconds},
+                {"prior_epochs", trained.priorReport.epochs},
+                {"prior_train_time_s", trained.priorReport.seconds},
                 {"parameters", trained.model.parameters.size()},
                 {"validation", validation},
                 {"out", modelPath},

@@ -106,6 +106,10 @@ namespace ompl_hnt::cli
         cmd->add_option("--bounds-first", o->pipeline.trainer.boundsFirst,
                         "Share of the epochs spent on the roadmap bounds alone before the chosen losses")
             ->capture_default_str();
+        cmd->add_option("--prior-epochs", o->pipeline.priorEpochs,
+                        "Train a roadmap-bounds field for this many epochs first, then the chosen losses as "
+                        "a residual on it (T = T_prior e^y; 0: no prior)")
+            ->capture_default_str();
         cmd->add_option("--validate-every", o->pipeline.validateEvery,
                         "Check the field against FMM every K epochs (0: never; 200 pairs, 10 FMM solves)")
             ->capture_default_str();

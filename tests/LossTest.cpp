@@ -14,12 +14,23 @@ using Vd = Vector<double>;
 
 namespace
 {
+    TimeNetwork<double> network(std::uint32_t d, bool onPrior)
+    {
+        if (!onPrior)
+            return TimeNetwork<double>(test::tinyArchitecture(d, 5, 8));
+        Architecture a = test::tinyArchitecture(d, 5, 8);
+        a.output = OutputForm::Exponential;
+        return TimeNetwork<double>(
+            a, std::make_shared<const TimeNetwork<double>>(test::tinyArchitecture(d, 4, 9)));
+    }
+
     struct Problem
     {
         TimeNetwork<double> net;
         LossBatch<double> batch;
 
-        explicit Problem(std::uint32_t d = 2) : net(test::tinyArchitecture(d, 5, 8))
+        // onPrior: the network is a residual on a frozen prior network, the prior's pass included.
+        explicit Problem(std::uint32_t d = 2, bool onPrior = false) : net(network(d, onPrior))
         {
             std::mt19937 rng(11);
             std::uniform_real_distribution<double> u(-0.45, 0.45), s(0.1, 1.0);
@@ -79,58 +90,63 @@ namespace
 TEST(Loss, EikonalNormalAndRoadmapTermsPassFiniteDifferences)
 {
     for (const TrainingMode mode : {TrainingMode::Eikonal, TrainingMode::Roadmap, TrainingMode::Full})
-    {
-        Problem p;
-        LossWeights lw;
-        lw.td = 0;         // TD's fixed target is checked below
-        lw.causality = 0;  // the causality weight is not differentiated by design
-        lw.normal = 0.7;
-        LossWorkspace<double> work;
-        Vd grad = Vd::Zero(p.net.parameters().size());
-        const LossTerms terms = evaluateLoss(p.net, p.batch, mode, lw, work, &grad);
-        EXPECT_GT(terms.total, 0);
-        if (mode != TrainingMode::Eikonal)
+        for (const bool onPrior : {false, true})
         {
-            EXPECT_GT(terms.roadmap, 0);
+            Problem p(2, onPrior);
+            LossWeights lw;
+            lw.td = 0;         // TD's fixed target is checked below
+            lw.causality = 0;  // the causality weight is not differentiated by design
+            lw.normal = 0.7;
+            LossWorkspace<double> work;
+            Vd grad = Vd::Zero(p.net.parameters().size());
+            const LossTerms terms = evaluateLoss(p.net, p.batch, mode, lw, work, &grad);
+            EXPECT_GT(terms.total, 0);
+            if (mode != TrainingMode::Eikonal)
+            {
+                EXPECT_GT(terms.roadmap, 0);
+            }
+            expectParameterGradient(
+                p.net,
+                [&] { return evaluateLoss(p.net, p.batch, mode, lw, work, static_cast<Vd*>(nullptr)).total; },
+                grad);
         }
-        expectParameterGradient(
-            p.net,
-            [&] { return evaluateLoss(p.net, p.batch, mode, lw, work, static_cast<Vd*>(nullptr)).total; },
-            grad);
-    }
 }
 
 TEST(Loss, TemporalDifferenceWithFixedTargetPassesFiniteDifferences)
 {
-    Problem p(3);
-    LossWeights lw;
-    lw.eikonal = lw.normal = lw.roadmap = lw.causality = 0;
-    LossWorkspace<double> work;
-    Vd grad = Vd::Zero(p.net.parameters().size());
-    evaluateLoss(p.net, p.batch, TrainingMode::Pde, lw, work, &grad);
-
-    // The targets, computed once at the current weights and then held fixed.
-    TimeNetwork<double>::Workspace w;
-    Vd T, targetG, targetS;
-    Md gs, gg;
-    p.net.forward(p.batch.xs, p.batch.xg, w, T, &gs, &gg);
-    const Vd dt = ((p.batch.xs - p.batch.xg).colwise().norm().transpose() * 0.5).cwiseMin(lw.tdStep);
-    const Md xg2 = p.batch.xg - gg * dt.cwiseQuotient(gg.colwise().norm().transpose()).asDiagonal();
-    const Md xs2 = p.batch.xs - gs * dt.cwiseQuotient(gs.colwise().norm().transpose()).asDiagonal();
-    p.net.forward(p.batch.xs, xg2, w, targetG);
-    p.net.forward(xs2, p.batch.xg, w, targetS);
-    auto frozen = [&]
+    // On a prior, the shifted targets also take the prior's shortcut pass (forwardAgainst on its encoding).
+    for (const bool onPrior : {false, true})
     {
-        Vd t;
-        p.net.forward(p.batch.xs, p.batch.xg, w, t);
-        const Vd rg = t - dt.cwiseQuotient(p.batch.speedG) - targetG,
-                 rs = t - dt.cwiseQuotient(p.batch.speedS) - targetS;
-        return (rg.squaredNorm() + rs.squaredNorm()) / static_cast<double>(t.size());
-    };
-    EXPECT_NEAR(frozen(),
-                evaluateLoss(p.net, p.batch, TrainingMode::Pde, lw, work, static_cast<Vd*>(nullptr)).td,
-                1e-12);
-    expectParameterGradient(p.net, frozen, grad);
+        Problem p(3, onPrior);
+        LossWeights lw;
+        lw.eikonal = lw.normal = lw.roadmap = lw.causality = 0;
+        LossWorkspace<double> work;
+        Vd grad = Vd::Zero(p.net.parameters().size());
+        evaluateLoss(p.net, p.batch, TrainingMode::Pde, lw, work, &grad);
+
+        // The targets, computed once at the current weights and then held fixed.
+        TimeNetwork<double>::Workspace w;
+        Vd T, targetG, targetS;
+        Md gs, gg;
+        p.net.forward(p.batch.xs, p.batch.xg, w, T, &gs, &gg);
+        const Vd dt = ((p.batch.xs - p.batch.xg).colwise().norm().transpose() * 0.5).cwiseMin(lw.tdStep);
+        const Md xg2 = p.batch.xg - gg * dt.cwiseQuotient(gg.colwise().norm().transpose()).asDiagonal();
+        const Md xs2 = p.batch.xs - gs * dt.cwiseQuotient(gs.colwise().norm().transpose()).asDiagonal();
+        p.net.forward(p.batch.xs, xg2, w, targetG);
+        p.net.forward(xs2, p.batch.xg, w, targetS);
+        auto frozen = [&]
+        {
+            Vd t;
+            p.net.forward(p.batch.xs, p.batch.xg, w, t);
+            const Vd rg = t - dt.cwiseQuotient(p.batch.speedG) - targetG,
+                     rs = t - dt.cwiseQuotient(p.batch.speedS) - targetS;
+            return (rg.squaredNorm() + rs.squaredNorm()) / static_cast<double>(t.size());
+        };
+        EXPECT_NEAR(frozen(),
+                    evaluateLoss(p.net, p.batch, TrainingMode::Pde, lw, work, static_cast<Vd*>(nullptr)).td,
+                    1e-12);
+        expectParameterGradient(p.net, frozen, grad);
+    }
 }
 
 TEST(Loss, CausalityWeightsLongTimesDown)

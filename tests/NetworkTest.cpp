@@ -47,6 +47,34 @@ namespace
         }
     }
 
+    // Any loss of T and grad T back-propagates through adjoints (dT, dgs, dgg); random adjoints of a
+    // linear functional check backward() for all of them at once, second-order terms included.
+    void expectWeightGradients(TimeNetwork<double>& net, const Md& xs, const Md& xg, std::mt19937& rng)
+    {
+        const Eigen::Index d = xs.rows(), B = xs.cols();
+        const Vd aT = random(B, 1, rng, 1.0).col(0);
+        const Md aS = random(d, B, rng, 1.0), aG = random(d, B, rng, 1.0);
+        TimeNetwork<double>::Workspace w;
+        auto f = [&]
+        {
+            Vd T;
+            Md gs, gg;
+            net.forward(xs, xg, w, T, &gs, &gg);
+            return T.dot(aT) + gs.cwiseProduct(aS).sum() + gg.cwiseProduct(aG).sum();
+        };
+        f();
+        Vd grad = Vd::Zero(net.parameters().size());
+        net.backward(aT, aS, aG, w, grad);
+        Md params = net.parameters();
+        auto g = [&]
+        {
+            net.parameters() = params.col(0);
+            return f();
+        };
+        Md gradM = grad;
+        expectGradient(g, params, gradM, 1e-4, "parameter");
+    }
+
     Dual<double> randomDual(Eigen::Index rows, Eigen::Index batch, Eigen::Index k, std::mt19937& rng)
     {
         Dual<double> d;
@@ -151,8 +179,6 @@ TEST_P(NetworkGradients, InputGradientsMatchFiniteDifferences)
 
 TEST_P(NetworkGradients, WeightGradientsOfValuesAndInputGradientsMatchFiniteDifferences)
 {
-    // Any loss of T and grad T back-propagates through adjoints (dT, dgs, dgg); random adjoints of a
-    // linear functional check backward() for all of them at once, second-order terms included.
     const std::uint32_t d = GetParam();
     for (const OutputForm form : {OutputForm::Exponential, OutputForm::InverseSigmoid})
     {
@@ -161,27 +187,7 @@ TEST_P(NetworkGradients, WeightGradientsOfValuesAndInputGradientsMatchFiniteDiff
         TimeNetwork<double> net(arch);
         std::mt19937 rng(5);
         const Md xs = random(d, 6, rng), xg = random(d, 6, rng);
-        const Vd aT = random(6, 1, rng, 1.0).col(0);
-        const Md aS = random(d, 6, rng, 1.0), aG = random(d, 6, rng, 1.0);
-        TimeNetwork<double>::Workspace w;
-        auto f = [&]
-        {
-            Vd T;
-            Md gs, gg;
-            net.forward(xs, xg, w, T, &gs, &gg);
-            return T.dot(aT) + gs.cwiseProduct(aS).sum() + gg.cwiseProduct(aG).sum();
-        };
-        f();
-        Vd grad = Vd::Zero(net.parameters().size());
-        net.backward(aT, aS, aG, w, grad);
-        Md params = net.parameters();
-        auto g = [&]
-        {
-            net.parameters() = params.col(0);
-            return f();
-        };
-        Md gradM = grad;
-        expectGradient(g, params, gradM, 1e-4, "parameter");
+        expectWeightGradients(net, xs, xg, rng);
     }
 }
 
@@ -210,6 +216,51 @@ TEST(TimeNetwork, SymmetricAndPositive)
             EXPECT_GE(ab[i], form == OutputForm::InverseSigmoid ? (xs.col(i) - xg.col(i)).norm() : 1e-12f);
         EXPECT_THROW(net.forward(xs.topRows(1), xg, w, ab), ArgumentError);
     }
+}
+
+TEST(TimeNetwork, ResidualOnAPriorPassesFiniteDifferencesAndStartsAtThePrior)
+{
+    Architecture a = small(2);
+    a.output = OutputForm::Exponential;
+    const auto prior = std::make_shared<const TimeNetwork<double>>(test::tinyArchitecture(2, 5, 7));
+    TimeNetwork<double> net(a, prior);
+    std::mt19937 rng(8);
+    const Md xs = random(2, 6, rng), xg = random(2, 6, rng);
+    TimeNetwork<double>::Workspace w, wp;
+    Vd T, Tp, back;
+    Md gs, gg, gsBack, ggBack;
+    prior->forward(xs, xg, wp, Tp);
+    net.forward(xs, xg, w, T, &gs, &gg);
+    EXPECT_EQ(T, Tp);  // the residual starts at y = 0: T = T_prior
+
+    net.parameters() = random(net.parameters().size(), 1, rng, 0.3).col(0);  // away from the start
+    net.forward(xs, xg, w, T, &gs, &gg);
+    net.forward(xg, xs, w, back, &gsBack, &ggBack);
+    EXPECT_LT((back - T).norm(), 1e-12);
+    EXPECT_LT((gsBack - gg).norm(), 1e-12);
+
+    // Input gradients through both networks, then weight gradients of a functional of T and grad T.
+    Md x = xs;
+    for (Eigen::Index k = 0; k < x.size(); ++k)
+    {
+        const double keep = x.data()[k], h = 1e-6;
+        Vd up, down;
+        x.data()[k] = keep + h;
+        net.forward(x, xg, w, up);
+        x.data()[k] = keep - h;
+        net.forward(x, xg, w, down);
+        x.data()[k] = keep;
+        const Eigen::Index b = k / 2;
+        EXPECT_LT(relativeError((up[b] - down[b]) / (2 * h), gs.data()[k]), 1e-6);
+    }
+    expectWeightGradients(net, xs, xg, rng);
+
+    // The float copy carries the prior along; bad priors are refused.
+    EXPECT_TRUE(net.cast<float>().prior());
+    EXPECT_THROW(TimeNetwork<double>(small(2), prior), ArgumentError);  // not exponential
+    Architecture three = a;
+    three.dimension = 3;
+    EXPECT_THROW(TimeNetwork<double>(three, prior), ArgumentError);
 }
 
 TEST(TimeNetwork, MultiScaleFourierFeaturesAlternateRows)

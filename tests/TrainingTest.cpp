@@ -7,6 +7,7 @@
 #include "ompl_hnt/nn/TimeField.h"
 #include "ompl_hnt/roadmap/PairGenerator.h"
 #include "ompl_hnt/train/Evaluation.h"
+#include "ompl_hnt/train/Pipeline.h"
 #include "ompl_hnt/train/Trainer.h"
 
 using namespace ompl_hnt;
@@ -51,6 +52,19 @@ namespace
             return TimeField(TimeFieldModel::fromNetwork(net, scene->bounds(), field->dMin(), field->dMax()));
         }
     };
+
+    // Bit-identical times and start gradients of two fields on the pairs (A, B); returns the times.
+    Eigen::VectorXd expectSameOutputs(const TimeField& a, const TimeField& b, const Eigen::MatrixXd& A,
+                                      const Eigen::MatrixXd& B)
+    {
+        Eigen::VectorXd t1, t2;
+        Eigen::MatrixXd g1, g2;
+        a.timesAndGradients(A, B, t1, &g1, nullptr);
+        b.timesAndGradients(A, B, t2, &g2, nullptr);
+        EXPECT_EQ(t1, t2);
+        EXPECT_EQ(g1, g2);
+        return t2;
+    }
 }  // namespace
 
 TEST(Trainer, LossFallsAndTheTrainedFieldBeatsAnUntrainedOne)
@@ -130,12 +144,7 @@ TEST(TimeFieldModel, SaveLoadGivesBitIdenticalOutputsAndBadFilesAreNamed)
     EXPECT_EQ(loaded->model().mode, "full");
     const Eigen::MatrixXd A = (Eigen::MatrixXd::Random(2, 700).array() + 1) * 9,
                           B = (Eigen::MatrixXd::Random(2, 700).array() + 1) * 9;
-    Eigen::VectorXd t1, t2;
-    Eigen::MatrixXd g1, g2;
-    original.timesAndGradients(A, B, t1, &g1, nullptr);
-    loaded->timesAndGradients(A, B, t2, &g2, nullptr);
-    EXPECT_EQ(t1, t2);
-    EXPECT_EQ(g1, g2);
+    const Eigen::VectorXd t2 = expectSameOutputs(original, *loaded, A, B);
     EXPECT_NEAR(loaded->time(A.col(3), B.col(3)), t2[3], 1e-5 * t2[3]);  // one column takes another kernel
     EXPECT_THROW(loaded->time(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()), ArgumentError);
     EXPECT_THROW(loaded->time(Eigen::Vector2d(std::nan(""), 1), Eigen::Vector2d::Zero()), ArgumentError);
@@ -171,4 +180,36 @@ TEST(Trainer, BoundsFirstTrainsOnTheRoadmapBoundsBeforeThePhysics)
     EXPECT_EQ(report.stopReason, "epochs");
     o.boundsFirst = 1.0;
     EXPECT_THROW(Trainer(s.data, Normalisation::of(s.scene->bounds()), o), ArgumentError);
+}
+
+TEST(Pipeline, ResidualOnTheRoadmapFieldTrainsAndItsFileKeepsThePrior)
+{
+    PipelineOptions o;
+    o.roadmap.maxNodes = 300;
+    o.pairs.pairs = 3000;
+    o.pairs.sources = 32;
+    o.architecture = Small::architecture();
+    o.trainer = Small().options(3);
+    o.priorEpochs = 2;
+    const auto scene = loadScene("gen:rooms2d?rows=2&cols=2&seed=2");
+    const TrainedField trained = trainTimeField(scene, o);
+    ASSERT_TRUE(trained.model.prior);
+    EXPECT_EQ(trained.priorReport.epochs, 2u);
+    EXPECT_EQ(trained.priorReport.lastTerms.eikonal, 0.0);  // the prior learns the bounds alone
+    EXPECT_GT(trained.report.lastTerms.eikonal, 0.0);
+    EXPECT_EQ(trained.model.architecture.output, nn::OutputForm::Exponential);
+
+    test::TempDir dir;
+    const std::string path = dir.path("residual.hnt");
+    trained.model.save(path);
+    const TimeField original(trained.model);
+    const auto loaded = TimeField::load(path);
+    ASSERT_TRUE(loaded->model().prior);
+    const Eigen::MatrixXd A = (Eigen::MatrixXd::Random(2, 300).array() + 1) * 9,
+                          B = (Eigen::MatrixXd::Random(2, 300).array() + 1) * 9;
+    const Eigen::VectorXd t1 = expectSameOutputs(original, *loaded, A, B);
+    // The residual really uses its prior: the same weights on no prior give other times.
+    TimeFieldModel alone = trained.model;
+    alone.prior = nullptr;
+    EXPECT_GT((TimeField(alone).times(A, B) - t1).norm(), 1e-3 * t1.norm());
 }

@@ -10,7 +10,72 @@ namespace ompl_hnt
     namespace
     {
         constexpr char kMagic[9] = "HNTMODL1";
-        constexpr std::uint32_t kVersion = 1;
+        constexpr std::uint32_t kVersion = 2;  // 2 added the prior section (before the weights)
+
+        void putArchitecture(BinaryWriter& w, const nn::Architecture& a)
+        {
+            w.put<std::uint32_t>(static_cast<std::uint32_t>(a.output));
+            w.put<std::uint32_t>(a.dimension);
+            w.put<std::uint32_t>(a.frequencies);
+            w.put<std::uint32_t>(a.blocks);
+            w.put<std::uint32_t>(a.headWidth);
+            w.put(a.fourierSigma);
+            w.put(a.epsilon);
+            w.put(a.seed);
+        }
+
+        nn::Architecture getArchitecture(BinaryReader& r)
+        {
+            nn::Architecture a;
+            a.output = static_cast<nn::OutputForm>(r.get<std::uint32_t>());
+            a.dimension = r.get<std::uint32_t>();
+            a.frequencies = r.get<std::uint32_t>();
+            a.blocks = r.get<std::uint32_t>();
+            a.headWidth = r.get<std::uint32_t>();
+            a.fourierSigma = r.get<double>();
+            a.epsilon = r.get<double>();
+            a.seed = r.get<std::uint64_t>();
+            try
+            {
+                a.check();
+            }
+            catch (const ArgumentError& e)
+            {
+                r.fail(std::string("bad architecture: ") + e.what());
+            }
+            return a;
+        }
+
+        void putWeights(BinaryWriter& w, const nn::Matrix<float>& fourier,
+                        const nn::Vector<float>& parameters)
+        {
+            w.putArray(fourier.data(), static_cast<std::size_t>(fourier.size()));
+            w.putArray(parameters.data(), static_cast<std::size_t>(parameters.size()));
+        }
+
+        /** \brief The Fourier matrix and weights of a network of architecture \e a, checked. */
+        nn::TimeNetwork<float> getNetwork(BinaryReader& r, const nn::Architecture& a,
+                                          std::shared_ptr<const nn::TimeNetwork<float>> prior)
+        {
+            const auto fourier = r.getArray<float>();
+            const auto params = r.getArray<float>();
+            if (fourier.size() != static_cast<std::size_t>(a.frequencies) * a.dimension)
+                r.fail("Fourier matrix has the wrong size");
+            const nn::Matrix<float> f =
+                Eigen::Map<const nn::Matrix<float>>(fourier.data(), a.frequencies, a.dimension);
+            const nn::Vector<float> p =
+                Eigen::Map<const nn::Vector<float>>(params.data(), static_cast<Eigen::Index>(params.size()));
+            if (!p.allFinite() || !f.allFinite())
+                r.fail("non-finite weights");
+            try
+            {
+                return nn::TimeNetwork<float>(a, p, f, std::move(prior));
+            }
+            catch (const ArgumentError& e)
+            {
+                r.fail(std::string("weights do not fit the architecture: ") + e.what());
+            }
+        }
     }  // namespace
 
     TimeFieldModel TimeFieldModel::fromNetwork(const nn::TimeNetwork<float>& net, const Bounds& bounds,
@@ -20,6 +85,7 @@ namespace ompl_hnt
         m.architecture = net.architecture();
         m.parameters = net.parameters();
         m.fourier = net.fourier();
+        m.prior = net.prior();
         m.bounds = bounds;
         m.dMin = dMin;
         m.dMax = dMax;
@@ -28,21 +94,13 @@ namespace ompl_hnt
 
     nn::TimeNetwork<float> TimeFieldModel::network() const
     {
-        return nn::TimeNetwork<float>(architecture, parameters, fourier);
+        return nn::TimeNetwork<float>(architecture, parameters, fourier, prior);
     }
 
     void TimeFieldModel::save(const std::string& path) const
     {
         BinaryWriter w;
-        const auto& a = architecture;
-        w.put<std::uint32_t>(static_cast<std::uint32_t>(a.output));
-        w.put<std::uint32_t>(a.dimension);
-        w.put<std::uint32_t>(a.frequencies);
-        w.put<std::uint32_t>(a.blocks);
-        w.put<std::uint32_t>(a.headWidth);
-        w.put(a.fourierSigma);
-        w.put(a.epsilon);
-        w.put(a.seed);
+        putArchitecture(w, architecture);
         w.putArray(bounds.lo().data(), bounds.dimension());
         w.putArray(bounds.hi().data(), bounds.dimension());
         w.put(dMin);
@@ -52,32 +110,23 @@ namespace ompl_hnt
         w.put(pairs);
         w.put(epochs);
         w.put(trainSeconds);
-        w.putArray(fourier.data(), static_cast<std::size_t>(fourier.size()));
-        w.putArray(parameters.data(), static_cast<std::size_t>(parameters.size()));
+        // The prior comes first: the network is built on it.
+        w.put<std::uint32_t>(prior ? 1 : 0);
+        if (prior)
+        {
+            putArchitecture(w, prior->architecture());
+            putWeights(w, prior->fourier(), prior->parameters());
+        }
+        putWeights(w, fourier, parameters);
         w.save(path, kMagic, kVersion);
     }
 
     TimeFieldModel TimeFieldModel::load(const std::string& path)
     {
-        BinaryReader r(path, kMagic, kVersion, "model");
+        BinaryReader r(path, kMagic, kVersion, "model", 1);
         TimeFieldModel m;
-        auto& a = m.architecture;
-        a.output = static_cast<nn::OutputForm>(r.get<std::uint32_t>());
-        a.dimension = r.get<std::uint32_t>();
-        a.frequencies = r.get<std::uint32_t>();
-        a.blocks = r.get<std::uint32_t>();
-        a.headWidth = r.get<std::uint32_t>();
-        a.fourierSigma = r.get<double>();
-        a.epsilon = r.get<double>();
-        a.seed = r.get<std::uint64_t>();
-        try
-        {
-            a.check();
-        }
-        catch (const ArgumentError& e)
-        {
-            r.fail(std::string("bad architecture: ") + e.what());
-        }
+        m.architecture = getArchitecture(r);
+        const auto& a = m.architecture;
         auto lo = r.getArray<double>(64), hi = r.getArray<double>(64);
         if (lo.size() != a.dimension || hi.size() != a.dimension)
             r.fail("bounds of dimension " + std::to_string(lo.size()) + " for a " +
@@ -100,24 +149,13 @@ namespace ompl_hnt
         m.pairs = r.get<std::uint64_t>();
         m.epochs = r.get<std::uint64_t>();
         m.trainSeconds = r.get<double>();
-        const auto fourier = r.getArray<float>();
-        const auto params = r.getArray<float>();
+        if (r.version() >= 2 && r.get<std::uint32_t>() != 0)
+            m.prior =
+                std::make_shared<const nn::TimeNetwork<float>>(getNetwork(r, getArchitecture(r), nullptr));
+        const nn::TimeNetwork<float> net = getNetwork(r, a, m.prior);
         r.expectEnd();
-        if (fourier.size() != static_cast<std::size_t>(a.frequencies) * a.dimension)
-            r.fail("Fourier matrix has the wrong size");
-        m.fourier = Eigen::Map<const nn::Matrix<float>>(fourier.data(), a.frequencies, a.dimension);
-        m.parameters =
-            Eigen::Map<const nn::Vector<float>>(params.data(), static_cast<Eigen::Index>(params.size()));
-        if (!m.parameters.allFinite() || !m.fourier.allFinite())
-            r.fail("non-finite weights");
-        try
-        {
-            (void)m.network();
-        }
-        catch (const ArgumentError& e)
-        {
-            r.fail(std::string("weights do not fit the architecture: ") + e.what());
-        }
+        m.fourier = net.fourier();
+        m.parameters = net.parameters();
         return m;
     }
 }  // namespace ompl_hnt

@@ -31,16 +31,43 @@ namespace ompl_hnt::nn
     }
 
     template <typename S>
-    TimeNetwork<S>::TimeNetwork(const Architecture& architecture, Vector<S> parameters, Matrix<S> fourier)
-        : architecture_(architecture), parameters_(std::move(parameters)), fourier_(std::move(fourier))
+    TimeNetwork<S>::TimeNetwork(const Architecture& architecture, std::shared_ptr<const TimeNetwork> prior)
+        : architecture_(architecture), prior_(std::move(prior))
     {
         architecture_.check();
+        checkPrior();
+        layout();
+        initialise();
+    }
+
+    template <typename S>
+    TimeNetwork<S>::TimeNetwork(const Architecture& architecture, Vector<S> parameters, Matrix<S> fourier,
+                                std::shared_ptr<const TimeNetwork> prior)
+        : architecture_(architecture),
+          parameters_(std::move(parameters)),
+          fourier_(std::move(fourier)),
+          prior_(std::move(prior))
+    {
+        architecture_.check();
+        checkPrior();
         const Vector<S> given = parameters_;
         layout();
         if (given.size() != parameters_.size() || fourier_.rows() != architecture_.frequencies ||
             fourier_.cols() != architecture_.dimension)
             throw ArgumentError("network: parameter or Fourier sizes do not match the architecture");
         parameters_ = given;
+    }
+
+    template <typename S>
+    void TimeNetwork<S>::checkPrior() const
+    {
+        if (!prior_)
+            return;
+        if (prior_->architecture().dimension != architecture_.dimension)
+            throw ArgumentError("network: the prior is " + std::to_string(prior_->architecture().dimension) +
+                                "D, the network " + std::to_string(architecture_.dimension) + "D");
+        if (architecture_.output != OutputForm::Exponential)
+            throw ArgumentError("network: a residual on a prior needs the exponential output form");
     }
 
     template <typename S>
@@ -98,8 +125,12 @@ namespace ompl_hnt::nn
             for (Eigen::Index i = 0; i < s.rows * s.cols; ++i)
                 parameters_[s.offset + i] = static_cast<S>(rng.uniform(-limit, limit));
         }
-        // y starts near the value that gives T = 2 D, a middling speed of 0.5.
-        parameters_[h2b_.offset] = architecture_.output == OutputForm::Exponential ? S(std::log(2.0)) : S(0);
+        // y starts near the value that gives T = 2 D, a middling speed of 0.5. A residual starts at y = 0
+        // exactly (zero last layer), so training begins from the prior itself.
+        parameters_[h2b_.offset] =
+            architecture_.output == OutputForm::Exponential && !prior_ ? S(std::log(2.0)) : S(0);
+        if (prior_)
+            view(parameters_, h2w_).setZero();
     }
 
     template <typename S>
@@ -170,7 +201,17 @@ namespace ompl_hnt::nn
         const bool grads = gs || gg;
         encode(xs, grads, w.s);
         encode(xg, grads, w.g);
-        combine(w.s.h.back(), w.g.h.back(), xs, xg, w, T, gs, gg);
+        if (prior_)
+        {
+            if (!w.prior)
+                w.prior = std::make_unique<Workspace>();
+            prior_->forward(xs, xg, *w.prior, w.priorT, grads ? &w.priorGs : nullptr,
+                            grads ? &w.priorGg : nullptr);
+            base(xs, xg, &w.priorT, &w.priorGs, &w.priorGg, grads, w);
+        }
+        else
+            base(xs, xg, nullptr, nullptr, nullptr, grads, w);
+        combine(w.s.h.back(), w.g.h.back(), w, T, gs, gg);
     }
 
     template <typename S>
@@ -184,19 +225,55 @@ namespace ompl_hnt::nn
         encode(x, false, w.g);
         w.kept.value = kept.h.back().value;
         w.kept.tangents.resize(w.kept.value.rows(), 0);
-        combine(w.kept, w.g.h.back(), start ? encoded.xs : encoded.xg, x, w, T, nullptr, nullptr);
+        const Matrix<S> keptX = start ? encoded.xs : encoded.xg;
+        if (prior_)
+        {
+            if (!w.prior)
+                w.prior = std::make_unique<Workspace>();
+            prior_->forwardAgainst(*encoded.prior, start, x, *w.prior, w.priorT);
+            base(keptX, x, &w.priorT, nullptr, nullptr, false, w);
+        }
+        else
+            base(keptX, x, nullptr, nullptr, nullptr, false, w);
+        combine(w.kept, w.g.h.back(), w, T, nullptr, nullptr);
     }
 
     template <typename S>
-    void TimeNetwork<S>::combine(const Dual<S>& es, const Dual<S>& eg, const Matrix<S>& xs,
-                                 const Matrix<S>& xg, Workspace& w, Vector<S>& T, Matrix<S>* gs,
-                                 Matrix<S>* gg) const
+    void TimeNetwork<S>::base(const Matrix<S>& xs, const Matrix<S>& xg, const Vector<S>* priorT,
+                              const Matrix<S>* priorGs, const Matrix<S>* priorGg, bool grads,
+                              Workspace& w) const
     {
-        const Eigen::Index d = architecture_.dimension, B = xs.cols(), W = architecture_.width();
-        const bool grads = gs || gg;
-        const Eigen::Index K = grads ? 2 * d : 0;
+        const Eigen::Index d = architecture_.dimension, B = xs.cols();
         w.xs = xs;
         w.xg = xg;
+        if (grads)
+            w.Ddot.resize(2 * d, B);
+        if (priorT)
+        {
+            w.D = *priorT;
+            if (grads)
+            {
+                w.Ddot.topRows(d) = *priorGs;
+                w.Ddot.bottomRows(d) = *priorGg;
+            }
+            return;
+        }
+        const Matrix<S> diff = xs - xg;
+        const S eps2 = static_cast<S>(architecture_.epsilon * architecture_.epsilon);
+        w.D = (diff.colwise().squaredNorm().array() + eps2).sqrt().transpose();
+        if (!grads)
+            return;
+        w.Ddot.topRows(d) = diff.array().rowwise() / w.D.transpose().array();
+        w.Ddot.bottomRows(d) = -w.Ddot.topRows(d);
+    }
+
+    template <typename S>
+    void TimeNetwork<S>::combine(const Dual<S>& es, const Dual<S>& eg, Workspace& w, Vector<S>& T,
+                                 Matrix<S>* gs, Matrix<S>* gg) const
+    {
+        const Eigen::Index d = architecture_.dimension, B = es.batch(), W = architecture_.width();
+        const bool grads = gs || gg;
+        const Eigen::Index K = grads ? 2 * d : 0;
         const Matrix<S> delta = es.value - eg.value;
         w.c.resize(2 * W, B, K);
         w.c.value.topRows(W) = es.value.cwiseProduct(eg.value);
@@ -215,17 +292,11 @@ namespace ompl_hnt::nn
         w.y.resize(1, B, K);
         denseForward(view(h2w_), view(h2b_).col(0), w.h1, w.y);
 
-        const Matrix<S> diff = xs - xg;
-        const S eps2 = static_cast<S>(architecture_.epsilon * architecture_.epsilon);
-        w.D = (diff.colwise().squaredNorm().array() + eps2).sqrt().transpose();
         Vector<S> G, G1, G2;
         outputFactor(w.y.value.row(0).transpose(), G, G1, G2);
         T = w.D.array() * G.array();
         if (!grads)
             return;
-        w.Ddot.resize(2 * d, B);
-        w.Ddot.topRows(d) = diff.array().rowwise() / w.D.transpose().array();
-        w.Ddot.bottomRows(d) = -w.Ddot.topRows(d);
         Matrix<S> g(2 * d, B);
         for (Eigen::Index k = 0; k < 2 * d; ++k)
             g.row(k) = (w.Ddot.row(k).array().transpose() * G.array() +

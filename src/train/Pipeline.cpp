@@ -25,30 +25,47 @@ namespace ompl_hnt
             data = std::make_shared<PairDataset>(PairGenerator(out.roadmap).generate(o.pairs, &progress));
             out.pairSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         }
-        nn::TimeNetwork<float> net(o.architecture);
-        const Trainer trainer(data, Normalisation::of(scene->bounds()), o.trainer);
+        // One training run with its progress bar; validation (when asked) only for the final network.
+        auto train = [&](nn::TimeNetwork<float>& net, const TrainerOptions& options, bool validated)
         {
-            const std::size_t steps =
-                o.trainer.epochs * ((data->size() + o.trainer.batch - 1) / o.trainer.batch);
-            Progress progress("train (" + toString(o.trainer.mode) + ")", steps,
+            const Trainer trainer(data, Normalisation::of(scene->bounds()), options);
+            const std::size_t steps = options.epochs * ((data->size() + options.batch - 1) / options.batch);
+            Progress progress("train (" + toString(options.mode) + ")", steps,
                               o.progress && Progress::stderrIsTerminal());
             auto validate = [&](const TrainingReport& r)
             {
-                if (!o.validateEvery || r.epochs % o.validateEvery)
+                if (!validated || !o.validateEvery || r.epochs % o.validateEvery)
                     return;
                 const TimeField current(
                     TimeFieldModel::fromNetwork(net, scene->bounds(), speed->dMin(), speed->dMax()));
                 const FieldAccuracy a = evaluateField(current, *speed, o.validationPairs, 10).all;
                 out.validation.push_back({r.epochs, a.medianRelativeError, a.directionAgreement});
             };
-            out.report = trainer.train(net, &progress, validate);
+            return trainer.train(net, &progress, validate);
+        };
+        nn::Architecture architecture = o.architecture;
+        std::shared_ptr<const nn::TimeNetwork<float>> prior;
+        if (o.priorEpochs > 0)
+        {
+            TrainerOptions bounds = o.trainer;
+            bounds.mode = TrainingMode::Roadmap;
+            bounds.epochs = o.priorEpochs;
+            bounds.boundsFirst = 0;
+            nn::TimeNetwork<float> priorNet(o.architecture);
+            out.priorReport = train(priorNet, bounds, false);
+            prior = std::make_shared<const nn::TimeNetwork<float>>(std::move(priorNet));
+            architecture.output = nn::OutputForm::Exponential;
+            ++architecture.seed;  // other Fourier features than the prior's
         }
+        nn::TimeNetwork<float> net =
+            prior ? nn::TimeNetwork<float>(architecture, prior) : nn::TimeNetwork<float>(architecture);
+        out.report = train(net, o.trainer, true);
         out.model = TimeFieldModel::fromNetwork(net, scene->bounds(), speed->dMin(), speed->dMax());
         out.model.scene = scene->name();
         out.model.mode = toString(o.trainer.mode);
         out.model.pairs = out.pairs = data->size();
         out.model.epochs = out.report.epochs;
-        out.model.trainSeconds = out.report.seconds;
+        out.model.trainSeconds = out.report.seconds + out.priorReport.seconds;
         return out;
     }
 }  // namespace ompl_hnt

@@ -45,7 +45,7 @@ namespace ompl_hnt
     }
 
     BinaryReader::BinaryReader(const std::string& path, const char (&magic)[9], std::uint32_t version,
-                               const std::string& kind)
+                               const std::string& kind, std::uint32_t oldest)
         : path_(path), kind_(kind)
     {
         std::ifstream in(path, std::ios::binary);
@@ -60,9 +60,15 @@ namespace ompl_hnt
         std::uint64_t size;
         std::memcpy(&fileVersion, bytes.data() + 8, sizeof fileVersion);
         std::memcpy(&size, bytes.data() + 12, sizeof size);
-        if (fileVersion != version)
-            throw FileError(path, kind + " file has format version " + std::to_string(fileVersion) +
-                                      ", this build reads version " + std::to_string(version));
+        if (oldest == 0)
+            oldest = version;
+        if (fileVersion < oldest || fileVersion > version)
+            throw FileError(
+                path, kind + " file has format version " + std::to_string(fileVersion) +
+                          ", this build reads version " +
+                          (oldest == version ? std::to_string(version)
+                                             : std::to_string(oldest) + " to " + std::to_string(version)));
+        version_ = fileVersion;
         if (bytes.size() < kHeader + size + sizeof(std::uint64_t))
             throw FileError(path, kind + " file is truncated: " + std::to_string(bytes.size()) +
                                       " bytes, expected " +

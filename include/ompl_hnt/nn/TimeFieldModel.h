@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 
 #include "ompl_hnt/geometry/Bounds.h"
@@ -10,13 +11,15 @@ namespace ompl_hnt
 {
     /** \brief Everything a trained time field is: the network (architecture, Fourier matrix, weights), the
         scene's bounds (which fix the normalisation x = (q - centre) / longest side), the speed parameters
-        it was trained with, and how it was trained. Saved as a versioned binary ".hnt" file with a
-        checksum, written atomically; load() checks all of it and says exactly what is wrong. */
+        it was trained with, and how it was trained; for a residual field, also the frozen prior network it
+        corrects. Saved as a versioned binary ".hnt" file with a checksum, written atomically; load() checks
+        all of it and says exactly what is wrong (format 1, without a prior section, still loads). */
     struct TimeFieldModel
     {
         nn::Architecture architecture;
         nn::Vector<float> parameters;
         nn::Matrix<float> fourier;
+        std::shared_ptr<const nn::TimeNetwork<float>> prior;  ///< null unless a residual field
         Bounds bounds;
         double dMin = 0, dMax = 0;
         std::string scene, mode;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "ompl_hnt/nn/Dual.h"
@@ -41,6 +42,8 @@ namespace ompl_hnt::nn
         gated residual blocks (U, V gates from the features; h <- h + a U + (1 - a) V with a = tanh(W h + b));
         the embeddings combine symmetrically as [e_s * e_g, (e_s - e_g)^2], so T(a, b) = T(b, a) exactly;
         a tanh head gives y, and T = D G(y) with D = sqrt(|x_s - x_g|^2 + eps^2) (see OutputForm).
+        On a prior (a frozen network, the roadmap-bounds field say) the base is the prior's time instead of
+        D: T = T_prior e^y, a residual that only corrects the prior (Exponential output only).
         forward() gives T and both input gradients by forward-mode tangents; backward() takes the adjoints
         of T and of both gradients and accumulates weight gradients (second order where needed). Template
         on the scalar: float for speed, double for gradient checks. */
@@ -65,6 +68,9 @@ namespace ompl_hnt::nn
         struct Workspace
         {
             Encoder s, g;
+            std::unique_ptr<Workspace> prior;  // the prior's pass on the same inputs (when there is one)
+            Vector<S> priorT;
+            Matrix<S> priorGs, priorGg;
             Matrix<S> xs, xg;  // the inputs of the last pass
             Dual<S> kept, c, pre1, h1, y;
             Vector<S> D;
@@ -80,13 +86,23 @@ namespace ompl_hnt::nn
         template <typename T>
         TimeNetwork<T> cast() const
         {
-            TimeNetwork<T> other(architecture_, parameters_.template cast<T>(), fourier_.template cast<T>());
-            return other;
+            std::shared_ptr<const TimeNetwork<T>> prior;
+            if (prior_)
+                prior = std::make_shared<const TimeNetwork<T>>(prior_->template cast<T>());
+            return TimeNetwork<T>(architecture_, parameters_.template cast<T>(), fourier_.template cast<T>(),
+                                  prior);
         }
 
-        TimeNetwork(const Architecture& architecture, Vector<S> parameters, Matrix<S> fourier);
+        /** \brief A fresh residual network on a frozen \e prior of the same dimension (ArgumentError
+            otherwise, or unless the output form is Exponential); the head starts at y = 0, T = T_prior. */
+        TimeNetwork(const Architecture& architecture, std::shared_ptr<const TimeNetwork> prior);
+
+        TimeNetwork(const Architecture& architecture, Vector<S> parameters, Matrix<S> fourier,
+                    std::shared_ptr<const TimeNetwork> prior = nullptr);
 
         const Architecture& architecture() const { return architecture_; }
+        /** \brief The frozen network this one corrects, or null. */
+        const std::shared_ptr<const TimeNetwork>& prior() const { return prior_; }
         Vector<S>& parameters() { return parameters_; }
         const Vector<S>& parameters() const { return parameters_; }
         /** \brief Fixed Fourier frequencies, frequencies x d. */
@@ -116,10 +132,15 @@ namespace ompl_hnt::nn
 
         void layout();
         void initialise();
+        void checkPrior() const;
         MapCM view(const Slot& s) const { return MapCM(parameters_.data() + s.offset, s.rows, s.cols); }
         static MapM view(Vector<S>& v, const Slot& s) { return MapM(v.data() + s.offset, s.rows, s.cols); }
-        void combine(const Dual<S>& es, const Dual<S>& eg, const Matrix<S>& xs, const Matrix<S>& xg,
-                     Workspace& w, Vector<S>& T, Matrix<S>* gs, Matrix<S>* gg) const;
+        /** \brief The base of T and its input gradients (2d x B) into w.D, w.Ddot: D, or the prior's time
+            (\e priorT, \e priorGs, \e priorGg, when not null). */
+        void base(const Matrix<S>& xs, const Matrix<S>& xg, const Vector<S>* priorT, const Matrix<S>* priorGs,
+                  const Matrix<S>* priorGg, bool grads, Workspace& w) const;
+        void combine(const Dual<S>& es, const Dual<S>& eg, Workspace& w, Vector<S>& T, Matrix<S>* gs,
+                     Matrix<S>* gg) const;
         void outputFactor(const Vector<S>& y, Vector<S>& G, Vector<S>& G1, Vector<S>& G2) const;
         void encode(const Matrix<S>& x, bool tangents, Encoder& e) const;
         void encodeBackward(Encoder& e, Dual<S>& de, Workspace& w, Vector<S>& grad) const;
@@ -128,6 +149,7 @@ namespace ompl_hnt::nn
         Vector<S> parameters_;
         Matrix<S> fourier_;
         std::vector<bool> decay_;
+        std::shared_ptr<const TimeNetwork> prior_;
         Slot wu_, bu_, wv_, bv_, h1w_, h1b_, h2w_, h2b_;
         std::vector<Slot> blockW_, blockB_;
     };

@@ -21,6 +21,10 @@ namespace ompl_hnt
         bool progress = false;  ///< progress bars on stderr when it is a terminal (roadmap, pairs, training)
         std::size_t validateEvery = 0;      ///< check the field against FMM every K epochs (0: never)
         std::size_t validationPairs = 200;  ///< pairs per check (the same ones each time, 10 goals)
+        /// If > 0, a residual field: first a field on the roadmap bounds alone for this many epochs (the
+        /// prior), then the chosen losses train a network that corrects it, T = T_prior e^y (issue 4's
+        /// "roadmap estimate as a prior"); the model file keeps both.
+        std::size_t priorEpochs = 0;
     };
 
     /** \brief One check of the field against FMM during training. */
@@ -40,6 +44,7 @@ namespace ompl_hnt
         double pairSeconds =
             0;  ///< generating the pairs and their bounds (the roadmap's time is roadmap->stats())
         TrainingReport report;
+        TrainingReport priorReport;  ///< the prior's training (empty unless priorEpochs > 0)
         std::vector<ValidationPoint> validation;
     };
 

@@ -41,12 +41,15 @@ namespace ompl_hnt
 
     /** \brief Reads a file written by BinaryWriter, checking magic, version, size and checksum up front;
         every get() is bounds-checked. All failures throw FileError naming the file and the problem
-        (foreign file, unsupported version, truncated, corrupt). \e kind names the file type in messages. */
+        (foreign file, unsupported version, truncated, corrupt). \e kind names the file type in messages.
+        Versions from \e oldest (0: only \e version) to \e version are accepted; version() says which. */
     class BinaryReader
     {
       public:
         BinaryReader(const std::string& path, const char (&magic)[9], std::uint32_t version,
-                     const std::string& kind);
+                     const std::string& kind, std::uint32_t oldest = 0);
+
+        std::uint32_t version() const { return version_; }
 
         template <typename T>
         T get()
@@ -87,5 +90,6 @@ namespace ompl_hnt
         std::string path_, kind_;
         std::vector<char> payload_;
         std::size_t offset_ = 0;
+        std::uint32_t version_ = 0;
     };
 }  // namespace ompl_hnt
