@@ -48,7 +48,9 @@ namespace ompl_hnt::cli
                                    {"coverage", coverage},
                                    {"build_time_s", s.seconds},
                                    {"samples", s.samples},
-                                   {"budget_reached", s.budgetReached}};
+                                   {"budget_reached", s.budgetReached},
+                                   {"bridges", s.bridges},
+                                   {"bridge_samples", s.bridgeSamples}};
                 if (!o.out.empty())
                     out["out"] = o.out;
                 std::cout << out.dump(2) << "\n";
@@ -60,6 +62,9 @@ namespace ompl_hnt::cli
             std::printf("components  %d\n", roadmap->componentCount());
             std::printf("coverage    %.4f of free space inside a sphere\n", coverage);
             std::printf("build       %.3f s, %zu samples\n", s.seconds, s.samples);
+            if (s.bridgeSamples)
+                std::printf("bridges     %zu narrow nodes joining components (%zu more samples)\n", s.bridges,
+                            s.bridgeSamples);
             if (!o.out.empty())
                 std::printf("saved       %s\n", o.out.c_str());
             if (!o.png.empty())

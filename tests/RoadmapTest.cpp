@@ -125,6 +125,34 @@ TEST(SphereRoadmap, ComponentsAndCoverageMatchTheScene)
     EXPECT_TRUE(std::isinf(rm->shortestTimes(left)[right]));
 }
 
+TEST(SphereRoadmap, BridgesAPassageTooNarrowForTheMinimumRadius)
+{
+    // A wall 0.2 thick across the scene with a door 0.3 wide: its clearance (0.15) is below the minimum
+    // radius (0.02 x 10), like a one-cell door in a one-cell wall on a 512-cell map at the default 0.001.
+    test::TempDir dir;
+    const auto slit = test::jsonScene(dir, R"({"dimension": 2, "bounds": [[0,10],[0,10]],
+        "obstacles": [{"type": "box", "center": [5,2.425], "size": [0.2,4.85]},
+                      {"type": "box", "center": [5,7.575], "size": [0.2,4.85]}]})");
+    const auto field = std::make_shared<SpeedField>(slit);
+    SphereRoadmapOptions o;
+    o.minRadiusRelative = 0.02;
+    o.bridgeSampleFactor = 0;
+    EXPECT_EQ(SphereRoadmap::build(field, o)->componentCount(), 2);
+    o.bridgeSampleFactor = 4;
+    const auto rm = SphereRoadmap::build(field, o);
+    EXPECT_EQ(rm->componentCount(), 1);
+    EXPECT_GE(rm->stats().bridges, 1u);
+    EXPECT_GT(rm->stats().bridgeSamples, 0u);
+    const auto route = rm->route(Eigen::Vector2d(2, 5), Eigen::Vector2d(8, 5));
+    const bool throughTheSlit = std::any_of(
+        route.begin(), route.end(), [&](std::uint32_t i) { return std::abs(rm->centers()(0, i) - 5) < 0.1; });
+    EXPECT_TRUE(throughTheSlit);
+    for (const auto& e : rm->edges())
+        EXPECT_TRUE(std::isfinite(field->segmentTime(rm->centers().col(e.a), rm->centers().col(e.b))));
+    for (std::uint32_t i = 0; i < rm->size(); ++i)
+        EXPECT_LE(rm->radii()[i], slit->clearance(rm->centers().col(i)) + 1e-12);
+}
+
 TEST(SphereRoadmap, SameSeedSameRoadmapAndJoin)
 {
     auto scene = loadScene("gen:rooms2d?rows=2&cols=2&seed=4");

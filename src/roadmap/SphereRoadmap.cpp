@@ -123,6 +123,7 @@ namespace ompl_hnt
             field, std::move(c),
             Eigen::Map<Eigen::VectorXd>(radii.data(), static_cast<Eigen::Index>(radii.size()))));
         roadmap->connect(options.neighbours);
+        roadmap->bridge(draws, options, minRadius, stats);
         roadmap->finish();
         stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         roadmap->stats_ = stats;
@@ -184,6 +185,81 @@ namespace ompl_hnt
         for (const Edge& edge : pairs)
             if (std::isfinite(edge.time))
                 edges_.push_back(edge);
+    }
+
+    void SphereRoadmap::addNode(const Eigen::VectorXd& center, double radius)
+    {
+        const Eigen::Index n = centers_.cols();
+        centers_.conservativeResize(Eigen::NoChange, n + 1);
+        centers_.col(n) = center;
+        radii_.conservativeResize(n + 1);
+        radii_[n] = radius;
+        index_.insert(static_cast<std::uint32_t>(n), center, radius);
+    }
+
+    void SphereRoadmap::bridge(FreeStateSampler& draws, const SphereRoadmapOptions& options, double minRadius,
+                               BuildStats& stats)
+    {
+        const Scene& scene = field_->scene();
+        const auto budget =
+            static_cast<std::size_t>(options.bridgeSampleFactor * static_cast<double>(stats.samples));
+        constexpr std::size_t kMaxBridges = 100000;
+        UnionFind sets(size() + kMaxBridges);
+        for (const Edge& e : edges_)
+            sets.join(e.a, e.b);
+        std::size_t components = 0;
+        for (std::size_t i = 0; i < size(); ++i)
+            components += sets.find(i) == i;
+        const std::size_t k = std::min<std::size_t>(2 * options.neighbours, size());
+        std::vector<Eigen::VectorXd> batch(kBatch);
+        std::vector<double> clearance(kBatch);
+        std::vector<std::pair<double, std::uint32_t>> byDistance;
+        while (components > 1 && stats.bridgeSamples < budget && stats.bridges < kMaxBridges)
+        {
+            for (auto& q : batch)
+                q = draws.uniform();
+#pragma omp parallel for schedule(static)
+            for (std::size_t i = 0; i < kBatch; ++i)
+                clearance[i] = scene.clearance(batch[i]);
+            for (std::size_t i = 0; i < kBatch && components > 1; ++i)
+            {
+                ++stats.bridgeSamples;
+                const Eigen::VectorXd& q = batch[i];
+                // Wide free draws were the main phase's business; narrow ones inside a sphere are joined.
+                if (!(clearance[i] > 0) || scene.robot().freeRadius(clearance[i]) >= minRadius ||
+                    index_.contains(q))
+                    continue;
+                byDistance.clear();
+                for (std::uint32_t j = 0; j < size(); ++j)
+                    byDistance.emplace_back((centers_.col(j) - q).squaredNorm(), j);
+                std::partial_sort(byDistance.begin(), byDistance.begin() + static_cast<std::ptrdiff_t>(k),
+                                  byDistance.end());
+                // One visible node per component is enough; test segments only toward components not seen.
+                std::vector<std::pair<std::uint32_t, double>> seen;
+                for (std::size_t m = 0; m < k; ++m)
+                {
+                    const std::uint32_t j = byDistance[m].second;
+                    const std::size_t root = sets.find(j);
+                    if (std::any_of(seen.begin(), seen.end(),
+                                    [&](const auto& s) { return sets.find(s.first) == root; }))
+                        continue;
+                    const double t = field_->freeSegmentTime(q, centers_.col(j));
+                    if (std::isfinite(t))
+                        seen.emplace_back(j, t);
+                }
+                if (seen.size() < 2)
+                    continue;
+                const auto node = static_cast<std::uint32_t>(size());
+                addNode(q, scene.robot().freeRadius(clearance[i]));
+                for (const auto& [j, t] : seen)
+                {
+                    edges_.push_back({j, node, t});
+                    sets.join(j, node);
+                }
+                components -= seen.size() - 1;
+                ++stats.bridges;
+            }
+        }
     }
 
     void SphereRoadmap::finish()

@@ -12,6 +12,7 @@
 
 namespace ompl_hnt
 {
+    class FreeStateSampler;
     class Progress;
 
     /** \brief How a SphereRoadmap is built. */
@@ -21,6 +22,9 @@ namespace ompl_hnt
         std::size_t rejectionRun = 1000;   ///< stop after this many consecutive free samples already covered
         std::size_t neighbours = 10;       ///< straight-line connections tried to the k nearest nodes
         double minRadiusRelative = 0.001;  ///< smallest free radius accepted, times the longest side
+        /// While the graph has several components, up to this many times the main phase's draws look for
+        /// narrow free states (radius below the minimum: a one-cell door) that see two components (0: off).
+        double bridgeSampleFactor = 4.0;
         std::uint64_t seed = 1;
     };
 
@@ -28,7 +32,8 @@ namespace ompl_hnt
         radius guaranteed collision-free (Robot::freeRadius of its clearance), accepted only outside every
         earlier sphere. Edges join overlapping spheres (always free) and the k nearest nodes where the
         straight segment is free; an edge's weight is its travel time under S*, so graph distances are
-        in the unit of T. Immutable after build() or load(); const methods are thread-safe. */
+        in the unit of T. Passages too narrow for the minimum radius are bridged afterwards by small nodes
+        that see two components. Immutable after build() or load(); const methods are thread-safe. */
     class SphereRoadmap
     {
       public:
@@ -41,10 +46,12 @@ namespace ompl_hnt
         /** \brief Sampling statistics of build(). */
         struct BuildStats
         {
-            std::size_t samples = 0;     ///< uniform draws, valid or not
-            std::size_t covered = 0;     ///< free draws already inside a sphere
-            std::size_t tooClose = 0;    ///< free draws whose radius was below the minimum
-            bool budgetReached = false;  ///< stopped by maxNodes rather than by the rejection run
+            std::size_t samples = 0;        ///< uniform draws, valid or not
+            std::size_t covered = 0;        ///< free draws already inside a sphere
+            std::size_t tooClose = 0;       ///< free draws whose radius was below the minimum
+            bool budgetReached = false;     ///< stopped by maxNodes rather than by the rejection run
+            std::size_t bridgeSamples = 0;  ///< draws of the bridge phase
+            std::size_t bridges = 0;        ///< narrow nodes it added, each joining components
             double seconds = 0;
         };
 
@@ -105,6 +112,9 @@ namespace ompl_hnt
         SphereRoadmap(std::shared_ptr<const SpeedField> field, Eigen::MatrixXd centers,
                       Eigen::VectorXd radii);
         void connect(std::size_t neighbours);
+        void bridge(FreeStateSampler& draws, const SphereRoadmapOptions& options, double minRadius,
+                    BuildStats& stats);
+        void addNode(const Eigen::VectorXd& center, double radius);
         void finish();  // adjacency and components from edges_
 
         std::shared_ptr<const SpeedField> field_;
