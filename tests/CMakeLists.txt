@@ -117,6 +117,13 @@ endforeach()
 add_test(NAME cli_train_validation COMMAND ${CLI} train ${TRAIN_ARGS} --validate-every 1 --out ${CMAKE_CURRENT_BINARY_DIR}/validated.hnt --json)
 set_tests_properties(cli_train_validation PROPERTIES
   PASS_REGULAR_EXPRESSION "\"validation\": \\[.*\"direction_agreement\".*\"epoch\": 1,.*\"median_rel_error\".*\"epoch\": 2,")
+# A residual on the roadmap prior: trained, then planned with (the model file carries the prior).
+add_test(NAME cli_train_prior COMMAND ${CLI} train ${TRAIN_ARGS} --prior-epochs 1 --out ${CMAKE_CURRENT_BINARY_DIR}/residual.hnt --json)
+set_tests_properties(cli_train_prior PROPERTIES FIXTURES_SETUP residual_model
+  PASS_REGULAR_EXPRESSION "\"mode\": \"full\".*\"prior_epochs\": 1,.*\"prior_train_time_s\"")
+add_test(NAME cli_plan_prior COMMAND ${CLI} plan "gen:rooms2d?rows=2&cols=2&seed=1" --model ${CMAKE_CURRENT_BINARY_DIR}/residual.hnt
+         --start 2,2 --goal 17,17 --json)
+set_tests_properties(cli_plan_prior PROPERTIES FIXTURES_REQUIRED residual_model PASS_REGULAR_EXPRESSION "\"exact\": true")
 add_test(NAME cli_bench_extra_model COMMAND ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL} --extra-model again=${SMALL_MODEL}
          --queries 2 --time-limit 2 --planners HNTFields,HNTFields-mpc@again --json)
 set_tests_properties(cli_bench_extra_model PROPERTIES FIXTURES_REQUIRED small_model
