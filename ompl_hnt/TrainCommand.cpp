@@ -110,6 +110,11 @@ namespace ompl_hnt::cli
                         "Train a roadmap-bounds field for this many epochs first, then the chosen losses as "
                         "a residual on it (T = T_prior e^y; 0: no prior)")
             ->capture_default_str();
+        cmd->add_option("--prior-sigma", o->pipeline.priorSigma,
+                        "Std-dev of the prior's Fourier frequencies (0: --sigma's)")
+            ->capture_default_str()
+            ->check(CLI::NonNegativeNumber)
+            ->needs("--prior-epochs");
         cmd->add_option("--validate-every", o->pipeline.validateEvery,
                         "Check the field against FMM every K epochs (0: never; 200 pairs, 10 FMM solves)")
             ->capture_default_str();

@@ -82,6 +82,7 @@ add_exit_test(cli_eval_other_scene 2 ${CLI} eval "gen:rooms2d?rows=3&cols=3&seed
 set_tests_properties(cli_eval_other_scene PROPERTIES FIXTURES_REQUIRED small_model)
 add_exit_test(cli_eval_not_a_model 2 ${CLI} eval ${DATA}/empty10.json --model ${DATA}/empty10.json)
 add_exit_test(cli_train_bad_mode 2 ${CLI} train ${TRAIN_ARGS} --mode physics --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_exit_test(cli_train_bad_prior_sigma 2 ${CLI} train ${TRAIN_ARGS} --prior-epochs 1 --prior-sigma -1 --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
 add_exit_test(cli_train_bad_lr 2 ${CLI} train ${TRAIN_ARGS} --lr 0 --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
 foreach(cmd train eval)
   add_test(NAME cli_help_${cmd} COMMAND ${CLI} ${cmd} --help)

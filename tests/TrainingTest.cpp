@@ -208,6 +208,8 @@ TEST(Pipeline, ResidualOnTheRoadmapFieldTrainsAndItsFileKeepsThePrior)
     const Eigen::MatrixXd A = (Eigen::MatrixXd::Random(2, 300).array() + 1) * 9,
                           B = (Eigen::MatrixXd::Random(2, 300).array() + 1) * 9;
     const Eigen::VectorXd t1 = expectSameOutputs(original, *loaded, A, B);
+    o.priorSigma = -1;
+    EXPECT_THROW(trainTimeField(scene, o), ArgumentError);
     // The residual really uses its prior: the same weights on no prior give other times.
     TimeFieldModel alone = trained.model;
     alone.prior = nullptr;

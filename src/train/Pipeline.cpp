@@ -1,7 +1,9 @@
 #include "ompl_hnt/train/Pipeline.h"
 
 #include <chrono>
+#include <cmath>
 
+#include "ompl_hnt/Error.h"
 #include "ompl_hnt/train/Evaluation.h"
 #include "ompl_hnt/util/Progress.h"
 
@@ -10,6 +12,9 @@ namespace ompl_hnt
     TrainedField trainTimeField(const std::shared_ptr<const Scene>& scene, PipelineOptions o)
     {
         o.trainer.check();
+        if (!(o.priorSigma >= 0) || !std::isfinite(o.priorSigma))
+            throw ArgumentError(
+                "pipeline: the prior's Fourier sigma must be finite and >= 0 (0: the network's)");
         const auto speed = std::make_shared<const SpeedField>(scene);
         o.roadmap.seed = o.pairs.seed = o.architecture.seed = o.trainer.seed;
         o.architecture.dimension = static_cast<std::uint32_t>(scene->dimension());
@@ -51,7 +56,10 @@ namespace ompl_hnt
             bounds.mode = TrainingMode::Roadmap;
             bounds.epochs = o.priorEpochs;
             bounds.boundsFirst = 0;
-            nn::TimeNetwork<float> priorNet(o.architecture);
+            nn::Architecture priorArchitecture = o.architecture;
+            if (o.priorSigma > 0)
+                priorArchitecture.fourierSigma = o.priorSigma;
+            nn::TimeNetwork<float> priorNet(priorArchitecture);
             out.priorReport = train(priorNet, bounds, false);
             prior = std::make_shared<const nn::TimeNetwork<float>>(std::move(priorNet));
             architecture.output = nn::OutputForm::Exponential;

@@ -25,6 +25,7 @@ namespace ompl_hnt
         /// prior), then the chosen losses train a network that corrects it, T = T_prior e^y (issue 4's
         /// "roadmap estimate as a prior"); the model file keeps both.
         std::size_t priorEpochs = 0;
+        double priorSigma = 0;  ///< Fourier std-dev of the prior (0: the architecture's): smoother priors
     };
 
     /** \brief One check of the field against FMM during training. */
