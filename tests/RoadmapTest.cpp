@@ -153,6 +153,26 @@ TEST(SphereRoadmap, BridgesAPassageTooNarrowForTheMinimumRadius)
         EXPECT_LE(rm->radii()[i], slit->clearance(rm->centers().col(i)) + 1e-12);
 }
 
+TEST(SphereRoadmap, BridgesEveryOneCellDoorOfAMovingAIRoomsMap)
+{
+    // 64 rooms of 63 x 63 cells, walls one cell thick with one-cell doors (clearance 0.5, below the
+    // minimum radius 0.512). 28 bridges would only join the 29 pieces; the rest shorten detours.
+    const std::string map = std::string(OMPL_HNT_SHARED_DATA) + "/movingai_hog2/rooms/64room_000.map";
+    if (!std::filesystem::exists(map))
+        GTEST_SKIP() << "no " << map;
+    const auto field = std::make_shared<SpeedField>(loadScene(map));
+    const auto rm = SphereRoadmap::build(field);
+    EXPECT_EQ(rm->componentCount(), 1);
+    EXPECT_GT(rm->stats().bridges, 40u);
+    // Either side of the door in cell (73, 64): the route takes it, not a detour through another door.
+    const Eigen::Vector2d a(73.5, 60), b(73.5, 69);
+    double time = 0;
+    const auto route = rm->route(a, b);
+    for (std::size_t k = 1; k < route.size(); ++k)
+        time += field->segmentTime(rm->centers().col(route[k - 1]), rm->centers().col(route[k]));
+    EXPECT_LT(time, 120.0) << time;  // 89 through it; any other door is over 128 cells of detour
+}
+
 TEST(SphereRoadmap, SameSeedSameRoadmapAndJoin)
 {
     auto scene = loadScene("gen:rooms2d?rows=2&cols=2&seed=4");

@@ -9,8 +9,11 @@
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numeric>
+#include <queue>
+#include <unordered_map>
 
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/geometry/Components.h"
@@ -34,6 +37,36 @@ namespace ompl_hnt
         // Free draws are scored in parallel batches, then accepted in draw order, so the roadmap depends
         // only on the seed, never on the thread count.
         constexpr std::size_t kBatch = 1024;
+
+        using Adjacency = std::vector<std::vector<std::pair<std::uint32_t, double>>>;
+
+        // Graph travel time from a to b when at most \e bound (Dijkstra cut off there), else +inf.
+        double boundedTime(const Adjacency& adjacency, std::uint32_t a, std::uint32_t b, double bound)
+        {
+            std::unordered_map<std::uint32_t, double> best{{a, 0.0}};
+            using Item = std::pair<double, std::uint32_t>;
+            std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+            open.push({0.0, a});
+            while (!open.empty())
+            {
+                const auto [time, u] = open.top();
+                open.pop();
+                if (u == b)
+                    return time;
+                if (time > best[u])
+                    continue;
+                for (const auto& [v, t] : adjacency[u])
+                {
+                    const auto it = best.find(v);
+                    if (time + t <= bound && (it == best.end() || time + t < it->second))
+                    {
+                        best[v] = time + t;
+                        open.push({time + t, v});
+                    }
+                }
+            }
+            return kInf;
+        }
     }  // namespace
 
     struct SphereRoadmap::Graph
@@ -200,9 +233,9 @@ namespace ompl_hnt
     void SphereRoadmap::bridge(FreeStateSampler& draws, const SphereRoadmapOptions& options, double minRadius,
                                BuildStats& stats)
     {
-        const Scene& scene = field_->scene();
-        const auto budget =
-            static_cast<std::size_t>(options.bridgeSampleFactor * static_cast<double>(stats.samples));
+        // Only where the main phase left several components: then the scene has passages narrower than
+        // the minimum radius, and every one of them matters (a route through the one door found so far may
+        // be a long detour). Scenes the main phase connected keep their roadmap as it is.
         constexpr std::size_t kMaxBridges = 100000;
         UnionFind sets(size() + kMaxBridges);
         for (const Edge& e : edges_)
@@ -210,18 +243,40 @@ namespace ompl_hnt
         std::size_t components = 0;
         for (std::size_t i = 0; i < size(); ++i)
             components += sets.find(i) == i;
+        if (components <= 1)
+            return;
+        Adjacency adjacency(size());
+        for (const Edge& e : edges_)
+        {
+            adjacency[e.a].emplace_back(e.b, e.time);
+            adjacency[e.b].emplace_back(e.a, e.time);
+        }
+        const Scene& scene = field_->scene();
+        const auto budget =
+            static_cast<std::size_t>(options.bridgeSampleFactor * static_cast<double>(stats.samples));
         const std::size_t k = std::min<std::size_t>(2 * options.neighbours, size());
         std::vector<Eigen::VectorXd> batch(kBatch);
         std::vector<double> clearance(kBatch);
         std::vector<std::pair<double, std::uint32_t>> byDistance;
-        while (components > 1 && stats.bridgeSamples < budget && stats.bridges < kMaxBridges)
+        auto visible = [&](const Eigen::VectorXd& q, const std::function<bool(std::uint32_t)>& wanted)
+        {
+            for (std::size_t m = 0; m < k; ++m)
+            {
+                const std::uint32_t j = byDistance[m].second;
+                const double t = wanted(j) ? field_->freeSegmentTime(q, centers_.col(j)) : kInf;
+                if (std::isfinite(t))
+                    return std::optional<std::pair<std::uint32_t, double>>({j, t});
+            }
+            return std::optional<std::pair<std::uint32_t, double>>();
+        };
+        while (stats.bridgeSamples < budget && stats.bridges < kMaxBridges)
         {
             for (auto& q : batch)
                 q = draws.uniform();
 #pragma omp parallel for schedule(static)
             for (std::size_t i = 0; i < kBatch; ++i)
                 clearance[i] = scene.clearance(batch[i]);
-            for (std::size_t i = 0; i < kBatch && components > 1; ++i)
+            for (std::size_t i = 0; i < kBatch; ++i)
             {
                 ++stats.bridgeSamples;
                 const Eigen::VectorXd& q = batch[i];
@@ -234,29 +289,34 @@ namespace ompl_hnt
                     byDistance.emplace_back((centers_.col(j) - q).squaredNorm(), j);
                 std::partial_sort(byDistance.begin(), byDistance.begin() + static_cast<std::ptrdiff_t>(k),
                                   byDistance.end());
-                // One visible node per component is enough; test segments only toward components not seen.
-                std::vector<std::pair<std::uint32_t, double>> seen;
-                for (std::size_t m = 0; m < k; ++m)
-                {
-                    const std::uint32_t j = byDistance[m].second;
-                    const std::size_t root = sets.find(j);
-                    if (std::any_of(seen.begin(), seen.end(),
-                                    [&](const auto& s) { return sets.find(s.first) == root; }))
-                        continue;
-                    const double t = field_->freeSegmentTime(q, centers_.col(j));
-                    if (std::isfinite(t))
-                        seen.emplace_back(j, t);
-                }
-                if (seen.size() < 2)
+                // The nearest node in sight, then the nearest in sight of another component or else on q's
+                // other side: q may be a passage between them.
+                const auto a = visible(q, [](std::uint32_t) { return true; });
+                if (!a)
+                    continue;
+                const Eigen::VectorXd toA = centers_.col(a->first) - q;
+                auto b = visible(q, [&](std::uint32_t j) { return sets.find(j) != sets.find(a->first); });
+                if (!b)
+                    b = visible(q, [&](std::uint32_t j) { return (centers_.col(j) - q).dot(toA) < 0; });
+                if (!b)
+                    continue;
+                // Keep it when it joins components, or when the graph's way between them is over twice as
+                // long.
+                const bool joins = sets.find(a->first) != sets.find(b->first);
+                if (!joins &&
+                    std::isfinite(boundedTime(adjacency, a->first, b->first, 2 * (a->second + b->second))))
                     continue;
                 const auto node = static_cast<std::uint32_t>(size());
                 addNode(q, scene.robot().freeRadius(clearance[i]));
-                for (const auto& [j, t] : seen)
+                adjacency.emplace_back();
+                for (const auto& [j, t] : {*a, *b})
                 {
                     edges_.push_back({j, node, t});
+                    adjacency[j].emplace_back(node, t);
+                    adjacency[node].emplace_back(j, t);
                     sets.join(j, node);
                 }
-                components -= seen.size() - 1;
+                components -= joins;
                 ++stats.bridges;
             }
         }

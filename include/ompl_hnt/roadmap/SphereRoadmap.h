@@ -22,8 +22,9 @@ namespace ompl_hnt
         std::size_t rejectionRun = 1000;   ///< stop after this many consecutive free samples already covered
         std::size_t neighbours = 10;       ///< straight-line connections tried to the k nearest nodes
         double minRadiusRelative = 0.001;  ///< smallest free radius accepted, times the longest side
-        /// While the graph has several components, up to this many times the main phase's draws look for
-        /// narrow free states (radius below the minimum: a one-cell door) that see two components (0: off).
+        /// When the main phase leaves several components, this many times its draws look for narrow free
+        /// states (radius below the minimum: a one-cell door) that see two nodes of different components,
+        /// or two whose graph route is over twice as long as the way through the draw (0: off).
         double bridgeSampleFactor = 4.0;
         std::uint64_t seed = 1;
     };
@@ -33,7 +34,7 @@ namespace ompl_hnt
         earlier sphere. Edges join overlapping spheres (always free) and the k nearest nodes where the
         straight segment is free; an edge's weight is its travel time under S*, so graph distances are
         in the unit of T. Passages too narrow for the minimum radius are bridged afterwards by small nodes
-        that see two components. Immutable after build() or load(); const methods are thread-safe. */
+        that join two components or shortcut a long detour between two nodes. Immutable after build() or load(); const methods are thread-safe. */
     class SphereRoadmap
     {
       public:
@@ -51,7 +52,7 @@ namespace ompl_hnt
             std::size_t tooClose = 0;       ///< free draws whose radius was below the minimum
             bool budgetReached = false;     ///< stopped by maxNodes rather than by the rejection run
             std::size_t bridgeSamples = 0;  ///< draws of the bridge phase
-            std::size_t bridges = 0;        ///< narrow nodes it added, each joining components
+            std::size_t bridges = 0;        ///< narrow nodes it added (joining components or detours)
             double seconds = 0;
         };
 
