@@ -35,11 +35,13 @@ namespace ompl_hnt::cli
             const TrainedField trained = trainTimeField(scene, p);
             const TrainingReport& report = trained.report;
             saveTrainedField(trained, o.out);
-            if (report.stopReason == "diverged")
-                std::fprintf(stderr,
-                             "ompl-hnt: warning: training diverged after %zu steps; saved the last good "
-                             "weights to %s\n",
-                             report.steps, o.out.c_str());
+            for (const TrainingReport* r : {&trained.priorReport, &report})
+                if (r->stopReason == "diverged")
+                    std::fprintf(
+                        stderr,
+                        "ompl-hnt: warning: training %sdiverged after %zu steps; saved the last good "
+                        "weights to %s\n",
+                        r == &report ? "" : "the prior ", r->steps, o.out.c_str());
             if (o.json)
             {
                 std::cout << trainingJson(trained, o.out).dump(2) << "\n";
