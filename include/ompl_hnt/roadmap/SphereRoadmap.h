@@ -34,7 +34,8 @@ namespace ompl_hnt
         earlier sphere. Edges join overlapping spheres (always free) and the k nearest nodes where the
         straight segment is free; an edge's weight is its travel time under S*, so graph distances are
         in the unit of T. Passages too narrow for the minimum radius are bridged afterwards by small nodes
-        that join two components or shortcut a long detour between two nodes. Immutable after build() or load(); const methods are thread-safe. */
+        that join two components or shortcut a long detour between two nodes. Immutable after build() or
+       load(); const methods are thread-safe. */
     class SphereRoadmap
     {
       public:
