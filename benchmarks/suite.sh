@@ -37,12 +37,8 @@ if [ $quick -eq 1 ]; then
   scenes=("rooms3x3 gen:rooms2d?rows=3&cols=3&seed=1" "room-64-64-16 $data/mapf/room-64-64-16.map")
 else
   queries=100 train_args=""
-  scenes=("rooms3x3 gen:rooms2d?rows=3&cols=3&seed=1" "rooms5x5 gen:rooms2d?rows=5&cols=5&seed=1"
-          "building3d gen:building3d?floors=2&rows=2&cols=2&seed=1"
-          "room-64-64-16 $data/mapf/room-64-64-16.map" "room-64-64-8 $data/mapf/room-64-64-8.map"
-          "den312d $data/mapf/den312d.map" "ht_chantry $data/da2/ht_chantry.map"
-          "ht_mansion_n $data/da2/ht_mansion_n.map" "maze-128-128-10 $data/mapf/maze-128-128-10.map"
-          "64room_000 $data/rooms/64room_000.map")
+  source "$(dirname "$0")/suite_scenes.sh"
+  scenes=("${suite_scenes[@]}")
 fi
 [ -n "$queries_arg" ] && queries=$queries_arg
 [ -n "$epochs_arg" ] && train_args="--epochs $epochs_arg"

@@ -18,7 +18,8 @@ add_executable(ompl_hnt_tests
   ArmTest.cpp)
 target_compile_options(ompl_hnt_tests PRIVATE ${OMPL_HNT_WARNINGS})
 target_compile_definitions(ompl_hnt_tests PRIVATE OMPL_HNT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/data/robots"
-                                                  OMPL_HNT_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+                                                  OMPL_HNT_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
+                                                  OMPL_HNT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(ompl_hnt_tests PRIVATE ompl_hnt GTest::gtest_main OpenMP::OpenMP_CXX)
 gtest_discover_tests(ompl_hnt_tests DISCOVERY_TIMEOUT 60)
 

@@ -234,6 +234,31 @@ TEST(SphereRoadmap, RoutesJoinBothEndsAndRefuseUnreachableOnes)
     }
 }
 
+TEST(SphereRoadmap, FormatOneFilesStillLoadAndStatisticsSurviveSaving)
+{
+    // Written by the build before the bridge phase (30 nodes of the 2 x 2 rooms, statistics as a raw struct).
+    const auto field = std::make_shared<SpeedField>(loadScene("gen:rooms2d?rows=2&cols=2&seed=1"));
+    const auto old = SphereRoadmap::load(std::string(OMPL_HNT_TEST_DATA) + "/roadmap_format1.hntr", field);
+    EXPECT_EQ(old->size(), 30u);
+    EXPECT_TRUE(old->stats().budgetReached);
+    EXPECT_GT(old->stats().samples, 30u);
+    EXPECT_EQ(old->stats().bridges, 0u);
+
+    test::TempDir dir;
+    SphereRoadmapOptions o;
+    o.minRadiusRelative = 0.02;  // the slit scene of the bridge test: a roadmap with bridges
+    const auto slit = test::jsonScene(dir, R"({"dimension": 2, "bounds": [[0,10],[0,10]],
+        "obstacles": [{"type": "box", "center": [5,2.425], "size": [0.2,4.85]},
+                      {"type": "box", "center": [5,7.575], "size": [0.2,4.85]}]})");
+    const auto rm = SphereRoadmap::build(std::make_shared<SpeedField>(slit), o);
+    rm->save(dir.path("bridged.hntr"));
+    const auto back = SphereRoadmap::load(dir.path("bridged.hntr"), rm->fieldPtr());
+    EXPECT_EQ(back->stats().bridges, rm->stats().bridges);
+    EXPECT_EQ(back->stats().bridgeSamples, rm->stats().bridgeSamples);
+    EXPECT_EQ(back->stats().samples, rm->stats().samples);
+    EXPECT_EQ(back->stats().seconds, rm->stats().seconds);
+}
+
 TEST(SphereRoadmap, SavesAndLoadsAndRejectsBadFiles)
 {
     test::TempDir dir;

@@ -26,7 +26,7 @@ namespace ompl_hnt
     namespace
     {
         constexpr char kMagic[9] = "HNTRMAP1";
-        constexpr std::uint32_t kVersion = 1;
+        constexpr std::uint32_t kVersion = 2;  // 2: statistics field by field, with the bridge phase's
         constexpr double kInf = std::numeric_limits<double>::infinity();
 
         int indexCells(std::size_t dimension)
@@ -37,6 +37,38 @@ namespace ompl_hnt
         // Free draws are scored in parallel batches, then accepted in draw order, so the roadmap depends
         // only on the seed, never on the thread count.
         constexpr std::size_t kBatch = 1024;
+
+        SphereRoadmap::BuildStats readStats(BinaryReader& r)
+        {
+            SphereRoadmap::BuildStats s;
+            s.samples = r.get<std::uint64_t>();
+            s.covered = r.get<std::uint64_t>();
+            s.tooClose = r.get<std::uint64_t>();
+            s.budgetReached = r.get<std::uint8_t>() != 0;
+            s.seconds = r.get<double>();
+            s.bridgeSamples = r.get<std::uint64_t>();
+            s.bridges = r.get<std::uint64_t>();
+            return s;
+        }
+
+        // Format 1 stored the statistics as the raw struct of the time, before the bridge phase.
+        SphereRoadmap::BuildStats readFormat1Stats(BinaryReader& r)
+        {
+            struct Format1
+            {
+                std::size_t samples, covered, tooClose;
+                bool budgetReached;
+                double seconds;
+            };
+            const auto old = r.get<Format1>();
+            SphereRoadmap::BuildStats s;
+            s.samples = old.samples;
+            s.covered = old.covered;
+            s.tooClose = old.tooClose;
+            s.budgetReached = old.budgetReached;
+            s.seconds = old.seconds;
+            return s;
+        }
 
         using Adjacency = std::vector<std::vector<std::pair<std::uint32_t, double>>>;
 
@@ -461,14 +493,20 @@ namespace ompl_hnt
         w.putArray(centers_.data(), static_cast<std::size_t>(centers_.size()));
         w.putArray(radii_.data(), size());
         w.putArray(edges_.data(), edges_.size());
-        w.put(stats_);
+        w.put<std::uint64_t>(stats_.samples);
+        w.put<std::uint64_t>(stats_.covered);
+        w.put<std::uint64_t>(stats_.tooClose);
+        w.put<std::uint8_t>(stats_.budgetReached);
+        w.put(stats_.seconds);
+        w.put<std::uint64_t>(stats_.bridgeSamples);
+        w.put<std::uint64_t>(stats_.bridges);
         w.save(path, kMagic, kVersion);
     }
 
     std::shared_ptr<const SphereRoadmap> SphereRoadmap::load(const std::string& path,
                                                              std::shared_ptr<const SpeedField> field)
     {
-        BinaryReader r(path, kMagic, kVersion, "roadmap");
+        BinaryReader r(path, kMagic, kVersion, "roadmap", 1);
         const Scene& scene = field->scene();
         const std::string name = r.getString();
         const auto d = r.get<std::uint32_t>();
@@ -491,7 +529,7 @@ namespace ompl_hnt
         auto centers = r.getArray<double>();
         auto radii = r.getArray<double>();
         auto edges = r.getArray<Edge>();
-        const auto stats = r.get<BuildStats>();
+        const BuildStats stats = r.version() == 1 ? readFormat1Stats(r) : readStats(r);
         r.expectEnd();
         const std::size_t n = radii.size();
         if (centers.size() != n * d || n == 0)

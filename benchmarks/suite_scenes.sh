@@ -1,0 +1,9 @@
+# The suite's scenes (DESIGN.md section 5), "LABEL SCENE" each; sourced by suite.sh and prmstar.sh after they
+# set $data (the Moving AI folder of ../shared/data).
+# shellcheck disable=SC2034,SC2154
+suite_scenes=("rooms3x3 gen:rooms2d?rows=3&cols=3&seed=1" "rooms5x5 gen:rooms2d?rows=5&cols=5&seed=1"
+              "building3d gen:building3d?floors=2&rows=2&cols=2&seed=1"
+              "room-64-64-16 $data/mapf/room-64-64-16.map" "room-64-64-8 $data/mapf/room-64-64-8.map"
+              "den312d $data/mapf/den312d.map" "ht_chantry $data/da2/ht_chantry.map"
+              "ht_mansion_n $data/da2/ht_mansion_n.map" "maze-128-128-10 $data/mapf/maze-128-128-10.map"
+              "64room_000 $data/rooms/64room_000.map")
