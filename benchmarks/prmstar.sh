@@ -34,8 +34,10 @@ for f in sorted(glob.glob(sys.argv[1] + "/*.json")):
         p = d["planners"][name]
         hard = p.get("hard") or {}
         hs = f"{100 * hard['success_rate']:.0f}% of {hard['queries']}" if hard.get("queries") else "–"
+        ratio = p.get("length_ratio_fmm_mean")
+        median = p.get("time_median_s")
         print(f"| {os.path.basename(f)[:-5]} | {name} | {100 * p['success_rate']:.0f}% | {hs} | "
-              f"{1000 * p['time_median_s']:.1f} | {p['length_ratio_fmm_mean']:.3f} |")
+              f"{'–' if median is None else f'{1000 * median:.1f}'} | {'–' if ratio is None else f'{ratio:.3f}'} |")
 PY
 mv benchmarks/results/prmstar.md.tmp benchmarks/results/prmstar.md
 cat benchmarks/results/prmstar.md

@@ -59,6 +59,13 @@ namespace ompl_hnt::cli
             return name.rfind("HNTFields", 0) != 0 && name != "FMM";
         }
 
+        /** Anytime optimisers: they improve their solution until the limit by design, so they always end
+            a little past it (and simplification comes on top). */
+        bool optimisesUntilTheLimit(const std::string& name)
+        {
+            return name == "PRMstar" || name == "RRTstar" || name == "BITstar" || name == "AITstar";
+        }
+
         /** The model of a planner named BASE@LABEL (from --extra-model LABEL=PATH), else --model. */
         std::string modelFor(const std::string& name, const BenchOptions& o)
         {
@@ -126,7 +133,9 @@ namespace ompl_hnt::cli
             o.length = simplify ? real("simplified solution length REAL") : real("solution length REAL");
             const bool valid =
                 simplify ? yes("simplified correct solution BOOLEAN") : yes("correct solution BOOLEAN");
-            o.success = yes("solved BOOLEAN") && valid && o.time <= limit;
+            // An anytime optimiser succeeds by having a solution when the limit stops it.
+            o.success =
+                yes("solved BOOLEAN") && valid && (o.time <= limit || optimisesUntilTheLimit(planner));
             return o;
         }
 

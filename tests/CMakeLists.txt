@@ -126,6 +126,11 @@ set_tests_properties(cli_train_prior PROPERTIES FIXTURES_SETUP residual_model
 add_test(NAME cli_plan_prior COMMAND ${CLI} plan "gen:rooms2d?rows=2&cols=2&seed=1" --model ${CMAKE_CURRENT_BINARY_DIR}/residual.hnt
          --start 2,2 --goal 17,17 --json)
 set_tests_properties(cli_plan_prior PROPERTIES FIXTURES_REQUIRED residual_model PASS_REGULAR_EXPRESSION "\"exact\": true")
+# PRM* optimises until the limit and ends just past it: a solution then is a success (time 0.59 s for 0.5 s).
+add_test(NAME cli_bench_anytime_planner_succeeds_at_the_limit COMMAND ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL}
+         --queries 1 --time-limit 0.5 --planners PRMstar --json)
+set_tests_properties(cli_bench_anytime_planner_succeeds_at_the_limit PROPERTIES FIXTURES_REQUIRED small_model
+  PASS_REGULAR_EXPRESSION "\"PRMstar\": {[^}]*\"success_rate\": 1.0")
 add_test(NAME cli_bench_extra_model COMMAND ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL} --extra-model again=${SMALL_MODEL}
          --queries 2 --time-limit 2 --planners HNTFields,HNTFields-mpc@again --json)
 set_tests_properties(cli_bench_extra_model PROPERTIES FIXTURES_REQUIRED small_model
