@@ -289,12 +289,11 @@ namespace ompl_hnt
         const std::size_t k = std::min<std::size_t>(2 * options.neighbours, size());
         std::vector<Eigen::VectorXd> batch(kBatch);
         std::vector<double> clearance(kBatch);
-        std::vector<std::pair<double, std::uint32_t>> byDistance;
+        std::vector<std::uint32_t> near;
         auto visible = [&](const Eigen::VectorXd& q, const std::function<bool(std::uint32_t)>& wanted)
         {
-            for (std::size_t m = 0; m < k; ++m)
+            for (const std::uint32_t j : near)
             {
-                const std::uint32_t j = byDistance[m].second;
                 const double t = wanted(j) ? field_->freeSegmentTime(q, centers_.col(j)) : kInf;
                 if (std::isfinite(t))
                     return std::optional<std::pair<std::uint32_t, double>>({j, t});
@@ -316,11 +315,7 @@ namespace ompl_hnt
                 if (!(clearance[i] > 0) || scene.robot().freeRadius(clearance[i]) >= minRadius ||
                     index_.contains(q))
                     continue;
-                byDistance.clear();
-                for (std::uint32_t j = 0; j < size(); ++j)
-                    byDistance.emplace_back((centers_.col(j) - q).squaredNorm(), j);
-                std::partial_sort(byDistance.begin(), byDistance.begin() + static_cast<std::ptrdiff_t>(k),
-                                  byDistance.end());
+                near = nearest(q, k);
                 // The nearest node in sight, then the nearest in sight of another component or else on q's
                 // other side: q may be a passage between them.
                 const auto a = visible(q, [](std::uint32_t) { return true; });
@@ -402,6 +397,21 @@ namespace ompl_hnt
         return times;
     }
 
+    std::vector<std::uint32_t> SphereRoadmap::nearest(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                      std::size_t k) const
+    {
+        std::vector<std::pair<double, std::uint32_t>> byDistance;
+        for (std::uint32_t i = 0; i < size(); ++i)
+            byDistance.emplace_back((centers_.col(i) - q).squaredNorm(), i);
+        k = std::min(k, byDistance.size());
+        std::partial_sort(byDistance.begin(), byDistance.begin() + static_cast<std::ptrdiff_t>(k),
+                          byDistance.end());
+        std::vector<std::uint32_t> ids(k);
+        for (std::size_t m = 0; m < k; ++m)
+            ids[m] = byDistance[m].second;
+        return ids;
+    }
+
     std::optional<std::uint32_t> SphereRoadmap::join(const Eigen::Ref<const Eigen::VectorXd>& q,
                                                      double* time) const
     {
@@ -421,16 +431,11 @@ namespace ompl_hnt
         index_.forEachContaining(q, [&](std::uint32_t i) { consider(i, true); });
         if (!best)
         {
-            std::vector<std::pair<double, std::uint32_t>> byDistance;
-            for (std::uint32_t i = 0; i < size(); ++i)
-                byDistance.emplace_back((centers_.col(i) - q).squaredNorm(), i);
             // The 16 nearest first; a query in a narrow passage (an arm's goal inside a box) may need more,
             // so widen by 16 at a time up to 64 while none is reachable.
-            const std::size_t k = std::min<std::size_t>(64, byDistance.size());
-            std::partial_sort(byDistance.begin(), byDistance.begin() + static_cast<std::ptrdiff_t>(k),
-                              byDistance.end());
-            for (std::size_t m = 0; m < k && !(best && m % 16 == 0); ++m)
-                consider(byDistance[m].second, false);
+            const std::vector<std::uint32_t> near = nearest(q, 64);
+            for (std::size_t m = 0; m < near.size() && !(best && m % 16 == 0); ++m)
+                consider(near[m], false);
         }
         if (time)
             *time = bestTime;

@@ -117,6 +117,9 @@ namespace ompl_hnt
         void bridge(FreeStateSampler& draws, const SphereRoadmapOptions& options, double minRadius,
                     BuildStats& stats);
         void addNode(const Eigen::VectorXd& center, double radius);
+        /** \brief The k nodes with centres nearest to q, nearest first (brute force: called off hot paths).
+         */
+        std::vector<std::uint32_t> nearest(const Eigen::Ref<const Eigen::VectorXd>& q, std::size_t k) const;
         void finish();  // adjacency and components from edges_
 
         std::shared_ptr<const SpeedField> field_;
