@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -79,6 +80,9 @@ namespace
 
 TEST(RoadmapSphereSampler, UniformOverTheUnionOfSpheres)
 {
+    // OMPL seeds its generators from the clock: at the 99.9 % quantile one run in a thousand would fail by
+    // chance. Each test runs in its own process (gtest_discover_tests), so the seed here comes first.
+    ompl::RNG::setSeed(7);
     World s;
     RoadmapSphereSampler sampler(s.si->getStateSpace().get(), s.roadmap, 0.0);
     EXPECT_LT(chiSquarePerDof(s, [&] { return sampler.sampleUnion(); }), 1.35);  // 99.9% quantile ~1.3
