@@ -87,6 +87,13 @@ namespace ompl_hnt::cli
             ->check(CLI::Range(1, 100000000));
         cmd->add_option("--neighbours", o->build.neighbours, "Straight-line connections tried per node")
             ->capture_default_str();
+        cmd->add_option("--bridge-samples", o->build.bridgeSampleFactor,
+                        "Draws looking for passages below the smallest sphere, times the main phase's (only "
+                        "when it leaves several components; 0: off)")
+            ->capture_default_str();
+        cmd->add_option("--bridge-detour", o->build.bridgeDetour,
+                        "A narrow draw becomes a node when the graph's way past it is this many times longer")
+            ->capture_default_str();
         cmd->add_option("--seed", o->build.seed, "Random seed")->capture_default_str();
         cmd->add_option("--out", o->out, "Save the roadmap to this file (versioned binary)");
         cmd->add_option("--png", o->png, "Picture of spheres, edges and the speed field");

@@ -71,6 +71,7 @@ set_tests_properties(cli_roadmap_json PROPERTIES
 add_test(NAME cli_help_roadmap COMMAND ${CLI} roadmap --help)
 add_exit_test(cli_roadmap_zero_nodes 2 ${CLI} roadmap ${DATA}/empty10.json --nodes 0)
 add_exit_test(cli_roadmap_no_free_space 2 ${CLI} roadmap ${DATA}/solid.json)
+add_exit_test(cli_roadmap_bad_bridge_detour 2 ${CLI} roadmap ${DATA}/empty10.json --bridge-detour 0.5)
 set(TRAIN_ARGS "gen:rooms2d?rows=2&cols=2&seed=1" --pairs 2000 --nodes 2000 --epochs 2 --batch 500 --width 8 --blocks 1)
 add_test(NAME cli_train_json COMMAND ${CLI} train ${TRAIN_ARGS} --out ${CMAKE_CURRENT_BINARY_DIR}/small.hnt --json)
 set_tests_properties(cli_train_json PROPERTIES FIXTURES_SETUP small_model

@@ -155,22 +155,69 @@ TEST(SphereRoadmap, BridgesAPassageTooNarrowForTheMinimumRadius)
 
 TEST(SphereRoadmap, BridgesEveryOneCellDoorOfAMovingAIRoomsMap)
 {
-    // 64 rooms of 63 x 63 cells, walls one cell thick with one-cell doors (clearance 0.5, below the
-    // minimum radius 0.512). 28 bridges would only join the 29 pieces; the rest shorten detours.
+    // 64 rooms of 63 x 63 cells, walls one cell thick on every 64th row and column with one-cell doors
+    // (clearance 0.5, below the minimum radius 0.512). 28 bridges would only join the 29 pieces; the rest
+    // shorten detours.
     const std::string map = std::string(OMPL_HNT_SHARED_DATA) + "/movingai_hog2/rooms/64room_000.map";
     if (!std::filesystem::exists(map))
         GTEST_SKIP() << "no " << map;
-    const auto field = std::make_shared<SpeedField>(loadScene(map));
+    const auto scene = loadScene(map);
+    const auto field = std::make_shared<SpeedField>(scene);
     const auto rm = SphereRoadmap::build(field);
     EXPECT_EQ(rm->componentCount(), 1);
-    EXPECT_GT(rm->stats().bridges, 40u);
-    // Either side of the door in cell (73, 64): the route takes it, not a detour through another door.
-    const Eigen::Vector2d a(73.5, 60), b(73.5, 69);
-    double time = 0;
-    const auto route = rm->route(a, b);
-    for (std::size_t k = 1; k < route.size(); ++k)
-        time += field->segmentTime(rm->centers().col(route[k - 1]), rm->centers().col(route[k]));
-    EXPECT_LT(time, 120.0) << time;  // 89 through it; any other door is over 128 cells of detour
+    // Whether the polyline from -> route -> to crosses the wall line (coordinate \e across == c) inside
+    // the door cell [door, door + 1] along it.
+    auto crossesAt =
+        [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to, int across, double c, int door)
+    {
+        std::vector<Eigen::Vector2d> points{from};
+        for (const std::uint32_t i : rm->route(from, to))
+            points.emplace_back(rm->centers().col(i));
+        points.push_back(to);
+        for (std::size_t k = 1; k < points.size(); ++k)
+        {
+            const Eigen::Vector2d &p = points[k - 1], &q = points[k];
+            if ((p[across] - c) * (q[across] - c) > 0)
+                continue;
+            const double t = p[across] == q[across] ? 0.0 : (c - p[across]) / (q[across] - p[across]);
+            const double at = p[1 - across] + t * (q[1 - across] - p[1 - across]);
+            if (at >= door && at <= door + 1)
+                return true;
+        }
+        return false;
+    };
+    std::size_t doors = 0, missed = 0;
+    for (int wall = 64; wall < 512; wall += 64)
+        for (int along = 0; along < 512; ++along)
+            for (const bool horizontal : {true, false})
+            {
+                auto at = [&](double across) {
+                    return horizontal ? Eigen::Vector2d(along + 0.5, across)
+                                      : Eigen::Vector2d(across, along + 0.5);
+                };
+                if (!scene->isValid(at(wall + 0.5)))
+                    continue;
+                ++doors;
+                // From either side of the door the route should take it, not a detour through others.
+                missed += !crossesAt(at(wall - 4), at(wall + 5), horizontal ? 1 : 0, wall + 0.5, along);
+            }
+    EXPECT_EQ(doors, 87u);
+    // Sampling finds a door by chance: with this seed one is missed (0-1 over seeds 1-4; 5 with half
+    // the draws and a node's 20 nearest instead of 40).
+    EXPECT_LE(missed, 1u);
+}
+
+TEST(SphereRoadmap, RefusesBridgeSettingsThatCannotWork)
+{
+    const auto field = std::make_shared<SpeedField>(loadScene("gen:rooms2d?rows=2&cols=2&seed=4"));
+    SphereRoadmapOptions o;
+    o.bridgeSampleFactor = -1;
+    EXPECT_THROW(SphereRoadmap::build(field, o), ArgumentError);
+    o.bridgeSampleFactor = std::nan("");
+    EXPECT_THROW(SphereRoadmap::build(field, o), ArgumentError);
+    o = {};
+    o.bridgeDetour = 0.5;  // below 1 every narrow draw would be a detour
+    EXPECT_THROW(SphereRoadmap::build(field, o), ArgumentError);
 }
 
 TEST(SphereRoadmap, SameSeedSameRoadmapAndJoin)

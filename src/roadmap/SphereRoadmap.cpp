@@ -130,6 +130,10 @@ namespace ompl_hnt
             throw ArgumentError("roadmap: no speed field");
         if (options.maxNodes == 0)
             throw ArgumentError("roadmap: the node budget must be at least 1");
+        if (!(options.bridgeSampleFactor >= 0) || !std::isfinite(options.bridgeSampleFactor))
+            throw ArgumentError("roadmap: the bridge sample factor must be finite and >= 0");
+        if (!(options.bridgeDetour >= 1) || !std::isfinite(options.bridgeDetour))
+            throw ArgumentError("roadmap: the bridge detour factor must be finite and >= 1");
         const auto start = std::chrono::steady_clock::now();
         const Scene& scene = field->scene();
         const double minRadius = options.minRadiusRelative * scene.bounds().maxExtent();
@@ -286,7 +290,9 @@ namespace ompl_hnt
         const Scene& scene = field_->scene();
         const auto budget =
             static_cast<std::size_t>(options.bridgeSampleFactor * static_cast<double>(stats.samples));
-        const std::size_t k = std::min<std::size_t>(2 * options.neighbours, size());
+        // A draw in a door sees each room only within a cone, past the small nodes that hug the wall
+        // beside it: 2 x neighbours nearest missed some doors, 4 x found them.
+        const std::size_t k = std::min<std::size_t>(4 * options.neighbours, size());
         std::vector<Eigen::VectorXd> batch(kBatch);
         std::vector<double> clearance(kBatch);
         std::vector<std::uint32_t> near;
@@ -327,11 +333,10 @@ namespace ompl_hnt
                     b = visible(q, [&](std::uint32_t j) { return (centers_.col(j) - q).dot(toA) < 0; });
                 if (!b)
                     continue;
-                // Keep it when it joins components, or when the graph's way between them is over twice as
-                // long.
+                // Keep it when it joins components, or when the graph's way between them is a detour.
                 const bool joins = sets.find(a->first) != sets.find(b->first);
-                if (!joins &&
-                    std::isfinite(boundedTime(adjacency, a->first, b->first, 2 * (a->second + b->second))))
+                if (!joins && std::isfinite(boundedTime(adjacency, a->first, b->first,
+                                                        options.bridgeDetour * (a->second + b->second))))
                     continue;
                 const auto node = static_cast<std::uint32_t>(size());
                 addNode(q, scene.robot().freeRadius(clearance[i]));

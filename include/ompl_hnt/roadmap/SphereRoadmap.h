@@ -24,8 +24,11 @@ namespace ompl_hnt
         double minRadiusRelative = 0.001;  ///< smallest free radius accepted, times the longest side
         /// When the main phase leaves several components, this many times its draws look for narrow free
         /// states (radius below the minimum: a one-cell door) that see two nodes of different components,
-        /// or two whose graph route is over twice as long as the way through the draw (0: off).
-        double bridgeSampleFactor = 4.0;
+        /// or two whose graph route is over bridgeDetour times as long as the way through the draw (0: off).
+        /// 8: on 64room_000 (87 one-cell doors) 4 missed 5 doors, 8 misses 0-1 (seeds 1-4).
+        double bridgeSampleFactor = 8.0;
+        double bridgeDetour =
+            2.0;  ///< a narrow draw shortcutting a graph route this many times longer is kept
         std::uint64_t seed = 1;
     };
 
