@@ -6,15 +6,20 @@
 # exist is skipped, so an interrupted run resumes where it stopped. Writes benchmarks/results/suite/
 # (SCENE.log, SCENE.json), results.json and suite.md.
 # Usage: benchmarks/suite.sh [--quick] [--fresh] [--queries N] [--epochs E] [--no-prmstar] [--report]
-#   (from the repository root, after scripts/setup)
+#                             [--scenes LABEL,...] [--out DIR]   (from the repository root, after scripts/setup)
 #   --quick: 2 scenes, 20 queries, 20 epochs, no PRM* (about 5 minutes on 2 cores); default: all scenes,
 #            100 queries, the default training, PRM* too (hours). --queries, --epochs and --no-prmstar shrink
 #            the full run (the settings are written into suite.md). --report only rewrites results.json and
-#            suite.md from the scenes done so far.
+#            suite.md from the scenes done so far. --scenes runs only those scenes (labels of
+#            suite_scenes.sh); --out writes elsewhere than benchmarks/results/suite (a full-size run beside the
+#            committed smaller one).
 set -euo pipefail
 all_args="$*"
-quick=0 fresh=0 queries_arg="" epochs_arg="" prmstar=1 report=0
-usage() { echo "usage: $0 [--quick] [--fresh] [--queries N] [--epochs E] [--no-prmstar] [--report]" >&2; exit 2; }
+quick=0 fresh=0 queries_arg="" epochs_arg="" prmstar=1 report=0 only="" out=""
+usage() {
+  echo "usage: $0 [--quick] [--fresh] [--queries N] [--epochs E] [--no-prmstar] [--report] [--scenes L,...] [--out DIR]" >&2
+  exit 2
+}
 while [ $# -gt 0 ]; do
   case $1 in
     --quick) quick=1 ;;
@@ -23,13 +28,15 @@ while [ $# -gt 0 ]; do
     --epochs) epochs_arg=${2:?}; shift ;;
     --no-prmstar) prmstar=0 ;;
     --report) report=1 ;;
+    --scenes) only=${2:?}; shift ;;
+    --out) out=${2:?}; shift ;;
     *) usage ;;
   esac
   shift
 done
 bin=${OMPL_HNT_BUILD:-build}
 data=${OMPL_HNT_DATA:-../shared/data/movingai_hog2}
-out=benchmarks/results/suite$([ $quick -eq 1 ] && echo -quick || true)
+[ -n "$out" ] || out=benchmarks/results/suite$([ $quick -eq 1 ] && echo -quick || true)
 cache=$bin/suite-models
 mkdir -p "$out" "$cache"
 if [ $quick -eq 1 ]; then
@@ -39,6 +46,14 @@ else
   queries=100 train_args=""
   source "$(dirname "$0")/suite_scenes.sh"
   scenes=("${suite_scenes[@]}")
+fi
+if [ -n "$only" ]; then
+  chosen=()
+  for entry in "${scenes[@]}"; do
+    [[ ",$only," == *",${entry%% *},"* ]] && chosen+=("$entry")
+  done
+  [ ${#chosen[@]} -gt 0 ] || { echo "--scenes $only: no such scene" >&2; exit 2; }
+  scenes=("${chosen[@]}")
 fi
 [ -n "$queries_arg" ] && queries=$queries_arg
 [ -n "$epochs_arg" ] && train_args="--epochs $epochs_arg"
