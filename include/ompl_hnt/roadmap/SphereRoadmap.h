@@ -27,8 +27,8 @@ namespace ompl_hnt
         /// or two whose graph route is over bridgeDetour times as long as the way through the draw (0: off).
         /// 8: on 64room_000 (87 one-cell doors) 4 missed 5 doors, 8 misses 0-1 (seeds 1-4).
         double bridgeSampleFactor = 8.0;
-        double bridgeDetour =
-            2.0;  ///< a narrow draw shortcutting a graph route this many times longer is kept
+        /// A narrow draw that shortcuts a graph route this many times longer is kept (>= 1).
+        double bridgeDetour = 2.0;
         std::uint64_t seed = 1;
     };
 
