@@ -25,7 +25,7 @@ namespace ompl_hnt
         /// When the main phase leaves several components, this many times its draws look for narrow free
         /// states (radius below the minimum: a one-cell door) that see two nodes of different components,
         /// or two whose graph route is over bridgeDetour times as long as the way through the draw (0: off).
-        /// 8: on 64room_000 (87 one-cell doors) 4 missed 5 doors, 8 misses 0-1 (seeds 1-4).
+        /// 8: on 64room_000 (87 one-cell doors) 4, with 20 nearest nodes per draw, missed 5; 8 misses 0-1.
         double bridgeSampleFactor = 8.0;
         /// A narrow draw that shortcuts a graph route this many times longer is kept (>= 1).
         double bridgeDetour = 2.0;
