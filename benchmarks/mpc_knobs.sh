@@ -12,11 +12,12 @@ data=${OMPL_HNT_DATA:-../shared/data/movingai_hog2}
 out=benchmarks/results/mpc_knobs
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+source "$(dirname "$0")/suite_scenes.sh"
 configs=("default:" "samples32:samples=32" "patience8:patience=8" "steps2000:max_steps=2000"
          "samples32+patience8:samples=32 patience=8" "horizon6:horizon=6" "noise1:noise=1.0")
 for entry in "den312d $data/mapf/den312d.map" "room-64-64-16 $data/mapf/room-64-64-16.map"; do
   read -r label scene <<< "$entry"
-  model=$bin/suite-models/$(printf '%s|%s|%s' "$scene" full "--epochs $epochs" | sha1sum | cut -c1-16).hnt
+  model=$bin/suite-models/$(suite_model_key "$scene" full "--epochs $epochs").hnt
   [ -f "$model" ] || { echo "no suite model $model: run benchmarks/suite.sh --epochs $epochs first" >&2; exit 1; }
   for config in "${configs[@]}"; do
     name=${config%%:*} args=()

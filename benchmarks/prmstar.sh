@@ -15,7 +15,7 @@ source "$(dirname "$0")/suite_scenes.sh"
 for entry in "${suite_scenes[@]}"; do
   read -r label scene <<< "$entry"
   [ -f "$out/$label.json" ] && continue
-  key=$(printf '%s|%s|%s' "$scene" full "--epochs $epochs" | sha1sum | cut -c1-16)
+  key=$(suite_model_key "$scene" full "--epochs $epochs")
   echo "== $label" >&2
   "$bin/ompl-hnt" bench "$scene" --model "$bin/suite-models/$key.hnt" --queries "$queries" \
     --planners HNTFields,PRMstar,RRTConnect,FMM --json > "$out/$label.json.tmp"

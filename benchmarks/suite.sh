@@ -39,12 +39,12 @@ data=${OMPL_HNT_DATA:-../shared/data/movingai_hog2}
 [ -n "$out" ] || out=benchmarks/results/suite$([ $quick -eq 1 ] && echo -quick || true)
 cache=$bin/suite-models
 mkdir -p "$out" "$cache"
+source "$(dirname "$0")/suite_scenes.sh"
 if [ $quick -eq 1 ]; then
   queries=20 train_args="--epochs 20"
   scenes=("rooms3x3 gen:rooms2d?rows=3&cols=3&seed=1" "room-64-64-16 $data/mapf/room-64-64-16.map")
 else
   queries=100 train_args=""
-  source "$(dirname "$0")/suite_scenes.sh"
   scenes=("${suite_scenes[@]}")
 fi
 if [ -n "$only" ]; then
@@ -70,7 +70,7 @@ for entry in "${scenes[@]}"; do
   fi
   extra=()
   for mode in full pde roadmap eikonal; do
-    key=$(printf '%s|%s|%s' "$scene" "$mode" "$train_args" | sha1sum | cut -c1-16)
+    key=$(suite_model_key "$scene" "$mode" "$train_args")
     model=$cache/$key.hnt
     if [ ! -f "$model" ]; then
       echo "== $label: train $mode" >&2

@@ -1,5 +1,5 @@
-# The suite's scenes (DESIGN.md section 5), "LABEL SCENE" each; sourced by suite.sh and prmstar.sh after they
-# set $data (the Moving AI folder of ../shared/data).
+# The suite's scenes (DESIGN.md section 5), "LABEL SCENE" each, and the name of a cached suite model; sourced by
+# suite.sh, prmstar.sh and mpc_knobs.sh after they set $data (the Moving AI folder of ../shared/data).
 # shellcheck disable=SC2034,SC2154
 suite_scenes=("rooms3x3 gen:rooms2d?rows=3&cols=3&seed=1" "rooms5x5 gen:rooms2d?rows=5&cols=5&seed=1"
               "building3d gen:building3d?floors=2&rows=2&cols=2&seed=1"
@@ -7,3 +7,6 @@ suite_scenes=("rooms3x3 gen:rooms2d?rows=3&cols=3&seed=1" "rooms5x5 gen:rooms2d?
               "den312d $data/mapf/den312d.map" "ht_chantry $data/da2/ht_chantry.map"
               "ht_mansion_n $data/da2/ht_mansion_n.map" "maze-128-128-10 $data/mapf/maze-128-128-10.map"
               "64room_000 $data/rooms/64room_000.map")
+
+# suite_model_key SCENE MODE TRAIN_ARGS: the file name (without .hnt) under suite-models/ of that model.
+suite_model_key() { printf '%s|%s|%s' "$1" "$2" "$3" | sha1sum | cut -c1-16; }
