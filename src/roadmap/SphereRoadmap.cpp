@@ -291,7 +291,7 @@ namespace ompl_hnt
         const auto budget =
             static_cast<std::size_t>(options.bridgeSampleFactor * static_cast<double>(stats.samples));
         // A draw in a door sees each room only within a cone, past the small nodes that hug the wall
-        // beside it: 2 x neighbours nearest missed some doors, 4 x found them.
+        // beside it: with 2 x neighbours nearest some doors were never bridged.
         const std::size_t k = std::min<std::size_t>(4 * options.neighbours, size());
         std::vector<Eigen::VectorXd> batch(kBatch);
         std::vector<double> clearance(kBatch);
