@@ -23,7 +23,9 @@ namespace ompl_hnt::cli
                     {"median_rel_error", a.medianRelativeError},
                     {"p90_rel_error", a.p90RelativeError},
                     {"median_signed_error", a.medianSignedError},
-                    {"direction_agreement", a.directionAgreement}};
+                    {"direction_agreement", a.directionAgreement},
+                    {"straight_line_direction_agreement", a.straightLineAgreement},
+                    {"median_gradient_ratio", a.medianGradientRatio}};
         }
 
         void runEval(const EvalOptions& o)
@@ -41,12 +43,13 @@ namespace ompl_hnt::cli
                 std::cout << out.dump(2) << "\n";
                 return;
             }
-            std::printf("%-6s %6s %10s %10s %10s %10s\n", "pairs", "n", "median", "p90", "bias", "direction");
+            std::printf("%-6s %6s %10s %10s %10s %10s %10s %10s\n", "pairs", "n", "median", "p90", "bias",
+                        "direction", "(line)", "S*|gradT|");
             for (const auto& [name, a] :
                  {std::pair<const char*, FieldAccuracy>{"all", e.all}, {"near", e.near}, {"far", e.far}})
-                std::printf("%-6s %6zu %9.1f%% %9.1f%% %+9.1f%% %9.1f%%\n", name, a.pairs,
+                std::printf("%-6s %6zu %9.1f%% %9.1f%% %+9.1f%% %9.1f%% %9.1f%% %10.2f\n", name, a.pairs,
                             100 * a.medianRelativeError, 100 * a.p90RelativeError, 100 * a.medianSignedError,
-                            100 * a.directionAgreement);
+                            100 * a.directionAgreement, 100 * a.straightLineAgreement, a.medianGradientRatio);
         }
     }  // namespace
 
@@ -64,7 +67,8 @@ namespace ompl_hnt::cli
             ->check(CLI::Range(1, 100000));
         cmd->add_option("--seed", o->seed, "Seed of the pairs")->capture_default_str();
         cmd->add_flag("--json", o->json,
-                      "Print JSON (keys: median_rel_error, p90_rel_error, direction_agreement, "
+                      "Print JSON (keys: median_rel_error, p90_rel_error, median_signed_error, "
+                      "direction_agreement, straight_line_direction_agreement, median_gradient_ratio, "
                       "pairs, near, far)");
         cmd->callback([o] { runEval(*o); });
     }

@@ -1,7 +1,10 @@
 #include <cstdio>
 #include <iostream>
+#include <map>
+#include <tuple>
 
 #include "Cli.h"
+
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/geometry/SceneLoader.h"
 #include "ompl_hnt/ompl/HNTFields.h"
@@ -13,7 +16,8 @@ namespace ompl_hnt::cli
     {
         struct TrainOptions
         {
-            std::string scene, out, mode = "full", weighting = "uniform", output = "sigmoid";
+            std::string scene, out, mode = "full", weighting = "uniform", output = "sigmoid",
+                                    eikonal = "paper";
             RobotArguments robot;
             PipelineOptions pipeline;
             bool json = false;
@@ -23,13 +27,18 @@ namespace ompl_hnt::cli
         {
             PipelineOptions& p = o.pipeline;
             p.trainer.mode = parseTrainingMode(o.mode);
-            if (o.weighting != "uniform" && o.weighting != "volume")
-                throw ArgumentError("--weighting must be uniform or volume, not '" + o.weighting + "'");
-            p.pairs.weighting = o.weighting == "volume" ? NodeWeighting::Volume : NodeWeighting::Uniform;
+            const std::map<std::string, NodeWeighting> weightings{{"uniform", NodeWeighting::Uniform},
+                                                                  {"volume", NodeWeighting::Volume},
+                                                                  {"mixed", NodeWeighting::Mixed}};
+            if (!weightings.count(o.weighting))
+                throw ArgumentError("--weighting must be uniform, volume or mixed, not '" + o.weighting +
+                                    "'");
+            p.pairs.weighting = weightings.at(o.weighting);
             if (o.output != "exp" && o.output != "sigmoid")
                 throw ArgumentError("--output must be exp or sigmoid, not '" + o.output + "'");
             p.architecture.output =
                 o.output == "exp" ? nn::OutputForm::Exponential : nn::OutputForm::InverseSigmoid;
+            p.trainer.weights.symmetricEikonal = o.eikonal == "symmetric";
             p.progress = true;
             const auto scene = loadCliScene(o.scene, o.robot);
             const TrainedField trained = trainTimeField(scene, p);
@@ -73,7 +82,7 @@ namespace ompl_hnt::cli
             ->capture_default_str()
             ->check(CLI::Range(1, 100000000));
         cmd->add_option("--weighting", o->weighting,
-                        "Roadmap nodes for pairs: uniform, or volume (by sphere volume)")
+                        "Roadmap nodes for pairs: uniform, volume (by sphere volume) or mixed (half of each)")
             ->capture_default_str();
         cmd->add_option("--output", o->output, "Output form: exp (T = D e^y) or sigmoid (T = D / sigmoid(y))")
             ->capture_default_str();
@@ -105,6 +114,26 @@ namespace ompl_hnt::cli
         cmd->add_option("--sigma-low", o->pipeline.architecture.fourierSigmaLow,
                         "Draw every second Fourier frequency with this std-dev (0: one scale)")
             ->capture_default_str();
+        LossWeights& w = o->pipeline.trainer.weights;
+        for (const auto& [name, weight, what] :
+             {std::tuple{"--lambda-eikonal", &w.eikonal, "the Eikonal loss"},
+              std::tuple{"--lambda-td", &w.td, "the temporal-difference loss"},
+              std::tuple{"--lambda-normal", &w.normal, "the normal-alignment loss"},
+              std::tuple{"--lambda-roadmap", &w.roadmap, "the roadmap-bounds loss"},
+              std::tuple{"--lambda-causality", &w.causality, "T in the causality weight exp(-lambda T)"}})
+            cmd->add_option(name, *weight, std::string("Weight of ") + what)
+                ->capture_default_str()
+                ->check(CLI::Range(0.0, 1e6));
+        cmd->add_option("--lower-stretch", o->pipeline.pairs.lowerStretch,
+                        "Divide roadmap graph times by this in the lower bounds (graph routes run longer "
+                        "than geodesics; 1: the paper's bound)")
+            ->capture_default_str()
+            ->check(CLI::Range(1.0, 1e6));
+        cmd->add_option("--eikonal", o->eikonal,
+                        "Eikonal loss of x = S* |grad T|: paper ((sqrt x - 1)^2) or symmetric (sqrt x + "
+                        "1 / sqrt x - 2: a too flat field costs as much as a too steep one)")
+            ->capture_default_str()
+            ->check(CLI::IsMember({"paper", "symmetric"}));
         cmd->add_option("--bounds-first", o->pipeline.trainer.boundsFirst,
                         "Share of the epochs spent on the roadmap bounds alone before the chosen losses")
             ->capture_default_str();

@@ -91,25 +91,28 @@ TEST(Loss, EikonalNormalAndRoadmapTermsPassFiniteDifferences)
 {
     for (const TrainingMode mode : {TrainingMode::Eikonal, TrainingMode::Roadmap, TrainingMode::Full})
         for (const bool onPrior : {false, true})
-        {
-            Problem p(2, onPrior);
-            LossWeights lw;
-            lw.td = 0;         // TD's fixed target is checked below
-            lw.causality = 0;  // the causality weight is not differentiated by design
-            lw.normal = 0.7;
-            LossWorkspace<double> work;
-            Vd grad = Vd::Zero(p.net.parameters().size());
-            const LossTerms terms = evaluateLoss(p.net, p.batch, mode, lw, work, &grad);
-            EXPECT_GT(terms.total, 0);
-            if (mode != TrainingMode::Eikonal)
+            for (const bool symmetric : {false, true})
             {
-                EXPECT_GT(terms.roadmap, 0);
+                Problem p(2, onPrior);
+                LossWeights lw;
+                lw.symmetricEikonal = symmetric;
+                lw.td = 0;         // TD's fixed target is checked below
+                lw.causality = 0;  // the causality weight is not differentiated by design
+                lw.normal = 0.7;
+                LossWorkspace<double> work;
+                Vd grad = Vd::Zero(p.net.parameters().size());
+                const LossTerms terms = evaluateLoss(p.net, p.batch, mode, lw, work, &grad);
+                EXPECT_GT(terms.total, 0);
+                if (mode != TrainingMode::Eikonal)
+                {
+                    EXPECT_GT(terms.roadmap, 0);
+                }
+                expectParameterGradient(
+                    p.net,
+                    [&]
+                    { return evaluateLoss(p.net, p.batch, mode, lw, work, static_cast<Vd*>(nullptr)).total; },
+                    grad);
             }
-            expectParameterGradient(
-                p.net,
-                [&] { return evaluateLoss(p.net, p.batch, mode, lw, work, static_cast<Vd*>(nullptr)).total; },
-                grad);
-        }
 }
 
 TEST(Loss, TemporalDifferenceWithFixedTargetPassesFiniteDifferences)

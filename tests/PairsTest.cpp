@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <cmath>
+#include <limits>
+
 #include "TestUtil.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/field/FastMarching.h"
@@ -31,8 +34,11 @@ TEST(PairGenerator, BoundsHoldAgainstFastMarching)
     const auto rm = rooms();
     const PairDataset data = PairGenerator(rm).generate(few(100));
     data.check();
+    PairOptions paper = few(100);  // the same pairs with the paper's unshrunk lower bound
+    paper.lowerStretch = 1;
+    const PairDataset unshrunk = PairGenerator(rm).generate(paper);
     const FastMarching fm(rm->field(), 320);
-    int upperOk = 0, lowerOk = 0;
+    int upperOk = 0, lowerOk = 0, unshrunkOk = 0;
     std::vector<double> ratio;
     for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(data.size()); ++i)
     {
@@ -41,14 +47,18 @@ TEST(PairGenerator, BoundsHoldAgainstFastMarching)
         ASSERT_TRUE(std::isfinite(truth));
         upperOk += data.upper[i] >= 0.98 * truth;
         lowerOk += data.lower[i] <= 1.02 * truth;
+        unshrunkOk += unshrunk.lower[i] <= 1.02 * truth;
         ratio.push_back(data.upper[i] / truth);
         EXPECT_GE(data.lower[i], (s - g).norm() - 1e-4);
         EXPECT_LE(data.lower[i], data.upper[i]);
     }
     EXPECT_GE(upperOk, 99);  // a real path: never (beyond FMM's own error) below the optimum
-    // The paper's lower bound is weak by design (graph times overestimate), so it is only reported here;
-    // benchmarks/results/roadmap.md has the shares per scene.
+    // Graph times overestimate, so the paper's bound (d_G less the joins) is often above the optimum;
+    // shrunk by the stretch it holds nearly always (benchmarks/results/roadmap.md has both per scene).
+    EXPECT_GE(lowerOk, 95);
+    EXPECT_LT(unshrunkOk, lowerOk - 10);
     RecordProperty("lower_bound_holds", lowerOk);
+    RecordProperty("unshrunk_lower_bound_holds", unshrunkOk);
     std::nth_element(ratio.begin(), ratio.begin() + 50, ratio.end());
     EXPECT_GT(ratio[50], 1.0);
     EXPECT_LT(ratio[50], 1.5);
@@ -85,15 +95,21 @@ TEST(PairGenerator, SameSeedSamePairsOnAnyThreadCount)
     EXPECT_NE(gen.generate(other).start, one.start);
 }
 
-TEST(PairGenerator, VolumeWeightingMovesPairsAwayFromWalls)
+TEST(PairGenerator, VolumeWeightingMovesPairsAwayFromWallsAndMixedWeightingHalfway)
 {
     const auto rm = rooms();
     PairOptions o = few(2000);
     o.nearShare = 0;
-    const PairDataset uniform = PairGenerator(rm).generate(o);
-    o.weighting = NodeWeighting::Volume;
-    const PairDataset volume = PairGenerator(rm).generate(o);
-    EXPECT_GT(volume.speedStart.mean(), uniform.speedStart.mean() + 0.05);
+    auto meanSpeed = [&](NodeWeighting w)
+    {
+        o.weighting = w;
+        return PairGenerator(rm).generate(o).speedStart.mean();
+    };
+    const float uniform = meanSpeed(NodeWeighting::Uniform), volume = meanSpeed(NodeWeighting::Volume),
+                mixed = meanSpeed(NodeWeighting::Mixed);
+    EXPECT_GT(volume, uniform + 0.05);
+    EXPECT_GT(mixed, uniform + 0.02);
+    EXPECT_LT(mixed, volume - 0.02);
 }
 
 TEST(PairGenerator, DistanceUniformPairs)
@@ -140,4 +156,10 @@ TEST(PairDataset, RoundTripAndBadFiles)
     PairOptions bad = few(10);
     bad.nearShare = 1.5;
     EXPECT_THROW(PairGenerator(rooms()).generate(bad), ArgumentError);
+    for (const double stretch : {0.9, std::nan(""), std::numeric_limits<double>::infinity()})
+    {
+        bad = few(10);
+        bad.lowerStretch = stretch;
+        EXPECT_THROW(PairGenerator(rooms()).generate(bad), ArgumentError) << stretch;
+    }
 }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "TestUtil.h"
@@ -82,6 +83,10 @@ TEST(Trainer, LossFallsAndTheTrainedFieldBeatsAnUntrainedOne)
     const FieldEvaluation after = evaluateField(s.asField(net), *s.field, 120, 12);
     EXPECT_LT(after.all.medianRelativeError, 0.6 * before.all.medianRelativeError);
     EXPECT_LT(after.all.p90RelativeError, before.all.p90RelativeError);
+    // The straight-line baseline belongs to the pairs, not the field; |grad T| is compared with 1 / S*.
+    EXPECT_EQ(after.all.straightLineAgreement, before.all.straightLineAgreement);
+    EXPECT_GT(after.all.straightLineAgreement, 0.1);
+    EXPECT_LT(std::abs(std::log(after.all.medianGradientRatio)), 0.5);
 }
 
 TEST(Trainer, OneThreadIsReproducible)
@@ -118,6 +123,16 @@ TEST(Trainer, BadInputIsRefused)
     Small s;
     TrainerOptions bad = s.options(1);
     bad.learningRate = 0;
+    EXPECT_THROW(Trainer(s.data, Normalisation::of(s.scene->bounds()), bad), ArgumentError);
+    for (double* weight : {&bad.weights.eikonal, &bad.weights.causality, &bad.weights.tdStep})
+        for (const double value : {-1.0, std::nan("")})
+        {
+            bad = s.options(1);
+            *weight = value;
+            EXPECT_THROW(Trainer(s.data, Normalisation::of(s.scene->bounds()), bad), ArgumentError);
+        }
+    bad = s.options(1);
+    bad.weights.tdStep = 0;
     EXPECT_THROW(Trainer(s.data, Normalisation::of(s.scene->bounds()), bad), ArgumentError);
     EXPECT_THROW(Trainer(std::make_shared<PairDataset>(), Normalisation::of(s.scene->bounds()), s.options(1)),
                  ArgumentError);

@@ -15,6 +15,13 @@ namespace ompl_hnt
     {
         constexpr double kInf = std::numeric_limits<double>::infinity();
 
+        // The paper's weak bound: the graph time less the joins at both ends (with d_G shrunk by the
+        // roadmap's stretch), never below the straight line.
+        double lowerBound(double straight, double dG, double joins, const PairOptions& o)
+        {
+            return std::max(straight, dG / o.lowerStretch - o.lowerSlack * joins);
+        }
+
         // Nodes of one component with cumulative weights, for weighted draws by bisection.
         struct WeightedNodes
         {
@@ -34,10 +41,18 @@ namespace ompl_hnt
         {
             std::vector<WeightedNodes> byComponent(static_cast<std::size_t>(roadmap.componentCount()));
             const double d = static_cast<double>(roadmap.dimension());
+            double volume = 0;
+            for (std::uint32_t i = 0; i < roadmap.size(); ++i)
+                volume += std::pow(roadmap.radii()[i], d);
+            // Shares of one draw: a node's share of the count, of the volume, or the mean of both.
+            const double byCount = weighting == NodeWeighting::Volume  ? 0.0
+                                   : weighting == NodeWeighting::Mixed ? 0.5
+                                                                       : 1.0;
             for (std::uint32_t i = 0; i < roadmap.size(); ++i)
             {
                 auto& c = byComponent[static_cast<std::size_t>(roadmap.components()[i])];
-                const double w = weighting == NodeWeighting::Volume ? std::pow(roadmap.radii()[i], d) : 1.0;
+                const double w = byCount / static_cast<double>(roadmap.size()) +
+                                 (1 - byCount) * std::pow(roadmap.radii()[i], d) / volume;
                 c.nodes.push_back(i);
                 c.cumulative.push_back((c.cumulative.empty() ? 0.0 : c.cumulative.back()) + w);
             }
@@ -136,8 +151,11 @@ namespace ompl_hnt
     {
         if (o.pairs == 0)
             throw ArgumentError("pair generator: the number of pairs must be at least 1");
-        if (!(o.nearShare >= 0 && o.nearShare <= 1) || !(o.lowerSlack >= 0) || o.sources == 0)
-            throw ArgumentError("pair generator: nearShare must be in [0, 1], lowerSlack >= 0, sources >= 1");
+        if (!(o.nearShare >= 0 && o.nearShare <= 1) || !(o.lowerSlack >= 0) || o.sources == 0 ||
+            !(o.lowerStretch >= 1) || !std::isfinite(o.lowerSlack + o.lowerStretch))
+            throw ArgumentError(
+                "pair generator: nearShare must be in [0, 1], lowerSlack finite and >= 0, "
+                "lowerStretch finite and >= 1, sources >= 1");
         const SphereRoadmap& rm = *roadmap_;
         const SpeedField& field = rm.field();
         const Bounds& box = field.scene().bounds();
@@ -162,7 +180,7 @@ namespace ompl_hnt
             const Eigen::VectorXd qg = sampleBall(cg, rm.radii()[ng], box, rng);
             const double ts = field.segmentTime(qs, cs), tg = field.segmentTime(cg, qg);
             const double dG = sources.times[k][ng];
-            PairBounds b{ts + dG + tg, std::max((qs - qg).norm(), dG - o.lowerSlack * (ts + tg))};
+            PairBounds b{ts + dG + tg, lowerBound((qs - qg).norm(), dG, ts + tg, o)};
             if (ns == ng)  // both ends in one free ball: the straight segment is a path too
                 b.upper = std::min(b.upper, field.segmentTime(qs, qg));
             b.lower = std::min(b.lower, b.upper);
@@ -187,13 +205,13 @@ namespace ompl_hnt
                 return ns && ng && rm.components()[*ns] == rm.components()[*ng];
             }
 
-            PairBounds bounds(double dG, double slack) const
+            PairBounds bounds(double dG, const PairOptions& o) const
             {
                 const double straight = (start - goal).norm();
                 if (!std::isfinite(dG))
                     return {kInf, straight};
                 const double upper = ts + dG + tg;
-                return {upper, std::min(upper, std::max(straight, dG - slack * (ts + tg)))};
+                return {upper, std::min(upper, lowerBound(straight, dG, ts + tg, o))};
             }
         };
 
@@ -207,10 +225,10 @@ namespace ompl_hnt
     }  // namespace
 
     PairBounds PairGenerator::bounds(const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
-                                     double lowerSlack) const
+                                     const PairOptions& options) const
     {
         const Joined j = joinBoth(*roadmap_, start, goal);
-        return j.bounds(j.routed(*roadmap_) ? roadmap_->shortestTimes(*j.ns)[*j.ng] : kInf, lowerSlack);
+        return j.bounds(j.routed(*roadmap_) ? roadmap_->shortestTimes(*j.ns)[*j.ng] : kInf, options);
     }
 
     PairDataset PairGenerator::distanceUniform(std::size_t pairs, std::uint64_t seed,
@@ -271,7 +289,7 @@ namespace ompl_hnt
                 byNode[*joined[i].ns].push_back(i);
             else
                 fillEnds(data, static_cast<Eigen::Index>(i), joined[i].start, joined[i].goal,
-                         joined[i].bounds(kInf, 1.0));
+                         joined[i].bounds(kInf, PairOptions{}));
         }
         const auto nodes = static_cast<std::ptrdiff_t>(rm.size());
 #pragma omp parallel for schedule(dynamic, 4)
@@ -284,7 +302,7 @@ namespace ompl_hnt
             for (std::size_t i : members)
             {
                 fillEnds(data, static_cast<Eigen::Index>(i), joined[i].start, joined[i].goal,
-                         joined[i].bounds(times[*joined[i].ng], 1.0));
+                         joined[i].bounds(times[*joined[i].ng], PairOptions{}));
                 if (progress)
                     progress->add();
             }

@@ -13,8 +13,8 @@ namespace ompl_hnt
     {
         struct Sample
         {
-            double relative, signedError;
-            bool agrees, far;
+            double relative, signedError, gradientRatio;
+            bool agrees, lineAgrees, far;
         };
 
         double quantile(std::vector<double> v, double q)
@@ -28,22 +28,27 @@ namespace ompl_hnt
 
         FieldAccuracy summarise(const std::vector<Sample>& samples, int which)
         {
-            std::vector<double> rel, sgn;
-            std::size_t agree = 0;
+            std::vector<double> rel, sgn, ratio;
+            std::size_t agree = 0, lineAgree = 0;
             for (const Sample& s : samples)
                 if (which < 0 || s.far == (which == 1))
                 {
                     rel.push_back(s.relative);
                     sgn.push_back(s.signedError);
+                    ratio.push_back(s.gradientRatio);
                     agree += s.agrees;
+                    lineAgree += s.lineAgrees;
                 }
             FieldAccuracy a;
             a.pairs = rel.size();
             a.medianRelativeError = quantile(rel, 0.5);
             a.p90RelativeError = quantile(rel, 0.9);
             a.medianSignedError = quantile(sgn, 0.5);
-            a.directionAgreement =
-                rel.empty() ? 0.0 : static_cast<double>(agree) / static_cast<double>(rel.size());
+            auto share = [&](std::size_t k)
+            { return rel.empty() ? 0.0 : static_cast<double>(k) / static_cast<double>(rel.size()); };
+            a.directionAgreement = share(agree);
+            a.straightLineAgreement = share(lineAgree);
+            a.medianGradientRatio = quantile(ratio, 0.5);
             return a;
         }
     }  // namespace
@@ -83,9 +88,12 @@ namespace ompl_hnt
             {
                 const double t = truth.time(starts.col(k));
                 const Eigen::VectorXd g = truth.gradient(starts.col(k));
-                const double cosine = grad.col(k).dot(g) / std::max(1e-300, grad.col(k).norm() * g.norm());
-                samples.push_back({std::abs(T[k] - t) / t, (T[k] - t) / t, cosine > 0.9,
-                                   t >= 1.5 * (starts.col(k) - goal).norm()});
+                auto cosine = [&](const Eigen::VectorXd& v)
+                { return v.dot(g) / std::max(1e-300, v.norm() * g.norm()); };
+                const Eigen::VectorXd line = starts.col(k) - goal;
+                samples.push_back({std::abs(T[k] - t) / t, (T[k] - t) / t,
+                                   speed.speed(starts.col(k)) * grad.col(k).norm(), cosine(grad.col(k)) > 0.9,
+                                   cosine(line) > 0.9, t >= 1.5 * line.norm()});
             }
         }
         return {summarise(samples, -1), summarise(samples, 0), summarise(samples, 1)};

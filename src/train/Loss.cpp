@@ -31,6 +31,15 @@ namespace ompl_hnt
         throw ArgumentError("unknown training mode '" + name + "' (full, pde, roadmap, eikonal)");
     }
 
+    void LossWeights::check() const
+    {
+        for (const double w : {eikonal, td, normal, roadmap, causality})
+            if (!(w >= 0) || !std::isfinite(w))
+                throw ArgumentError("loss weights must be finite and >= 0, got " + std::to_string(w));
+        if (!(tdStep > 0) || !std::isfinite(tdStep))
+            throw ArgumentError("the TD step must be finite and > 0, got " + std::to_string(tdStep));
+    }
+
     namespace
     {
         struct Active
@@ -100,11 +109,20 @@ namespace ompl_hnt
                     [&](auto g, auto dg, S speed, auto)
                     {
                         const S norm = std::max(g.norm(), S(1e-12));
-                        const S v = std::sqrt(speed * norm) - 1;
-                        e += v * v;
-                        dg +=
-                            (S(lw.eikonal) * weight * inv * v * std::sqrt(speed) / (norm * std::sqrt(norm))) *
-                            g;
+                        const S root = std::sqrt(speed * norm);  // sqrt(x)
+                        // de/d|g| = S* de/dx, and de/dx = (1 - 1/x) / (2 sqrt x) or (sqrt x - 1) / sqrt x
+                        S slope;
+                        if (lw.symmetricEikonal)
+                        {
+                            e += root + 1 / root - 2;
+                            slope = speed * (1 - 1 / (root * root)) / (2 * root);
+                        }
+                        else
+                        {
+                            e += (root - 1) * (root - 1);
+                            slope = speed * (root - 1) / root;
+                        }
+                        dg += (S(lw.eikonal) * weight * inv * slope / norm) * g;
                     });
             if (on.normal)
                 ends(

@@ -24,6 +24,7 @@ namespace ompl_hnt
             throw ArgumentError("trainer: the bounds-first share of epochs must be in [0, 1)");
         if (!(weightDecay >= 0) || !(timeBudget >= 0) || !(divergenceFactor > 1) || threads < 0)
             throw ArgumentError("trainer: weight decay and time budget must be >= 0, divergence factor > 1");
+        weights.check();
     }
 
     Trainer::Trainer(std::shared_ptr<const PairDataset> data, Normalisation normalisation,

@@ -9,12 +9,14 @@ namespace ompl_hnt
 {
     class Progress;
 
-    /** \brief How roadmap nodes are picked for pairs: all alike, or in proportion to their sphere's volume
-        (r^d), which moves pairs away from walls. */
+    /** \brief How roadmap nodes are picked for pairs: all alike (most pairs then lie in the many small
+        spheres along walls), in proportion to their sphere's volume r^d (pairs spread evenly over free space,
+        few near walls), or an even mixture of the two. */
     enum class NodeWeighting
     {
         Uniform,
-        Volume
+        Volume,
+        Mixed
     };
 
     struct PairOptions
@@ -24,7 +26,10 @@ namespace ompl_hnt
         std::size_t nearNodes = 32;  ///< "nearest" = this many closest nodes in graph time
         std::size_t sources = 512;   ///< start nodes (one Dijkstra each); pairs cycle over them
         NodeWeighting weighting = NodeWeighting::Uniform;
-        double lowerSlack = 1.0;  ///< T_lb = max(|q_s - q_g|, d_G - slack (t_s + t_g))
+        double lowerSlack = 1.0;  ///< T_lb = max(|q_s - q_g|, d_G / stretch - slack (t_s + t_g))
+        /// Graph routes run longer than geodesics: with d_G unshrunk (1) the bound exceeded FMM's time on
+        /// 46 % (3x3 rooms), 43 % (room-64-64-16) and 71 % (den312d) of random pairs, with 1.2 on 0-0.5 %.
+        double lowerStretch = 1.2;
         std::uint64_t seed = 1;
     };
 
@@ -54,9 +59,10 @@ namespace ompl_hnt
         PairDataset distanceUniform(std::size_t pairs, std::uint64_t seed, double maxDistanceRelative = 0.5,
                                     Progress* progress = nullptr) const;
 
-        /** \brief Bounds for any two free states, joined to the roadmap by straight free segments. */
+        /** \brief Bounds for any two free states, joined to the roadmap by straight free segments; the
+            lower bound as \e options says. */
         PairBounds bounds(const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
-                          double lowerSlack = 1.0) const;
+                          const PairOptions& options = {}) const;
 
       private:
         void fillEnds(PairDataset& data, Eigen::Index i, const Eigen::VectorXd& start,

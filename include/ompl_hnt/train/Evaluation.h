@@ -14,6 +14,9 @@ namespace ompl_hnt
         double medianRelativeError = 0, p90RelativeError = 0;
         double medianSignedError = 0;   ///< median of (T - T_FMM) / T_FMM: < 0 means too short
         double directionAgreement = 0;  ///< share with cos(-grad T, -grad T_FMM) > 0.9 at the start
+        /// The same share for the straight line to the goal: what a field that knows no obstacle gets.
+        double straightLineAgreement = 0;
+        double medianGradientRatio = 0;  ///< median S*(start) |grad T| (1 where the Eikonal equation holds)
     };
 
     /** \brief All pairs, and split into near (FMM geodesic < 1.5 x straight line) and far (>= 1.5 x). */

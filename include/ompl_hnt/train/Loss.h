@@ -28,9 +28,17 @@ namespace ompl_hnt
         double eikonal = 1.0;
         double td = 1.0;
         double normal = 0.1;
-        double roadmap = 1.0;
+        /// 3, not 1: with the lower bounds shrunk by the roadmap's stretch, 1 left room-64-64-16's far pairs
+        /// 44 % too short (3: 23 %; den312d 24 % -> 19 %; the 3x3 rooms alike; benchmarks/results/field.md)
+        double roadmap = 3.0;
         double causality = 1.0;  ///< L_C = exp(-causality T)
         double tdStep = 0.02;    ///< TD step, capped at half the pair's distance
+        /// Eikonal term with x = S* |grad T|: the paper's (sqrt(x) - 1)^2 costs a field that is twice too
+        /// flat (x = 1/2) half what one twice too steep costs; sqrt(x) + 1/sqrt(x) - 2 costs both alike.
+        bool symmetricEikonal = false;
+
+        /** \brief Throws ArgumentError on a negative or non-finite weight or a TD step that is not > 0. */
+        void check() const;
     };
 
     /** \brief One mini-batch in normalised coordinates (x = (q - centre) / L, times / L). */
@@ -58,7 +66,7 @@ namespace ompl_hnt
 
     /** \brief The H-NTFields losses (paper eqs. 5-10) for one batch; when \e grad is given, accumulates
         the gradient of total * scale (use scale = B_part / B_total when a batch is split over threads).
-        - Eikonal: (sqrt(S* |grad T|) - 1)^2 at both ends
+        - Eikonal: (sqrt(S* |grad T|) - 1)^2 at both ends (or the symmetric form, see LossWeights)
         - TD: [T - dt / S*(x_g) - T(x_s, x_g + u* dt)]^2 + the start term, u* = -grad T / |grad T|,
           the shifted value a fixed target
         - normal: (1 - S*) |S* grad T + n|^2 where grad S* != 0
