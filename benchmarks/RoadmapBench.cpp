@@ -50,15 +50,17 @@ namespace
         return v[v.size() / 2];
     }
 
-    nlohmann::json checkBounds(const SpeedField& field, const PairDataset& pairs, int checks)
+    // \e paper: the same pairs with the paper's lower bound (graph time not divided by the stretch).
+    nlohmann::json checkBounds(const SpeedField& field, const PairDataset& pairs, const PairDataset& paper,
+                               int checks)
     {
         // Twice the default resolution: FMM's own error on short pairs must not pass for a bound violation.
         const FastMarching fm(field, 2 * defaultFmmResolution(field.scene()));
         // FMM cannot resolve times across a few cells (its source is seeded by one cell's straight-line
         // times): pairs shorter than four cells are left out of the check, and counted.
         const double tooShort = 4.0 * fm.grid().spacing().maxCoeff();
-        int upper = 0, lower = 0, compared = 0, skipped = 0;
-        std::vector<double> ratio;
+        int upper = 0, lower = 0, paperLower = 0, compared = 0, skipped = 0;
+        std::vector<double> ratio, lowerRatio;
         const auto step = static_cast<Eigen::Index>(pairs.size() / static_cast<std::size_t>(checks));
         for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(pairs.size()) && compared < checks; i += step)
         {
@@ -74,12 +76,16 @@ namespace
             ++compared;
             upper += pairs.upper[i] >= 0.98 * truth;
             lower += pairs.lower[i] <= truth;
+            paperLower += paper.lower[i] <= truth;
             ratio.push_back(pairs.upper[i] / truth);
+            lowerRatio.push_back(pairs.lower[i] / truth);
         }
         return {{"checked", compared},
                 {"skipped_shorter_than_4_cells", skipped},
                 {"upper_valid_share", static_cast<double>(upper) / compared},
                 {"lower_valid_share", static_cast<double>(lower) / compared},
+                {"paper_lower_valid_share", static_cast<double>(paperLower) / compared},
+                {"lower_over_fmm_median", median(lowerRatio)},
                 {"upper_over_fmm_median", median(ratio)},
                 {"upper_over_fmm_min", *std::min_element(ratio.begin(), ratio.end())}};
     }
@@ -130,6 +136,8 @@ namespace
         PairOptions po;
         PairDataset pairs;
         const double pairSeconds = seconds([&] { pairs = PairGenerator(roadmap).generate(po); });
+        po.lowerStretch = 1;
+        const PairDataset paper = PairGenerator(roadmap).generate(po);
         nlohmann::json row{{"scene", std::filesystem::path(spec).filename().string()},
                            {"node_budget", nodes},
                            {"nodes", roadmap->size()},
@@ -139,7 +147,7 @@ namespace
                            {"build_time_s", roadmap->stats().seconds},
                            {"pairs", pairs.size()},
                            {"pair_time_s", pairSeconds},
-                           {"bounds", checkBounds(*field, pairs, s.checks)}};
+                           {"bounds", checkBounds(*field, pairs, paper, s.checks)}};
         if (prm)
             row["prm"] = comparePrm(roadmap, s);
         return row;
@@ -154,17 +162,21 @@ namespace
            << "Bounds checked on " << s.checks
            << " pairs per scene against FMM at twice its default resolution (pairs shorter than four FMM "
               "cells "
-              "left out: FMM cannot resolve them).\n\n"
+              "left out: FMM cannot resolve them). T_lb divides the graph time by the roadmap's stretch "
+              "(PairOptions::lowerStretch); the paper's T_lb does not.\n\n"
            << "| scene | budget | nodes | edges | comp. | coverage | build [s] | 50k pairs [s] | T_ub >= "
               "0.98 T_FMM | "
-              "T_lb <= T_FMM | median T_ub/T_FMM | min T_ub/T_FMM "
-              "|\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+              "T_lb <= T_FMM | paper's T_lb <= T_FMM | median T_lb/T_FMM | median T_ub/T_FMM | min "
+              "T_ub/T_FMM "
+              "|\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
         for (const auto& r : rows)
             md << "| " << r["scene"].get<std::string>() << " | " << r["node_budget"] << " | " << r["nodes"]
                << " | " << r["edges"] << " | " << r["components"] << " | " << r["coverage"].get<double>()
                << " | " << r["build_time_s"].get<double>() << " | " << r["pair_time_s"].get<double>() << " | "
                << r["bounds"]["upper_valid_share"].get<double>() << " | "
                << r["bounds"]["lower_valid_share"].get<double>() << " | "
+               << r["bounds"]["paper_lower_valid_share"].get<double>() << " | "
+               << r["bounds"]["lower_over_fmm_median"].get<double>() << " | "
                << r["bounds"]["upper_over_fmm_median"].get<double>() << " | "
                << r["bounds"]["upper_over_fmm_min"].get<double>() << " |\n";
         md << "\nPRM (OMPL), " << s.queries

@@ -27,8 +27,9 @@ namespace ompl_hnt
         std::size_t sources = 512;   ///< start nodes (one Dijkstra each); pairs cycle over them
         NodeWeighting weighting = NodeWeighting::Uniform;
         double lowerSlack = 1.0;  ///< T_lb = max(|q_s - q_g|, d_G / stretch - slack (t_s + t_g))
-        /// Graph routes run longer than geodesics: with d_G unshrunk (1) the bound exceeded FMM's time on
-        /// 46 % (3x3 rooms), 43 % (room-64-64-16) and 71 % (den312d) of random pairs, with 1.2 on 0-0.5 %.
+        /// Graph routes run longer than geodesics: with d_G undivided (1, the paper's bound) it held against
+        /// FMM for 28-37 % of the 2D scenes' training pairs, with 1.2 for 97-99 % (in 3D 8-34 % and 70 %;
+        /// benchmarks/results/roadmap.md).
         double lowerStretch = 1.2;
         std::uint64_t seed = 1;
     };
