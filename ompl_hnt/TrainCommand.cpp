@@ -1,6 +1,5 @@
 #include <cstdio>
 #include <iostream>
-#include <map>
 #include <tuple>
 
 #include "Cli.h"
@@ -27,15 +26,9 @@ namespace ompl_hnt::cli
         {
             PipelineOptions& p = o.pipeline;
             p.trainer.mode = parseTrainingMode(o.mode);
-            const std::map<std::string, NodeWeighting> weightings{{"uniform", NodeWeighting::Uniform},
-                                                                  {"volume", NodeWeighting::Volume},
-                                                                  {"mixed", NodeWeighting::Mixed}};
-            if (!weightings.count(o.weighting))
-                throw ArgumentError("--weighting must be uniform, volume or mixed, not '" + o.weighting +
-                                    "'");
-            p.pairs.weighting = weightings.at(o.weighting);
-            if (o.output != "exp" && o.output != "sigmoid")
-                throw ArgumentError("--output must be exp or sigmoid, not '" + o.output + "'");
+            p.pairs.weighting = o.weighting == "volume"  ? NodeWeighting::Volume
+                                : o.weighting == "mixed" ? NodeWeighting::Mixed
+                                                         : NodeWeighting::Uniform;
             p.architecture.output =
                 o.output == "exp" ? nn::OutputForm::Exponential : nn::OutputForm::InverseSigmoid;
             p.trainer.weights.symmetricEikonal = o.eikonal == "symmetric";
@@ -83,9 +76,11 @@ namespace ompl_hnt::cli
             ->check(CLI::Range(1, 100000000));
         cmd->add_option("--weighting", o->weighting,
                         "Roadmap nodes for pairs: uniform, volume (by sphere volume) or mixed (half of each)")
-            ->capture_default_str();
+            ->capture_default_str()
+            ->check(CLI::IsMember({"uniform", "volume", "mixed"}));
         cmd->add_option("--output", o->output, "Output form: exp (T = D e^y) or sigmoid (T = D / sigmoid(y))")
-            ->capture_default_str();
+            ->capture_default_str()
+            ->check(CLI::IsMember({"exp", "sigmoid"}));
         cmd->add_option("--nodes", o->pipeline.roadmap.maxNodes, "Roadmap node budget")
             ->capture_default_str()
             ->check(CLI::Range(1, 10000000));

@@ -91,6 +91,7 @@ add_exit_test(cli_train_nan_lambda 2 ${CLI} train ${TRAIN_ARGS} --lambda-causali
 add_exit_test(cli_train_bad_lower_stretch 2 ${CLI} train ${TRAIN_ARGS} --lower-stretch 0.5 --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
 add_exit_test(cli_train_bad_eikonal 2 ${CLI} train ${TRAIN_ARGS} --eikonal squared --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
 add_exit_test(cli_train_bad_weighting 2 ${CLI} train ${TRAIN_ARGS} --weighting area --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_exit_test(cli_train_bad_output 2 ${CLI} train ${TRAIN_ARGS} --output linear --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
 foreach(cmd train eval)
   add_test(NAME cli_help_${cmd} COMMAND ${CLI} ${cmd} --help)
 endforeach()

@@ -280,6 +280,7 @@ namespace ompl_hnt
             joined[static_cast<std::size_t>(i)] = joinBoth(rm, qs, qg);
         }
         // One Dijkstra per distinct start node, not per pair.
+        const PairOptions defaults;  // the default lower bound
         std::vector<std::vector<std::size_t>> byNode(rm.size());
         PairDataset data;
         data.resize(scene.dimension(), pairs);
@@ -289,7 +290,7 @@ namespace ompl_hnt
                 byNode[*joined[i].ns].push_back(i);
             else
                 fillEnds(data, static_cast<Eigen::Index>(i), joined[i].start, joined[i].goal,
-                         joined[i].bounds(kInf, PairOptions{}));
+                         joined[i].bounds(kInf, defaults));
         }
         const auto nodes = static_cast<std::ptrdiff_t>(rm.size());
 #pragma omp parallel for schedule(dynamic, 4)
@@ -302,7 +303,7 @@ namespace ompl_hnt
             for (std::size_t i : members)
             {
                 fillEnds(data, static_cast<Eigen::Index>(i), joined[i].start, joined[i].goal,
-                         joined[i].bounds(times[*joined[i].ng], PairOptions{}));
+                         joined[i].bounds(times[*joined[i].ng], defaults));
                 if (progress)
                     progress->add();
             }
