@@ -28,8 +28,9 @@ namespace ompl_hnt
         double eikonal = 1.0;
         double td = 1.0;
         double normal = 0.1;
-        /// 3, not 1: with the lower bounds shrunk by the roadmap's stretch, 1 left room-64-64-16's far pairs
-        /// 44 % too short (3: 23 %; den312d 24 % -> 19 %; the 3x3 rooms alike; benchmarks/results/field.md)
+        /// 3, not 1: with the lower bounds divided by the roadmap's stretch, 1 left room-64-64-16's far pairs
+        /// 47 % too short (3: 14 %); median error there 46.9 -> 23.9 %, den312d 22.7 -> 18.8 %, the 3x3 rooms
+        /// 10.8 -> 10.9 % (benchmarks/results/field_bounds*.md)
         double roadmap = 3.0;
         double causality = 1.0;  ///< L_C = exp(-causality T)
         double tdStep = 0.02;    ///< TD step, capped at half the pair's distance
