@@ -133,7 +133,9 @@ namespace
         SphereRoadmapOptions o;
         o.maxNodes = nodes;
         const auto roadmap = SphereRoadmap::build(field, o);
-        PairOptions po;
+        PairOptions po;  // the node-drawn pairs only, as committed in roadmap.md (defaults add free pairs)
+        po.pairs = 50000;
+        po.freeShare = 0;
         PairDataset pairs;
         const double pairSeconds = seconds([&] { pairs = PairGenerator(roadmap).generate(po); });
         po.lowerStretch = 1;

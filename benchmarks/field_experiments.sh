@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Trains and evaluates time fields side by side, one configuration per line, and writes
 # benchmarks/results/NAME.json and NAME.md. Each line of a configuration file: a label, then `ompl-hnt train`
-# arguments. Usage (from the repository root after scripts/setup):
+# arguments (EPOCHS unless they name --epochs). Usage (from the repository root after scripts/setup):
 #   benchmarks/field_experiments.sh [SCENE] [EPOCHS] [CONFIGS] [NAME]
-# defaults: the 3x3 rooms, 80 epochs, benchmarks/field_modes.configs, field
+# defaults: the 3x3 rooms, 25 epochs (the default training), benchmarks/field_modes.configs, field
 # (benchmarks/field_sweep.configs with 60 epochs and NAME field_sweep is the architecture/schedule sweep).
 set -euo pipefail
 scene=${1:-"gen:rooms2d?rows=3&cols=3&seed=1"}
-epochs=${2:-80}
+epochs=${2:-25}
 config_file=${3:-benchmarks/field_modes.configs}
 out=benchmarks/results/${4:-field}
 ompl_hnt=${OMPL_HNT:-build/ompl-hnt}
@@ -18,9 +18,11 @@ echo "[" > "$work/rows.json"
 first=1
 for config in "${configs[@]}"; do
   read -r label args <<< "$config"
+  # a configuration's own --epochs (for a different pair count at the same step count) wins
+  [[ " $args " == *" --epochs "* ]] || args="--epochs $epochs $args"
   echo "== $label: $args" >&2
   # shellcheck disable=SC2086
-  "$ompl_hnt" train "$scene" --out "$work/$label.hnt" --epochs "$epochs" $args --json > "$work/train.json"
+  "$ompl_hnt" train "$scene" --out "$work/$label.hnt" $args --json > "$work/train.json"
   "$ompl_hnt" eval "$scene" --model "$work/$label.hnt" --pairs 400 --goals 40 --json > "$work/eval.json"
   [ $first -eq 1 ] || echo "," >> "$work/rows.json"
   first=0
@@ -32,15 +34,15 @@ cp "$work/rows.json" "$out.json.tmp" && mv "$out.json.tmp" "$out.json"
 python3 - "$out.json" "$scene" "$epochs" "'$scene'" "$epochs" "$config_file" "${4:-field}" > "$out.md.tmp" <<'PY'
 import json, sys
 rows = json.load(open(sys.argv[1]))
-print(f"# Time-field accuracy against FMM\n\nScene `{sys.argv[2]}`, {sys.argv[3]} epochs of 50,000 pairs "
-      "(batch 2000), width 128, 3 blocks, default sigma unless the config says otherwise; 400 random free pairs (40 goals). near: FMM geodesic < 1.5 x straight "
+print(f"# Time-field accuracy against FMM\n\nScene `{sys.argv[2]}`, {sys.argv[3]} epochs unless a config names its own, "
+      "batch 2000, the default pairs, width, blocks and sigma unless the config says otherwise; 400 random free pairs (40 goals). near: FMM geodesic < 1.5 x straight "
       "line; far: >= 1.5 x. Command: `benchmarks/field_experiments.sh " + " ".join(sys.argv[4:]) + "`\n")
-print("| config | train [s] | step [ms] | median err | p90 err | bias | direction | near median | near bias | far median | far bias | far direction |")
-print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+print("| config | pairs | epochs | train [s] | step [ms] | median err | p90 err | bias | direction | near median | near bias | far median | far bias | far direction |")
+print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
 pct = lambda x: f"{100*x:.1f}%"
 for r in rows:
     t, e = r["train"], r["eval"]
-    print(f"| {r['label']} | {t['train_time_s']:.0f} | {t['step_ms']:.1f} | {pct(e['median_rel_error'])} | "
+    print(f"| {r['label']} | {t['pairs']} | {t['epochs']} | {t['train_time_s']:.0f} | {t['step_ms']:.1f} | {pct(e['median_rel_error'])} | "
           f"{pct(e['p90_rel_error'])} | {pct(e['median_signed_error'])} | {pct(e['direction_agreement'])} | "
           f"{pct(e['near']['median_rel_error'])} | {pct(e['near']['median_signed_error'])} | "
           f"{pct(e['far']['median_rel_error'])} | {pct(e['far']['median_signed_error'])} | {pct(e['far']['direction_agreement'])} |")

@@ -41,7 +41,7 @@ cache=$bin/suite-models
 mkdir -p "$out" "$cache"
 source "$(dirname "$0")/suite_scenes.sh"
 if [ $quick -eq 1 ]; then
-  queries=20 train_args="--epochs 20"
+  queries=20 train_args="--epochs 5"
   scenes=("rooms3x3 gen:rooms2d?rows=3&cols=3&seed=1" "room-64-64-16 $data/mapf/room-64-64-16.map")
 else
   queries=100 train_args=""

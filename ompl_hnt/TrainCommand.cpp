@@ -78,6 +78,10 @@ namespace ompl_hnt::cli
                         "Roadmap nodes for pairs: uniform, volume (by sphere volume) or mixed (half of each)")
             ->capture_default_str()
             ->check(CLI::IsMember({"uniform", "volume", "mixed"}));
+        cmd->add_option("--free-share", o->pipeline.pairs.freeShare,
+                        "Share of pairs with both ends uniform in free space (bounds by joining the roadmap)")
+            ->capture_default_str()
+            ->check(CLI::Range(0.0, 1.0));
         cmd->add_option("--output", o->output, "Output form: exp (T = D e^y) or sigmoid (T = D / sigmoid(y))")
             ->capture_default_str()
             ->check(CLI::IsMember({"exp", "sigmoid"}));

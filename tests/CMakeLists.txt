@@ -92,6 +92,8 @@ add_exit_test(cli_train_bad_lower_stretch 2 ${CLI} train ${TRAIN_ARGS} --lower-s
 add_exit_test(cli_train_bad_eikonal 2 ${CLI} train ${TRAIN_ARGS} --eikonal squared --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
 add_exit_test(cli_train_bad_weighting 2 ${CLI} train ${TRAIN_ARGS} --weighting area --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
 add_exit_test(cli_train_bad_output 2 ${CLI} train ${TRAIN_ARGS} --output linear --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_exit_test(cli_train_bad_free_share 2 ${CLI} train ${TRAIN_ARGS} --free-share 1.5 --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_exit_test(cli_train_nan_free_share 2 ${CLI} train ${TRAIN_ARGS} --free-share nan --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
 foreach(cmd train eval)
   add_test(NAME cli_help_${cmd} COMMAND ${CLI} ${cmd} --help)
 endforeach()

@@ -112,6 +112,34 @@ TEST(PairGenerator, VolumeWeightingMovesPairsAwayFromWallsAndMixedWeightingHalfw
     EXPECT_LT(mixed, volume - 0.02);
 }
 
+TEST(PairGenerator, FreeShareDrawsEndsUniformlyInFreeSpaceWithBoundsThatHold)
+{
+    const auto rm = rooms();
+    PairOptions o = few(400);
+    o.freeShare = 0.5;
+    const PairDataset data = PairGenerator(rm).generate(o);
+    data.check();
+    const PairDataset nodesOnly = PairGenerator(rm).generate(few(400));
+    // The node-drawn half is unchanged; the free half reaches the open rooms the nodes leave out.
+    EXPECT_EQ(data.start.leftCols(200), nodesOnly.start.leftCols(200));
+    EXPECT_GT(data.speedStart.tail(200).mean(), nodesOnly.speedStart.tail(200).mean() + 0.15f);
+    const FastMarching fm(rm->field(), 320);
+    int routed = 0, bounded = 0;
+    for (Eigen::Index i = 200; i < 400; ++i)
+    {
+        const Eigen::VectorXd s = data.start.col(i).cast<double>(), g = data.goal.col(i).cast<double>();
+        EXPECT_GE(rm->field().scene().clearance(s), rm->field().dMin());
+        EXPECT_GE(rm->field().scene().clearance(g), rm->field().dMin());
+        if (i >= 230 || !std::isfinite(data.upper[i]))  // FMM solves for 30 of them
+            continue;
+        ++routed;
+        const double truth = fm.solve(g)->time(s);
+        bounded += data.upper[i] >= 0.98 * truth && data.lower[i] <= 1.02 * truth;
+    }
+    EXPECT_GE(routed, 25);
+    EXPECT_GE(bounded, routed - 2);
+}
+
 TEST(PairGenerator, DistanceUniformPairs)
 {
     const auto rm = rooms();
@@ -155,6 +183,9 @@ TEST(PairDataset, RoundTripAndBadFiles)
     EXPECT_THROW(PairGenerator(rooms()).generate(few(0)), ArgumentError);
     PairOptions bad = few(10);
     bad.nearShare = 1.5;
+    EXPECT_THROW(PairGenerator(rooms()).generate(bad), ArgumentError);
+    bad = few(10);
+    bad.freeShare = std::nan("");
     EXPECT_THROW(PairGenerator(rooms()).generate(bad), ArgumentError);
     for (const double stretch : {0.9, std::nan(""), std::numeric_limits<double>::infinity()})
     {

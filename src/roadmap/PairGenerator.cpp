@@ -81,6 +81,109 @@ namespace ompl_hnt
             return center;
         }
 
+        Eigen::VectorXd uniformPoint(const Bounds& box, SplitMix64& rng)
+        {
+            Eigen::VectorXd q(box.lo().size());
+            for (Eigen::Index a = 0; a < q.size(); ++a)
+                q[a] = rng.uniform(box.lo()[a], box.hi()[a]);
+            return q;
+        }
+
+        // Uniform over the states a robot can take (clearance >= d_min, as the planners and `eval` see them);
+        // a roadmap node's centre (free) if 100000 draws found none.
+        Eigen::VectorXd uniformFree(const SphereRoadmap& rm, SplitMix64& rng)
+        {
+            const SpeedField& field = rm.field();
+            for (int attempt = 0; attempt < 100000; ++attempt)
+            {
+                const Eigen::VectorXd q = uniformPoint(field.scene().bounds(), rng);
+                if (field.scene().clearance(q) >= std::max(field.dMin(), 1e-12))
+                    return q;
+            }
+            return rm.centers().col(
+                static_cast<Eigen::Index>(rng.uniform() * static_cast<double>(rm.size())));
+        }
+
+        // One end-to-end query joined to the roadmap: the nodes reached by straight segments and their times.
+        struct Joined
+        {
+            Eigen::VectorXd start, goal;
+            std::optional<std::uint32_t> ns, ng;
+            double ts = 0, tg = 0;
+
+            bool routed(const SphereRoadmap& rm) const
+            {
+                return ns && ng && rm.components()[*ns] == rm.components()[*ng];
+            }
+
+            PairBounds bounds(double dG, const PairOptions& o) const
+            {
+                const double straight = (start - goal).norm();
+                if (!std::isfinite(dG))
+                    return {kInf, straight};
+                const double upper = ts + dG + tg;
+                return {upper, std::min(upper, lowerBound(straight, dG, ts + tg, o))};
+            }
+        };
+
+        Joined joinBoth(const SphereRoadmap& rm, const Eigen::VectorXd& start, const Eigen::VectorXd& goal)
+        {
+            Joined j{start, goal, {}, {}, 0, 0};
+            j.ns = rm.join(start, &j.ts);
+            j.ng = rm.join(goal, &j.tg);
+            return j;
+        }
+
+        void fillEnds(PairDataset& data, Eigen::Index i, const SpeedField& field,
+                      const Eigen::VectorXd& start, const Eigen::VectorXd& goal, const PairBounds& bounds)
+        {
+            Eigen::VectorXd gs, gg;
+            data.speedStart[i] = static_cast<float>(field.speed(start, &gs));
+            data.speedGoal[i] = static_cast<float>(field.speed(goal, &gg));
+            data.start.col(i) = start.cast<float>();
+            data.goal.col(i) = goal.cast<float>();
+            data.gradientStart.col(i) = gs.cast<float>();
+            data.gradientGoal.col(i) = gg.cast<float>();
+            data.upper[i] = static_cast<float>(bounds.upper);
+            data.lower[i] = static_cast<float>(bounds.lower);
+        }
+
+        // Columns offset, offset + 1, ... of data from joined pairs, with one Dijkstra per distinct start
+        // node, not per pair.
+        void fillJoined(PairDataset& data, Eigen::Index offset, const SphereRoadmap& rm,
+                        const std::vector<Joined>& joined, const PairOptions& o, Progress* progress)
+        {
+            std::vector<std::vector<std::size_t>> byNode(rm.size());
+            for (std::size_t i = 0; i < joined.size(); ++i)
+            {
+                if (joined[i].routed(rm))
+                    byNode[*joined[i].ns].push_back(i);
+                else
+                {
+                    fillEnds(data, offset + static_cast<Eigen::Index>(i), rm.field(), joined[i].start,
+                             joined[i].goal, joined[i].bounds(kInf, o));
+                    if (progress)
+                        progress->add();
+                }
+            }
+            const auto nodes = static_cast<std::ptrdiff_t>(rm.size());
+#pragma omp parallel for schedule(dynamic, 4)
+            for (std::ptrdiff_t node = 0; node < nodes; ++node)
+            {
+                const auto& members = byNode[static_cast<std::size_t>(node)];
+                if (members.empty())
+                    continue;
+                const std::vector<double> times = rm.shortestTimes(static_cast<std::uint32_t>(node));
+                for (std::size_t i : members)
+                {
+                    fillEnds(data, offset + static_cast<Eigen::Index>(i), rm.field(), joined[i].start,
+                             joined[i].goal, joined[i].bounds(times[*joined[i].ng], o));
+                    if (progress)
+                        progress->add();
+                }
+            }
+        }
+
         // The source nodes' graph times and their nearest nodes, one Dijkstra per source.
         struct Sources
         {
@@ -132,29 +235,15 @@ namespace ompl_hnt
             throw ArgumentError("pair generator: no roadmap");
     }
 
-    void PairGenerator::fillEnds(PairDataset& data, Eigen::Index i, const Eigen::VectorXd& start,
-                                 const Eigen::VectorXd& goal, const PairBounds& bounds) const
-    {
-        const SpeedField& field = roadmap_->field();
-        Eigen::VectorXd gs, gg;
-        data.speedStart[i] = static_cast<float>(field.speed(start, &gs));
-        data.speedGoal[i] = static_cast<float>(field.speed(goal, &gg));
-        data.start.col(i) = start.cast<float>();
-        data.goal.col(i) = goal.cast<float>();
-        data.gradientStart.col(i) = gs.cast<float>();
-        data.gradientGoal.col(i) = gg.cast<float>();
-        data.upper[i] = static_cast<float>(bounds.upper);
-        data.lower[i] = static_cast<float>(bounds.lower);
-    }
-
     PairDataset PairGenerator::generate(const PairOptions& o, Progress* progress) const
     {
         if (o.pairs == 0)
             throw ArgumentError("pair generator: the number of pairs must be at least 1");
-        if (!(o.nearShare >= 0 && o.nearShare <= 1) || !(o.lowerSlack >= 0) || o.sources == 0 ||
-            !(o.lowerStretch >= 1) || !std::isfinite(o.lowerSlack + o.lowerStretch))
+        if (!(o.nearShare >= 0 && o.nearShare <= 1) || !(o.freeShare >= 0 && o.freeShare <= 1) ||
+            !(o.lowerSlack >= 0) || o.sources == 0 || !(o.lowerStretch >= 1) ||
+            !std::isfinite(o.lowerSlack + o.lowerStretch))
             throw ArgumentError(
-                "pair generator: nearShare must be in [0, 1], lowerSlack finite and >= 0, "
+                "pair generator: nearShare and freeShare must be in [0, 1], lowerSlack finite and >= 0, "
                 "lowerStretch finite and >= 1, sources >= 1");
         const SphereRoadmap& rm = *roadmap_;
         const SpeedField& field = rm.field();
@@ -162,9 +251,10 @@ namespace ompl_hnt
         const auto components = weightedComponents(rm, o.weighting);
         const Sources sources = runSources(rm, components, o);
 
+        const auto free = static_cast<std::size_t>(std::llround(o.freeShare * static_cast<double>(o.pairs)));
         PairDataset data;
         data.resize(rm.dimension(), o.pairs);
-        const auto n = static_cast<std::ptrdiff_t>(o.pairs);
+        const auto n = static_cast<std::ptrdiff_t>(o.pairs - free);
 #pragma omp parallel for schedule(dynamic, 64)
         for (std::ptrdiff_t i = 0; i < n; ++i)
         {
@@ -184,45 +274,21 @@ namespace ompl_hnt
             if (ns == ng)  // both ends in one free ball: the straight segment is a path too
                 b.upper = std::min(b.upper, field.segmentTime(qs, qg));
             b.lower = std::min(b.lower, b.upper);
-            fillEnds(data, i, qs, qg, b);
+            fillEnds(data, i, field, qs, qg, b);
             if (progress)
                 progress->add();
         }
+        std::vector<Joined> joined(free);
+#pragma omp parallel for schedule(dynamic, 64)
+        for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(free); ++i)
+        {
+            SplitMix64 rng(o.seed, static_cast<std::uint64_t>(n + i));
+            const Eigen::VectorXd qs = uniformFree(rm, rng);
+            joined[static_cast<std::size_t>(i)] = joinBoth(rm, qs, uniformFree(rm, rng));
+        }
+        fillJoined(data, n, rm, joined, o, progress);
         return data;
     }
-
-    namespace
-    {
-        // One end-to-end query joined to the roadmap: the nodes reached by straight segments and their times.
-        struct Joined
-        {
-            Eigen::VectorXd start, goal;
-            std::optional<std::uint32_t> ns, ng;
-            double ts = 0, tg = 0;
-
-            bool routed(const SphereRoadmap& rm) const
-            {
-                return ns && ng && rm.components()[*ns] == rm.components()[*ng];
-            }
-
-            PairBounds bounds(double dG, const PairOptions& o) const
-            {
-                const double straight = (start - goal).norm();
-                if (!std::isfinite(dG))
-                    return {kInf, straight};
-                const double upper = ts + dG + tg;
-                return {upper, std::min(upper, lowerBound(straight, dG, ts + tg, o))};
-            }
-        };
-
-        Joined joinBoth(const SphereRoadmap& rm, const Eigen::VectorXd& start, const Eigen::VectorXd& goal)
-        {
-            Joined j{start, goal, {}, {}, 0, 0};
-            j.ns = rm.join(start, &j.ts);
-            j.ng = rm.join(goal, &j.tg);
-            return j;
-        }
-    }  // namespace
 
     PairBounds PairGenerator::bounds(const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
                                      const PairOptions& options) const
@@ -249,17 +315,10 @@ namespace ompl_hnt
         for (std::ptrdiff_t i = 0; i < n; ++i)
         {
             SplitMix64 rng(seed, static_cast<std::uint64_t>(i));
-            auto uniformPoint = [&]
-            {
-                Eigen::VectorXd q(box.lo().size());
-                for (Eigen::Index a = 0; a < q.size(); ++a)
-                    q[a] = rng.uniform(box.lo()[a], box.hi()[a]);
-                return q;
-            };
-            Eigen::VectorXd qs = uniformPoint(), qg;
+            Eigen::VectorXd qs = uniformPoint(box, rng), qg;
             for (int attempt = 0; attempt < 100000; ++attempt)
             {
-                qs = uniformPoint();
+                qs = uniformPoint(box, rng);
                 const double c = scene.clearance(qs);
                 if (c > 0 && (field.speedFromClearance(c) < 1.0 || rng.uniform() < 0.25))
                     break;
@@ -279,35 +338,9 @@ namespace ompl_hnt
             }
             joined[static_cast<std::size_t>(i)] = joinBoth(rm, qs, qg);
         }
-        // One Dijkstra per distinct start node, not per pair.
-        const PairOptions defaults;  // the default lower bound
-        std::vector<std::vector<std::size_t>> byNode(rm.size());
         PairDataset data;
         data.resize(scene.dimension(), pairs);
-        for (std::size_t i = 0; i < pairs; ++i)
-        {
-            if (joined[i].routed(rm))
-                byNode[*joined[i].ns].push_back(i);
-            else
-                fillEnds(data, static_cast<Eigen::Index>(i), joined[i].start, joined[i].goal,
-                         joined[i].bounds(kInf, defaults));
-        }
-        const auto nodes = static_cast<std::ptrdiff_t>(rm.size());
-#pragma omp parallel for schedule(dynamic, 4)
-        for (std::ptrdiff_t node = 0; node < nodes; ++node)
-        {
-            const auto& members = byNode[static_cast<std::size_t>(node)];
-            if (members.empty())
-                continue;
-            const std::vector<double> times = rm.shortestTimes(static_cast<std::uint32_t>(node));
-            for (std::size_t i : members)
-            {
-                fillEnds(data, static_cast<Eigen::Index>(i), joined[i].start, joined[i].goal,
-                         joined[i].bounds(times[*joined[i].ng], defaults));
-                if (progress)
-                    progress->add();
-            }
-        }
+        fillJoined(data, 0, rm, joined, PairOptions{}, progress);
         return data;
     }
 }  // namespace ompl_hnt

@@ -21,11 +21,17 @@ namespace ompl_hnt
 
     struct PairOptions
     {
-        std::size_t pairs = 50000;
+        /// 200,000, not 50,000, at a quarter of the epochs (the same steps): T is a function of 2d
+        /// coordinates, and between sparse pairs it rippled (benchmarks/results/field_dense.md)
+        std::size_t pairs = 200000;
         double nearShare = 0.3;      ///< share of pairs whose goal node is among the start node's nearest
         std::size_t nearNodes = 32;  ///< "nearest" = this many closest nodes in graph time
         std::size_t sources = 512;   ///< start nodes (one Dijkstra each); pairs cycle over them
         NodeWeighting weighting = NodeWeighting::Uniform;
+        /// Share of pairs whose two ends are uniform free states (as `eval` and the planners draw them)
+        /// joined to the roadmap for their bounds: node-drawn ends crowd the many small spheres along walls
+        /// and leave the open rooms, where few big spheres lie, almost unconstrained.
+        double freeShare = 0.2;
         double lowerSlack = 1.0;  ///< T_lb = max(|q_s - q_g|, d_G / stretch - slack (t_s + t_g))
         /// Graph routes run longer than geodesics: with d_G undivided (1, the paper's bound) it held against
         /// FMM for 28-37 % of the 2D scenes' training pairs, with 1.2 for 97-99 % (in 3D 8-34 % and 70 %;
@@ -44,8 +50,9 @@ namespace ompl_hnt
     /** \brief Training pairs from a SphereRoadmap: pick a start node and a goal node of its component
         (near or far), perturb each uniformly inside its own free sphere, and bound the travel time with the
         roadmap: T_ub = t(q_s -> n_s) + d_G(n_s, n_g) + t(n_g -> q_g) and T_lb = max(|q_s - q_g|,
-        d_G - t(q_s -> n_s) - t(n_g -> q_g)). S* and grad S* come with both ends. Parallel (OpenMP), and
-        the same seed gives the same pairs on any number of threads. */
+        d_G - t(q_s -> n_s) - t(n_g -> q_g)); PairOptions::freeShare of them instead have both ends uniform
+        in free space, joined to the roadmap by straight segments. S* and grad S* come with both ends.
+       Parallel (OpenMP), and the same seed gives the same pairs on any number of threads. */
     class PairGenerator
     {
       public:
@@ -66,9 +73,6 @@ namespace ompl_hnt
                           const PairOptions& options = {}) const;
 
       private:
-        void fillEnds(PairDataset& data, Eigen::Index i, const Eigen::VectorXd& start,
-                      const Eigen::VectorXd& goal, const PairBounds& bounds) const;
-
         std::shared_ptr<const SphereRoadmap> roadmap_;
     };
 }  // namespace ompl_hnt

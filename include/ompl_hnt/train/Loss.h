@@ -28,10 +28,10 @@ namespace ompl_hnt
         double eikonal = 1.0;
         double td = 1.0;
         double normal = 0.1;
-        /// 3, not 1: with the lower bounds divided by the roadmap's stretch, 1 left room-64-64-16's far pairs
-        /// 47 % too short (3: 14 %); median error there 46.9 -> 23.9 %, den312d 22.7 -> 18.8 %, the 3x3 rooms
-        /// 10.8 -> 10.9 % (benchmarks/results/field_bounds*.md)
-        double roadmap = 3.0;
+        /// 10: with the lower bounds divided by the roadmap's stretch, 1 left room-64-64-16's far pairs 47 %
+        /// too short (3: 14 %; benchmarks/results/field_bounds*.md); with the denser pairs and the free
+        /// share, 10 beat 3 on the 3x3 rooms and den312d (field_dense*.md)
+        double roadmap = 10.0;
         double causality = 1.0;  ///< L_C = exp(-causality T)
         double tdStep = 0.02;    ///< TD step, capped at half the pair's distance
         /// Eikonal term with x = S* |grad T|: the paper's (sqrt(x) - 1)^2 costs a field that is twice too

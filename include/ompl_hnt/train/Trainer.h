@@ -27,7 +27,7 @@ namespace ompl_hnt
         TrainingMode mode = TrainingMode::Full;
         LossWeights weights;
         std::size_t batch = 2000;
-        std::size_t epochs = 100;    ///< passes over the dataset
+        std::size_t epochs = 25;     ///< passes over the dataset (2,500 steps of the default 200,000 pairs)
         double learningRate = 1e-3;  ///< AdamW, cosine-decayed to a tenth over the run
         double weightDecay = 1e-4;
         double timeBudget = 0;        ///< seconds; 0 = none. Stops cleanly after the step that crosses it
