@@ -7,7 +7,7 @@
 # (SCENE.log, SCENE.json), results.json and suite.md.
 # Usage: benchmarks/suite.sh [--quick] [--fresh] [--queries N] [--epochs E] [--no-prmstar] [--report]
 #                             [--scenes LABEL,...] [--out DIR]   (from the repository root, after scripts/setup)
-#   --quick: 2 scenes, 20 queries, 20 epochs, no PRM* (about 5 minutes on 2 cores); default: all scenes,
+#   --quick: 2 scenes, 20 queries, 5 epochs (500 steps), no PRM* (about 5 minutes on 2 cores); default: all scenes,
 #            100 queries, the default training, PRM* too (hours). --queries, --epochs and --no-prmstar shrink
 #            the full run (the settings are written into suite.md). --report only rewrites results.json and
 #            suite.md from the scenes done so far. --scenes runs only those scenes (labels of
