@@ -251,10 +251,11 @@ namespace ompl_hnt
         const auto components = weightedComponents(rm, o.weighting);
         const Sources sources = runSources(rm, components, o);
 
-        const auto free = static_cast<std::size_t>(std::llround(o.freeShare * static_cast<double>(o.pairs)));
+        const auto freePairs =
+            static_cast<std::size_t>(std::llround(o.freeShare * static_cast<double>(o.pairs)));
         PairDataset data;
         data.resize(rm.dimension(), o.pairs);
-        const auto n = static_cast<std::ptrdiff_t>(o.pairs - free);
+        const auto n = static_cast<std::ptrdiff_t>(o.pairs - freePairs);
 #pragma omp parallel for schedule(dynamic, 64)
         for (std::ptrdiff_t i = 0; i < n; ++i)
         {
@@ -278,9 +279,9 @@ namespace ompl_hnt
             if (progress)
                 progress->add();
         }
-        std::vector<Joined> joined(free);
+        std::vector<Joined> joined(freePairs);
 #pragma omp parallel for schedule(dynamic, 64)
-        for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(free); ++i)
+        for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(freePairs); ++i)
         {
             SplitMix64 rng(o.seed, static_cast<std::uint64_t>(n + i));
             const Eigen::VectorXd qs = uniformFree(rm, rng);

@@ -50,9 +50,9 @@ namespace ompl_hnt
     /** \brief Training pairs from a SphereRoadmap: pick a start node and a goal node of its component
         (near or far), perturb each uniformly inside its own free sphere, and bound the travel time with the
         roadmap: T_ub = t(q_s -> n_s) + d_G(n_s, n_g) + t(n_g -> q_g) and T_lb = max(|q_s - q_g|,
-        d_G - t(q_s -> n_s) - t(n_g -> q_g)); PairOptions::freeShare of them instead have both ends uniform
-        in free space, joined to the roadmap by straight segments. S* and grad S* come with both ends.
-       Parallel (OpenMP), and the same seed gives the same pairs on any number of threads. */
+        d_G - t(q_s -> n_s) - t(n_g -> q_g)). PairOptions::freeShare of the pairs have both ends uniform in
+        free space instead, joined to the roadmap by straight segments. S* and grad S* come with both ends.
+        Parallel (OpenMP), and the same seed gives the same pairs on any number of threads. */
     class PairGenerator
     {
       public:
