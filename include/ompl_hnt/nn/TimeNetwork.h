@@ -24,8 +24,9 @@ namespace ompl_hnt::nn
         std::uint32_t frequencies = 64;  ///< random Fourier features per endpoint (width = 2 x this)
         std::uint32_t blocks = 3;        ///< gated residual blocks of the encoder
         std::uint32_t headWidth = 64;    ///< hidden width of the head
-        /// Std-dev of the Fourier frequencies (normalised coordinates). 1.5: with the denser pairs it beat
-        /// 2 and 1 (benchmarks/results/field_dense.md; on 50,000 pairs 2 had won, field_sweep.md)
+        /// Std-dev of the Fourier frequencies (normalised coordinates). 1.5: with the denser pairs the lowest
+        /// median error of 1, 1.5 and 2 on the 3x3 rooms (benchmarks/results/field_dense.md), though 1 has
+        /// the better gradients there and did better on two real maps (field_default_*.md)
         double fourierSigma = 1.5;
         /// If > 0, every second frequency is drawn with this std-dev instead (multi-scale features). Used
         /// only to draw the Fourier matrix, which the model file stores; not itself saved.
