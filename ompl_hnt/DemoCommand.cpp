@@ -37,7 +37,7 @@ namespace ompl_hnt::cli
             PipelineOptions training = []
             {
                 PipelineOptions p;
-                p.trainer.timeBudget = 180;
+                p.trainer.timeBudget = 240;
                 return p;
             }();
             bool json = false;

@@ -24,10 +24,10 @@ namespace ompl_hnt::nn
         std::uint32_t frequencies = 64;  ///< random Fourier features per endpoint (width = 2 x this)
         std::uint32_t blocks = 3;        ///< gated residual blocks of the encoder
         std::uint32_t headWidth = 64;    ///< hidden width of the head
-        /// Std-dev of the Fourier frequencies (normalised coordinates). 1.5: with the denser pairs the lowest
-        /// median error of 1, 1.5 and 2 on the 3x3 rooms (benchmarks/results/field_dense.md), though 1 has
-        /// the better gradients there and did better on two real maps (field_default_*.md)
-        double fourierSigma = 1.5;
+        /// Std-dev of the Fourier frequencies (normalised coordinates). 1: at 5,000 steps the better
+        /// direction agreement of 1 and 1.5 on all three measured scenes (+2.5 to +15 points), median errors
+        /// within 1.1 points either way (benchmarks/results/field_steps*.md)
+        double fourierSigma = 1.0;
         /// If > 0, every second frequency is drawn with this std-dev instead (multi-scale features). Used
         /// only to draw the Fourier matrix, which the model file stores; not itself saved.
         double fourierSigmaLow = 0.0;
