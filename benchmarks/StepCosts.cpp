@@ -89,9 +89,8 @@ namespace
         std::ostringstream md;
         md << "# Training step costs\n\nCommand: `" << command
            << "`. A full-mode step on 20,000 real pairs of the scene (the trainer's mean over 100 steps); "
-              "the "
-              "matrix products it issues, counted from the architecture; Eigen's single-core rate for the "
-              "encoder's product shapes, measured in the same process; floor = products / (threads x "
+              "the matrix products it issues, counted from the architecture; Eigen's single-core rate for "
+              "the encoder's product shapes, measured in the same process; floor = products / (threads x "
               "rate).\n\n"
            << "| scene | d | width | blocks | batch | threads | step [ms] | products [GFLOP] | Eigen rate "
               "[GFLOP/s/core] | product floor [ms] | floor / step | rate for 25 ms [GFLOP/s/core] |\n"
