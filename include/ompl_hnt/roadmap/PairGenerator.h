@@ -61,7 +61,8 @@ namespace ompl_hnt
         /** \brief Throws ArgumentError for 0 pairs or shares outside [0, 1]. */
         PairDataset generate(const PairOptions& options, Progress* progress = nullptr) const;
 
-        /** \brief NTFields' "distance-uniform" pairs for the ablations: a free start (three in four of them
+        /** \brief NTFields' "distance-uniform" pairs, for comparison (training uses generate() in every
+            mode, so the ablations differ in their losses alone): a free start (three in four of them
             where S* < 1, near obstacles), a goal at a uniform distance up to \e maxDistanceRelative times
             the longest side along a uniform direction; bounds from joining both ends to the roadmap. */
         PairDataset distanceUniform(std::size_t pairs, std::uint64_t seed, double maxDistanceRelative = 0.5,
