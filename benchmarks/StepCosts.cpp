@@ -110,9 +110,9 @@ namespace
 int main(int argc, char** argv)
 {
     std::string out = "benchmarks/results/step_costs", command = "ompl_hnt_step_costs";
-    for (int i = 1; i + 1 < argc; i += 2)
+    for (int i = 1; i < argc; i += 2)
     {
-        if (std::string(argv[i]) != "--out")
+        if (std::string(argv[i]) != "--out" || i + 1 == argc)
         {
             std::fprintf(stderr, "usage: ompl_hnt_step_costs [--out PREFIX]\n");
             return 2;
