@@ -102,6 +102,7 @@ TEST(Layers, DensePassesFiniteDifferences)
     };
     f();
     Md dW = Md::Zero(4, 3), db = Md::Zero(4, 1);
+    dIn.setZero(3, 5, 2);
     denseBackward(W, in, adj, dW, db.col(0), &dIn);
     expectGradient(f, W, dW, 1e-6, "W");
     expectGradient(f, b, db, 1e-6, "b");
@@ -128,11 +129,11 @@ TEST(Layers, GatePassesFiniteDifferences)
 {
     std::mt19937 rng(3);
     Dual<double> a = randomDual(3, 4, 2, rng), U = randomDual(3, 4, 2, rng), V = randomDual(3, 4, 2, rng);
-    Dual<double> adj = randomDual(3, 4, 2, rng), z, da;
+    Dual<double> h = randomDual(3, 4, 2, rng), adj = randomDual(3, 4, 2, rng), out, da;
     auto f = [&]
     {
-        gateForward(a, U, V, z);
-        return probe(z, adj);
+        gateForward(a, U, V, h, out);
+        return probe(out, adj);
     };
     f();
     Dual<double> dU, dV;
@@ -145,6 +146,8 @@ TEST(Layers, GatePassesFiniteDifferences)
     expectGradient(f, U.tangents, dU.tangents, 1e-6, "U tangents");
     expectGradient(f, V.value, dV.value, 1e-6, "V");
     expectGradient(f, V.tangents, dV.tangents, 1e-6, "V tangents");
+    expectGradient(f, h.value, adj.value, 1e-6, "residual");  // the residual passes adjoints on unchanged
+    expectGradient(f, h.tangents, adj.tangents, 1e-6, "residual tangents");
 }
 
 class NetworkGradients : public ::testing::TestWithParam<std::uint32_t>

@@ -157,37 +157,29 @@ namespace ompl_hnt::nn
         const Eigen::Index K = tangents ? x.rows() : 0;
         constexpr S kTwoPi = static_cast<S>(6.283185307179586);
         const Matrix<S> arg = kTwoPi * (fourier_ * x);
-        e.phi.resize(2 * m, B, K);
-        e.phi.value.topRows(m) = arg.array().sin();
-        e.phi.value.bottomRows(m) = arg.array().cos();
-        for (Eigen::Index k = 0; k < K; ++k)
-        {
-            const Vector<S> rate = kTwoPi * fourier_.col(k);
-            e.phi.tangent(k).topRows(m) = e.phi.value.bottomRows(m).array().colwise() * rate.array();
-            e.phi.tangent(k).bottomRows(m) = -(e.phi.value.topRows(m).array().colwise() * rate.array());
-        }
-        const auto W = static_cast<Eigen::Index>(architecture_.width());
-        auto sized = [&](Dual<S>& d) { d.resize(W, B, K); };
-        for (Dual<S>* d : {&e.pu, &e.U, &e.pv, &e.V})
-            sized(*d);
-        denseForward(view(wu_), view(bu_).col(0), e.phi, e.pu);
-        tanhForward(e.pu, e.U);
-        denseForward(view(wv_), view(bv_).col(0), e.phi, e.pv);
-        tanhForward(e.pv, e.V);
         const std::size_t L = architecture_.blocks;
         e.h.resize(L + 1);
         e.pa.resize(L);
         e.a.resize(L);
-        e.z.resize(L);
-        e.h[0] = e.phi;
+        Dual<S>& phi = e.h[0];
+        phi.resize(2 * m, B, K);
+        phi.value.topRows(m) = arg.array().sin();
+        phi.value.bottomRows(m) = arg.array().cos();
+        for (Eigen::Index k = 0; k < K; ++k)
+        {
+            const Vector<S> rate = kTwoPi * fourier_.col(k);
+            phi.tangent(k).topRows(m) = phi.value.bottomRows(m).array().colwise() * rate.array();
+            phi.tangent(k).bottomRows(m) = -(phi.value.topRows(m).array().colwise() * rate.array());
+        }
+        denseForward(view(wu_), view(bu_).col(0), phi, e.pu);
+        tanhForward(e.pu, e.U);
+        denseForward(view(wv_), view(bv_).col(0), phi, e.pv);
+        tanhForward(e.pv, e.V);
         for (std::size_t l = 0; l < L; ++l)
         {
-            sized(e.pa[l]);
             denseForward(view(blockW_[l]), view(blockB_[l]).col(0), e.h[l], e.pa[l]);
             tanhForward(e.pa[l], e.a[l]);
-            gateForward(e.a[l], e.U, e.V, e.z[l]);
-            e.h[l + 1].value = e.h[l].value + e.z[l].value;
-            e.h[l + 1].tangents = e.h[l].tangents + e.z[l].tangents;
+            gateForward(e.a[l], e.U, e.V, e.h[l], e.h[l + 1]);
         }
     }
 
@@ -314,24 +306,20 @@ namespace ompl_hnt::nn
         const Eigen::Index W = architecture_.width(), B = de.batch(), K = de.directions();
         w.dU.setZero(W, B, K);
         w.dV.setZero(W, B, K);
-        Dual<S>& dh = de;  // adjoint of h[l+1]; the residual passes it to h[l] unchanged
+        // dh: the adjoint of h[l+1], then h[l]'s (the residual passes it on, the block's input adds to it)
+        Dual<S>& dh = de;
         for (std::size_t l = architecture_.blocks; l-- > 0;)
         {
             gateBackward(e.a[l], e.U, e.V, dh, w.da, w.dU, w.dV);
             tanhBackward(e.pa[l], e.a[l], w.da, w.dpa);
             denseBackward(view(blockW_[l]), e.h[l], w.dpa, view(grad, blockW_[l]),
-                          view(grad, blockB_[l]).col(0), l > 0 ? &w.tmp : nullptr);
-            if (l > 0)
-            {
-                dh.value += w.tmp.value;
-                dh.tangents += w.tmp.tangents;
-            }
+                          view(grad, blockB_[l]).col(0), l > 0 ? &dh : nullptr);
         }
         tanhBackward(e.pu, e.U, w.dU, w.dpa);
-        denseBackward(view(wu_), e.phi, w.dpa, view(grad, wu_), view(grad, bu_).col(0),
+        denseBackward(view(wu_), e.h[0], w.dpa, view(grad, wu_), view(grad, bu_).col(0),
                       static_cast<Dual<S>*>(nullptr));
         tanhBackward(e.pv, e.V, w.dV, w.dpa);
-        denseBackward(view(wv_), e.phi, w.dpa, view(grad, wv_), view(grad, bv_).col(0),
+        denseBackward(view(wv_), e.h[0], w.dpa, view(grad, wv_), view(grad, bv_).col(0),
                       static_cast<Dual<S>*>(nullptr));
     }
 
@@ -358,6 +346,8 @@ namespace ompl_hnt::nn
             w.dy.tangent(k).row(0) = (tk * w.D.array() * G1.array()).transpose();
         }
         w.dy.value.row(0) = dy.transpose();
+        w.dh1.setZero(architecture_.headWidth, B, 2 * d);
+        w.dc.setZero(2 * W, B, 2 * d);
         denseBackward(view(h2w_), w.h1, w.dy, view(grad, h2w_), view(grad, h2b_).col(0), &w.dh1);
         tanhBackward(w.pre1, w.h1, w.dh1, w.dpre1);
         denseBackward(view(h1w_), w.c, w.dpre1, view(grad, h1w_), view(grad, h1b_).col(0), &w.dc);

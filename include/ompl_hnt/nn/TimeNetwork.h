@@ -61,8 +61,8 @@ namespace ompl_hnt::nn
 
         struct Encoder
         {
-            Dual<S> phi, pu, U, pv, V;
-            std::vector<Dual<S>> h, pa, a, z;
+            Dual<S> pu, U, pv, V;
+            std::vector<Dual<S>> h, pa, a;  // h[0]: the Fourier features; h[l + 1] = h[l] + gate l
         };
 
         /** \brief Buffers of one forward/backward pass, reused across steps (fresh multi-MB buffers each
@@ -78,8 +78,7 @@ namespace ompl_hnt::nn
             Vector<S> D;
             Matrix<S> Ddot;  // 2d x B
             // backward
-            Dual<S> dy, dh1, dpre1, dc, des, deg, tmp, dz, da, dpa, dU, dV;
-            std::vector<Dual<S>> dh;
+            Dual<S> dy, dh1, dpre1, dc, des, deg, da, dpa, dU, dV;
         };
 
         explicit TimeNetwork(const Architecture& architecture);
