@@ -31,21 +31,6 @@ for config in "${configs[@]}"; do
 done
 echo "]" >> "$work/rows.json"
 cp "$work/rows.json" "$out.json.tmp" && mv "$out.json.tmp" "$out.json"
-python3 - "$out.json" "$scene" "$epochs" "'$scene'" "$epochs" "$config_file" "${4:-field}" > "$out.md.tmp" <<'PY'
-import json, sys
-rows = json.load(open(sys.argv[1]))
-print(f"# Time-field accuracy against FMM\n\nScene `{sys.argv[2]}`, {sys.argv[3]} epochs unless a config names its own, "
-      "batch 2000, the default pairs, width, blocks and sigma unless the config says otherwise; 400 random free pairs (40 goals). near: FMM geodesic < 1.5 x straight "
-      "line; far: >= 1.5 x. Command: `benchmarks/field_experiments.sh " + " ".join(sys.argv[4:]) + "`\n")
-print("| config | pairs | epochs | train [s] | step [ms] | median err | p90 err | bias | direction | near median | near bias | far median | far bias | far direction |")
-print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
-pct = lambda x: f"{100*x:.1f}%"
-for r in rows:
-    t, e = r["train"], r["eval"]
-    print(f"| {r['label']} | {t['pairs']} | {t['epochs']} | {t['train_time_s']:.0f} | {t['step_ms']:.1f} | {pct(e['median_rel_error'])} | "
-          f"{pct(e['p90_rel_error'])} | {pct(e['median_signed_error'])} | {pct(e['direction_agreement'])} | "
-          f"{pct(e['near']['median_rel_error'])} | {pct(e['near']['median_signed_error'])} | "
-          f"{pct(e['far']['median_rel_error'])} | {pct(e['far']['median_signed_error'])} | {pct(e['far']['direction_agreement'])} |")
-PY
+python3 benchmarks/field_table.py "$out.json" "$scene" "$epochs" "'$scene'" "$epochs" "$config_file" "${4:-field}" > "$out.md.tmp"
 mv "$out.md.tmp" "$out.md"
 cat "$out.md"

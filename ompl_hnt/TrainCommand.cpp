@@ -15,8 +15,7 @@ namespace ompl_hnt::cli
     {
         struct TrainOptions
         {
-            std::string scene, out, mode = "full", weighting = "uniform", output = "sigmoid",
-                                    eikonal = "paper";
+            std::string scene, out, mode = "full", weighting = "mixed", output = "sigmoid", eikonal = "paper";
             RobotArguments robot;
             PipelineOptions pipeline;
             bool json = false;

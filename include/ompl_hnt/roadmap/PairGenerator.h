@@ -27,7 +27,11 @@ namespace ompl_hnt
         double nearShare = 0.3;      ///< share of pairs whose goal node is among the start node's nearest
         std::size_t nearNodes = 32;  ///< "nearest" = this many closest nodes in graph time
         std::size_t sources = 512;   ///< start nodes (one Dijkstra each); pairs cycle over them
-        NodeWeighting weighting = NodeWeighting::Uniform;
+        /// Mixed: against uniform at the default training it raised direction agreement on the 3x3 rooms,
+        /// room-64-64-16 and den312d (73.5 / 47.8 / 76.5 -> 80.8 / 49.5 / 82.2 %) and cut room-64-64-16's
+        /// near pairs' error (18.0 -> 7.1 %); volume alone lost room-64-64-16
+        /// (benchmarks/results/field_updates*.md)
+        NodeWeighting weighting = NodeWeighting::Mixed;
         /// Share of pairs whose two ends are uniform free states (as `eval` and the planners draw them)
         /// joined to the roadmap for their bounds: node-drawn ends crowd the many small spheres along walls
         /// and leave the open rooms, where few big spheres lie, almost unconstrained.
