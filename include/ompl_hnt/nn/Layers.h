@@ -7,8 +7,10 @@ namespace ompl_hnt::nn
     /** \brief The building blocks of the time network as free functions on Dual values: forward carries
         tangents, backward takes adjoints of values and tangents (second order). Weights are views into
         the network's flat parameter vector; gradients accumulate (+=) into views of the same layout.
-        Element-wise terms are recomputed inside each expression rather than kept in temporaries: a pass
-        over these multi-megabyte arrays costs more than the arithmetic it would save. */
+        Element-wise factors such as tanh' are recomputed inside each expression rather than kept in
+        temporaries, and outputs are written where their sums go: each pass over these multi-megabyte arrays
+        costs memory traffic (with the network's other saved passes, 6 % of a training step;
+        benchmarks/results/field.md). */
 
     /** \brief out = W in + b; tangents W in'. */
     template <typename S, typename MW, typename VB>
