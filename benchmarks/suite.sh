@@ -6,18 +6,20 @@
 # exist is skipped, so an interrupted run resumes where it stopped. Writes benchmarks/results/suite/
 # (SCENE.log, SCENE.json), results.json and suite.md.
 # Usage: benchmarks/suite.sh [--quick] [--fresh] [--queries N] [--epochs E] [--no-prmstar] [--report]
-#                             [--scenes LABEL,...] [--out DIR]   (from the repository root, after scripts/setup)
+#                             [--scenes LABEL,...] [--modes MODE,...] [--out DIR]   (from the repository root, after scripts/setup)
 #   --quick: 2 scenes, 20 queries, 5 epochs (500 steps), no PRM* (about 5 minutes on 2 cores); default: all scenes,
 #            100 queries, the default training, PRM* too (hours). --queries, --epochs and --no-prmstar shrink
 #            the full run (the settings are written into suite.md). --report only rewrites results.json and
 #            suite.md from the scenes done so far. --scenes runs only those scenes (labels of
-#            suite_scenes.sh); --out writes elsewhere than benchmarks/results/suite (a full-size run beside the
+#            suite_scenes.sh); --modes trains only these loss modes (full always; the ablations' mpc planners
+#            need theirs: `--modes full` runs guided and mpc on full beside the baselines at a quarter of the
+#            training); --out writes elsewhere than benchmarks/results/suite (a full-size run beside the
 #            committed smaller one).
 set -euo pipefail
 all_args="$*"
-quick=0 fresh=0 queries_arg="" epochs_arg="" prmstar=1 report=0 only="" out=""
+quick=0 fresh=0 queries_arg="" epochs_arg="" prmstar=1 report=0 only="" out="" modes="full,pde,roadmap,eikonal"
 usage() {
-  echo "usage: $0 [--quick] [--fresh] [--queries N] [--epochs E] [--no-prmstar] [--report] [--scenes L,...] [--out DIR]" >&2
+  echo "usage: $0 [--quick] [--fresh] [--queries N] [--epochs E] [--no-prmstar] [--report] [--scenes L,...] [--modes M,...] [--out DIR]" >&2
   exit 2
 }
 while [ $# -gt 0 ]; do
@@ -29,6 +31,7 @@ while [ $# -gt 0 ]; do
     --no-prmstar) prmstar=0 ;;
     --report) report=1 ;;
     --scenes) only=${2:?}; shift ;;
+    --modes) modes=${2:?}; shift ;;
     --out) out=${2:?}; shift ;;
     *) usage ;;
   esac
@@ -57,7 +60,18 @@ if [ -n "$only" ]; then
 fi
 [ -n "$queries_arg" ] && queries=$queries_arg
 [ -n "$epochs_arg" ] && train_args="--epochs $epochs_arg"
-planners="HNTFields,HNTFields-mpc,HNTFields-mpc@pde,HNTFields-mpc@roadmap,HNTFields-mpc@eikonal,RRTConnect,LazyPRM,FMM"
+ablations=()
+IFS=, read -r -a chosen_modes <<< "$modes"
+for mode in "${chosen_modes[@]}"; do
+  case $mode in
+    full) ;;
+    pde|roadmap|eikonal) ablations+=("$mode") ;;
+    *) echo "--modes: unknown loss mode '$mode' (full, pde, roadmap or eikonal)" >&2; exit 2 ;;
+  esac
+done
+planners="HNTFields,HNTFields-mpc"
+for mode in "${ablations[@]}"; do planners="$planners,HNTFields-mpc@$mode"; done
+planners="$planners,RRTConnect,LazyPRM,FMM"
 # PRM* optimises until the limit: 10 s for every query, so only the full run has it.
 [ $quick -eq 1 ] || [ $prmstar -eq 0 ] || planners="$planners,PRMstar"
 for entry in "${scenes[@]}"; do
@@ -69,7 +83,7 @@ for entry in "${scenes[@]}"; do
     continue
   fi
   extra=()
-  for mode in full pde roadmap eikonal; do
+  for mode in full "${ablations[@]}"; do
     key=$(suite_model_key "$scene" "$mode" "$train_args")
     model=$cache/$key.hnt
     if [ ! -f "$model" ]; then
