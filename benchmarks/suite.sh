@@ -65,7 +65,7 @@ IFS=, read -r -a chosen_modes <<< "$modes"
 for mode in "${chosen_modes[@]}"; do
   case $mode in
     full) ;;
-    pde|roadmap|eikonal) ablations+=("$mode") ;;
+    pde|roadmap|eikonal) [[ " ${ablations[*]} " == *" $mode "* ]] || ablations+=("$mode") ;;
     *) echo "--modes: unknown loss mode '$mode' (full, pde, roadmap or eikonal)" >&2; exit 2 ;;
   esac
 done

@@ -4,13 +4,15 @@
 # a suite.sh run with the same training arguments. Writes OUT.json and OUT.md.
 # Usage: benchmarks/suite_fields.sh SUITE_DIR OUT [TRAIN_ARGS]   (from the repository root; OMPL_HNT_BUILD as in suite.sh)
 set -euo pipefail
-suite_dir=${1:?usage: $0 SUITE_DIR OUT [TRAIN_ARGS]} out=${2:?usage: $0 SUITE_DIR OUT [TRAIN_ARGS]} train_args=${3:-}
+[ $# -ge 2 ] || { echo "usage: $0 SUITE_DIR OUT [TRAIN_ARGS]" >&2; exit 2; }
+suite_dir=$1 out=$2 train_args=${3:-}
 bin=${OMPL_HNT_BUILD:-build}
 # shellcheck disable=SC2034  # read by suite_scenes.sh
 data=${OMPL_HNT_DATA:-../shared/data/movingai_hog2}
 source "$(dirname "$0")/suite_scenes.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+# shellcheck disable=SC2154  # set by suite_scenes.sh
 for entry in "${suite_scenes[@]}"; do
   read -r label scene <<< "$entry"
   model=$bin/suite-models/$(suite_model_key "$scene" full "$train_args").hnt
