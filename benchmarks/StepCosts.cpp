@@ -122,8 +122,9 @@ int main(int argc, char** argv)
     }
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& [spec, blocks] : std::vector<std::pair<std::string, std::uint32_t>>{
-             {"gen:rooms2d?rows=3&cols=3&seed=1", 3},
              {"gen:rooms2d?rows=3&cols=3&seed=1", 1},
+             {"gen:rooms2d?rows=3&cols=3&seed=1", 3},
+             {"gen:building3d?floors=2&rows=2&cols=2&seed=1", 1},
              {"gen:building3d?floors=2&rows=2&cols=2&seed=1", 3}})
     {
         std::fprintf(stderr, "measuring %s, %u blocks\n", spec.c_str(), blocks);

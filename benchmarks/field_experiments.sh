@@ -3,11 +3,11 @@
 # benchmarks/results/NAME.json and NAME.md. Each line of a configuration file: a label, then `ompl-hnt train`
 # arguments (EPOCHS unless they name --epochs). Usage (from the repository root after scripts/setup):
 #   benchmarks/field_experiments.sh [SCENE] [EPOCHS] [CONFIGS] [NAME]
-# defaults: the 3x3 rooms, 50 epochs (the default training), benchmarks/field_modes.configs, field
+# defaults: the 3x3 rooms, 100 epochs (the default training), benchmarks/field_modes.configs, field
 # (benchmarks/field_sweep.configs with 60 epochs and NAME field_sweep is the architecture/schedule sweep).
 set -euo pipefail
 scene=${1:-"gen:rooms2d?rows=3&cols=3&seed=1"}
-epochs=${2:-50}
+epochs=${2:-100}
 config_file=${3:-benchmarks/field_modes.configs}
 out=benchmarks/results/${4:-field}
 ompl_hnt=${OMPL_HNT:-build/ompl-hnt}

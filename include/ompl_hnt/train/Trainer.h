@@ -27,10 +27,10 @@ namespace ompl_hnt
         TrainingMode mode = TrainingMode::Full;
         LossWeights weights;
         std::size_t batch = 2000;
-        /// Passes over the dataset: 50 = 5,000 steps of the default 200,000 pairs, about 4 minutes on 2
-        /// cores; with sigma 1, twice the steps of 25 lifted direction agreement by 9-16 points on three
-        /// scenes (benchmarks/results/field_steps*.md)
-        std::size_t epochs = 50;
+        /// Passes over the dataset: 100 = 10,000 steps of the default 200,000 pairs, under 5 minutes on 2
+        /// cores with the default single block; more steps have helped at every count measured
+        /// (benchmarks/results/field_steps*.md, field_long.md, field_blocks*.md)
+        std::size_t epochs = 100;
         double learningRate = 1e-3;  ///< AdamW, cosine-decayed to a tenth over the run
         double weightDecay = 1e-4;
         double timeBudget = 0;        ///< seconds; 0 = none. Stops cleanly after the step that crosses it
