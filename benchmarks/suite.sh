@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The benchmark suite (DESIGN.md section 5) over generated and real scenes: per scene it trains the models it
-# needs (full, pde, roadmap, eikonal; cached by a hash of scene + settings in build/suite-models/: delete it
-# after changing the trainer), runs every
+# needs (full, pde, roadmap, eikonal; cached in build/suite-models/ by a hash of scene, settings and the
+# training's defaults: delete it after a change to the trainer that keeps its defaults), runs every
 # planner on the same queries in one `ompl-hnt bench` process, and keeps OMPL's log. A scene whose results
 # exist is skipped, so an interrupted run resumes where it stopped. Writes benchmarks/results/suite/
 # (SCENE.log, SCENE.json), results.json and suite.md.
