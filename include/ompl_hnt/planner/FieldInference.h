@@ -34,14 +34,17 @@ namespace ompl_hnt
     struct InferenceOptions
     {
         Inference inference = Inference::Guided;
-        std::size_t samples = 8;     ///< K sampled action sequences per MPC step
-        std::size_t horizon = 3;     ///< H actions per sequence
-        double step = 0;             ///< longest action; 0: 1.5% of the scene's longest side
-        double noise = 0.6;          ///< std-dev of action noise, times step
-        double temperature = 0.3;    ///< softmax temperature, in units of step (T is in length units)
-        std::size_t patience = 2;    ///< MPC steps without a better T before falling back
-        std::size_t maxSteps = 600;  ///< MPC (or gradient) steps per query and front
-        bool shortcut = true;        ///< greedy straight-line shortcutting of the final path
+        std::size_t samples = 8;   ///< K sampled action sequences per MPC step
+        std::size_t horizon = 3;   ///< H actions per sequence
+        double step = 0;           ///< longest action; 0: 1.5% of the scene's longest side
+        double noise = 0.6;        ///< std-dev of action noise, times step
+        double temperature = 0.3;  ///< softmax temperature, in units of step (T is in length units)
+        std::size_t patience = 2;  ///< MPC steps without a better T before falling back
+        /// MPC (or gradient) steps per query and front. 5000: on the big maps pure-field mpc ran out of
+        /// 600 steps while its fronts still searched (64room_000 42 % solved, 80 % with 5000;
+        /// benchmarks/results/mpc_steps.md); guided walks rarely need 600, and a failure costs more time
+        std::size_t maxSteps = 5000;
+        bool shortcut = true;  ///< greedy straight-line shortcutting of the final path
         std::uint64_t seed = 1;
 
         /** \brief Throws ArgumentError on a value out of range. */
