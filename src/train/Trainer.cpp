@@ -13,6 +13,24 @@
 
 namespace ompl_hnt
 {
+    namespace
+    {
+        // Each thread's share of a batch goes through the network in pieces of this many pairs: a piece's
+        // layer arrays (under a megabyte) stay in the core's cache, where a thousand pairs' did not, and a
+        // step is about a fifth faster (benchmarks/results/field.md, "Pieces of 100 pairs"). The gradient
+        // is the same sum, only added in another order.
+        constexpr std::size_t kPiece = 100;
+
+        void addScaled(LossTerms& to, const LossTerms& from, double share)
+        {
+            to.total += from.total * share;
+            to.eikonal += from.eikonal * share;
+            to.td += from.td * share;
+            to.normal += from.normal * share;
+            to.roadmap += from.roadmap * share;
+        }
+    }  // namespace
+
     void TrainerOptions::check() const
     {
         if (batch < 1 || epochs < 1)
@@ -127,24 +145,22 @@ namespace ompl_hnt
                     partTerms[kk] = {};
                     if (size == 0)
                         continue;
-                    fill(order, from, size, parts[kk]);
-                    const double share = static_cast<double>(size) / static_cast<double>(count);
-                    const LossTerms terms =
-                        evaluateLoss(net, parts[kk], mode, options_.weights, work[kk], &grads[kk], share);
-                    partTerms[kk] = {terms.total * share, terms.eikonal * share, terms.td * share,
-                                     terms.normal * share, terms.roadmap * share};
+                    for (std::size_t at = 0; at < size; at += kPiece)
+                    {
+                        const std::size_t piece = std::min(kPiece, size - at);
+                        fill(order, from + at, piece, parts[kk]);
+                        const double share = static_cast<double>(piece) / static_cast<double>(count);
+                        addScaled(
+                            partTerms[kk],
+                            evaluateLoss(net, parts[kk], mode, options_.weights, work[kk], &grads[kk], share),
+                            share);
+                    }
                 }
                 LossTerms terms;
                 for (int k = 1; k < threads; ++k)
                     grads[0] += grads[static_cast<std::size_t>(k)];
                 for (const LossTerms& part : partTerms)
-                {
-                    terms.total += part.total;
-                    terms.eikonal += part.eikonal;
-                    terms.td += part.td;
-                    terms.normal += part.normal;
-                    terms.roadmap += part.roadmap;
-                }
+                    addScaled(terms, part, 1);
                 if (!std::isfinite(terms.total) || !grads[0].allFinite() ||
                     (running > 0 && terms.total > options_.divergenceFactor * running))
                 {

@@ -22,9 +22,10 @@ namespace ompl_hnt::nn
         OutputForm output = OutputForm::InverseSigmoid;
         std::uint32_t dimension = 2;     ///< configuration-space dimension d
         std::uint32_t frequencies = 64;  ///< random Fourier features per endpoint (width = 2 x this)
-        /// Gated residual blocks of the encoder. 1: a step costs 25-27 ms instead of 41-52 ms, so the
-        /// same training time fits twice the steps, and 10,000 steps of one block beat 5,000 of three on all
-        /// three measured scenes (direction agreement +5 to +9 points; benchmarks/results/field_blocks*.md)
+        /// Gated residual blocks of the encoder. 1: each block adds 7-11 ms to a step
+        /// (benchmarks/results/step_costs.md), so one trains twice the steps of three in the same time, and
+        /// 10,000 steps of one beat 5,000 of three on all three measured scenes (direction agreement +5 to
+        /// +9 points; benchmarks/results/field_blocks*.md)
         std::uint32_t blocks = 1;
         std::uint32_t headWidth = 64;  ///< hidden width of the head
         /// Std-dev of the Fourier frequencies (normalised coordinates). 1: at 5,000 steps the better
