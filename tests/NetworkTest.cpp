@@ -136,8 +136,10 @@ TEST(Layers, GatePassesFiniteDifferences)
         return probe(out, adj);
     };
     f();
-    Dual<double> dU, dV;  // the first gate writes them: no zero fill
-    gateBackward(a, U, V, adj, da, dU, dV, false);
+    Dual<double> dU, dV;
+    dU.setZero(3, 4, 2);
+    dV.setZero(3, 4, 2);
+    gateBackward(a, U, V, adj, da, dU, dV);
     expectGradient(f, a.value, da.value, 1e-6, "a");
     expectGradient(f, a.tangents, da.tangents, 1e-6, "a tangents");
     expectGradient(f, U.value, dU.value, 1e-6, "U");
@@ -146,11 +148,6 @@ TEST(Layers, GatePassesFiniteDifferences)
     expectGradient(f, V.tangents, dV.tangents, 1e-6, "V tangents");
     expectGradient(f, h.value, adj.value, 1e-6, "residual");  // the residual passes adjoints on unchanged
     expectGradient(f, h.tangents, adj.tangents, 1e-6, "residual tangents");
-    // Later gates add theirs to what is there.
-    Dual<double> dU2 = dU, dV2 = dV;
-    gateBackward(a, U, V, adj, da, dU2, dV2, true);
-    EXPECT_TRUE(dU2.value.isApprox(2 * dU.value) && dU2.tangents.isApprox(2 * dU.tangents));
-    EXPECT_TRUE(dV2.value.isApprox(2 * dV.value) && dV2.tangents.isApprox(2 * dV.tangents));
 }
 
 class NetworkGradients : public ::testing::TestWithParam<std::uint32_t>

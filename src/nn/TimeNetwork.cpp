@@ -303,11 +303,14 @@ namespace ompl_hnt::nn
     template <typename S>
     void TimeNetwork<S>::encodeBackward(Encoder& e, Dual<S>& de, Workspace& w, Vector<S>& grad) const
     {
+        const Eigen::Index W = architecture_.width(), B = de.batch(), K = de.directions();
+        w.dU.setZero(W, B, K);
+        w.dV.setZero(W, B, K);
         // dh: the adjoint of h[l+1], then h[l]'s (the residual passes it on, the block's input adds to it)
         Dual<S>& dh = de;
         for (std::size_t l = architecture_.blocks; l-- > 0;)
         {
-            gateBackward(e.a[l], e.U, e.V, dh, w.da, w.dU, w.dV, l + 1 < architecture_.blocks);
+            gateBackward(e.a[l], e.U, e.V, dh, w.da, w.dU, w.dV);
             tanhBackward(e.pa[l], e.a[l], w.da, w.dpa);
             denseBackward(view(blockW_[l]), e.h[l], w.dpa, view(grad, blockW_[l]),
                           view(grad, blockB_[l]).col(0), l > 0 ? &dh : nullptr);

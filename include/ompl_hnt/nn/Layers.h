@@ -75,29 +75,15 @@ namespace ompl_hnt::nn
                 a.value.array() * U.tangent(k).array() + (1 - a.value.array()) * V.tangent(k).array();
     }
 
-    /** \brief Writes da; accumulates (+=) into dU and dV, or writes them when not \e accumulate (the
-        backward pass's first gate, which so spares zero-filling two multi-megabyte arrays). The residual
-        stream's adjoint is dOut itself. */
+    /** \brief Writes da; accumulates (+=) into dU and dV (the residual stream's adjoint is dOut itself). */
     template <typename S>
     void gateBackward(const Dual<S>& a, const Dual<S>& U, const Dual<S>& V, const Dual<S>& dOut, Dual<S>& da,
-                      Dual<S>& dU, Dual<S>& dV, bool accumulate)
+                      Dual<S>& dU, Dual<S>& dV)
     {
-        auto put = [accumulate](auto&& to, const auto& from)
-        {
-            if (accumulate)
-                to += from;
-            else
-                to = from;
-        };
-        if (!accumulate)
-        {
-            dU.resize(a.value.rows(), a.batch(), a.directions());
-            dV.resize(a.value.rows(), a.batch(), a.directions());
-        }
         da.value = dOut.value.array() * (U.value - V.value).array();
         da.tangents.resize(dOut.tangents.rows(), dOut.tangents.cols());
-        put(dU.value.array(), dOut.value.array() * a.value.array());
-        put(dV.value.array(), dOut.value.array() * (1 - a.value.array()));
+        dU.value.array() += dOut.value.array() * a.value.array();
+        dV.value.array() += dOut.value.array() * (1 - a.value.array());
         for (Eigen::Index k = 0; k < a.directions(); ++k)
         {
             const auto dk = dOut.tangent(k).array();
@@ -105,8 +91,8 @@ namespace ompl_hnt::nn
             da.tangent(k).array() = dk * (U.value - V.value).array();
             dU.value.array() += dk * a.tangent(k).array();
             dV.value.array() -= dk * a.tangent(k).array();
-            put(dU.tangent(k).array(), dk * a.value.array());
-            put(dV.tangent(k).array(), dk * (1 - a.value.array()));
+            dU.tangent(k).array() += dk * a.value.array();
+            dV.tangent(k).array() += dk * (1 - a.value.array());
         }
     }
 }  // namespace ompl_hnt::nn

@@ -42,7 +42,8 @@ namespace ompl_hnt
         std::size_t patience = 2;  ///< MPC steps without a better T before falling back
         /// MPC (or gradient) steps per query and front. 5000: on the big maps pure-field mpc ran out of
         /// 600 steps while its fronts still searched (64room_000 42 % solved, 80 % with 5000;
-        /// benchmarks/results/mpc_steps.md); guided walks rarely need 600, and a failure costs more time
+        /// benchmarks/results/mpc_steps.md); guided walks on the suite never used 600 (the same paths), and a
+        /// failed mpc query costs more time
         std::size_t maxSteps = 5000;
         bool shortcut = true;  ///< greedy straight-line shortcutting of the final path
         std::uint64_t seed = 1;
