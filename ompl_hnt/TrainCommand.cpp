@@ -95,6 +95,9 @@ namespace ompl_hnt::cli
             ->check(CLI::Range(1, 1000000));
         cmd->add_option("--lr", o->pipeline.trainer.learningRate, "AdamW learning rate")
             ->capture_default_str();
+        cmd->add_option("--lr-end", o->pipeline.trainer.finalRateShare,
+                        "Share of --lr where the cosine schedule ends, in (0, 1]")
+            ->capture_default_str();
         cmd->add_option("--time-budget", o->pipeline.trainer.timeBudget,
                         "Stop after this many seconds (0: none)")
             ->capture_default_str();

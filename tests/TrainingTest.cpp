@@ -131,6 +131,12 @@ TEST(Trainer, BadInputIsRefused)
             *weight = value;
             EXPECT_THROW(Trainer(s.data, Normalisation::of(s.scene->bounds()), bad), ArgumentError);
         }
+    for (const double share : {0.0, 1.5, std::nan("")})
+    {
+        bad = s.options(1);
+        bad.finalRateShare = share;
+        EXPECT_THROW(Trainer(s.data, Normalisation::of(s.scene->bounds()), bad), ArgumentError);
+    }
     bad = s.options(1);
     bad.weights.tdStep = 0;
     EXPECT_THROW(Trainer(s.data, Normalisation::of(s.scene->bounds()), bad), ArgumentError);

@@ -38,6 +38,9 @@ namespace ompl_hnt
         if (!(learningRate > 0) || !std::isfinite(learningRate))
             throw ArgumentError("trainer: the learning rate must be > 0, got " +
                                 std::to_string(learningRate));
+        if (!(finalRateShare > 0) || !(finalRateShare <= 1))
+            throw ArgumentError("trainer: the final learning-rate share must be in (0, 1], got " +
+                                std::to_string(finalRateShare));
         if (!(boundsFirst >= 0) || !(boundsFirst < 1))
             throw ArgumentError("trainer: the bounds-first share of epochs must be in [0, 1)");
         if (!(weightDecay >= 0) || !(timeBudget >= 0) || !(divergenceFactor > 1) || threads < 0)
@@ -180,12 +183,12 @@ namespace ompl_hnt
                 restored = false;
                 running = running < 0 ? terms.total : 0.95 * running + 0.05 * terms.total;
                 lastGood = p;
-                // AdamW with a cosine schedule down to a tenth of the rate.
                 ++t;
-                const double progressShare = static_cast<double>(t) / static_cast<double>(total);
-                const auto lr =
-                    static_cast<float>(options_.learningRate * lrScale *
-                                       (0.1 + 0.45 * (1 + std::cos(3.141592653589793 * progressShare))));
+                const double progressShare = static_cast<double>(t) / static_cast<double>(total),
+                             end = options_.finalRateShare;
+                const auto lr = static_cast<float>(
+                    options_.learningRate * lrScale *
+                    (end + (1 - end) * 0.5 * (1 + std::cos(3.141592653589793 * progressShare))));
                 constexpr float b1 = 0.9f, b2 = 0.999f, eps = 1e-8f;
                 const V& g = grads[0];
                 m = b1 * m + (1 - b1) * g;

@@ -31,7 +31,8 @@ namespace ompl_hnt
         /// cores with the default single block; more steps have helped at every count measured
         /// (benchmarks/results/field_steps*.md, field_long.md, field_blocks*.md)
         std::size_t epochs = 100;
-        double learningRate = 1e-3;  ///< AdamW, cosine-decayed to a tenth over the run
+        double learningRate = 1e-3;   ///< AdamW, cosine-decayed to learningRate * finalRateShare over the run
+        double finalRateShare = 0.1;  ///< in (0, 1]: where the cosine schedule ends
         double weightDecay = 1e-4;
         double timeBudget = 0;        ///< seconds; 0 = none. Stops cleanly after the step that crosses it
         std::uint64_t seed = 1;       ///< batch order
