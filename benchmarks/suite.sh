@@ -6,20 +6,22 @@
 # exist is skipped, so an interrupted run resumes where it stopped. Writes benchmarks/results/suite/
 # (SCENE.log, SCENE.json), results.json and suite.md.
 # Usage: benchmarks/suite.sh [--quick] [--fresh] [--queries N] [--epochs E] [--no-prmstar] [--report]
-#                             [--scenes LABEL,...] [--modes MODE,...] [--out DIR]   (from the repository root, after scripts/setup)
+#                             [--scenes LABEL,...] [--modes MODE,...] [--planners P,...] [--out DIR]   (from the repository root, after scripts/setup)
 #   --quick: 2 scenes, 20 queries, 5 epochs (500 steps), no PRM* (about 5 minutes on 2 cores); default: all scenes,
 #            100 queries, the default training, PRM* too (hours). --queries, --epochs and --no-prmstar shrink
 #            the full run (the settings are written into suite.md). --report only rewrites results.json and
 #            suite.md from the scenes done so far. --scenes runs only those scenes (labels of
 #            suite_scenes.sh); --modes trains only these loss modes (full always; the ablations' mpc planners
 #            need theirs: `--modes full` runs guided and mpc on full beside the baselines at a quarter of the
-#            training); --out writes elsewhere than benchmarks/results/suite (a full-size run beside the
+#            training); --planners runs only these (names as `ompl-hnt bench --planners` takes them, e.g.
+#            HNTFields-mpc,HNTFields-mpc@roadmap,FMM: the ablations without the baselines' hours); --out writes elsewhere than benchmarks/results/suite (a full-size run beside the
 #            committed smaller one).
 set -euo pipefail
 all_args="$*"
 quick=0 fresh=0 queries_arg="" epochs_arg="" prmstar=1 report=0 only="" out="" modes="full,pde,roadmap,eikonal"
+planners_arg=""
 usage() {
-  echo "usage: $0 [--quick] [--fresh] [--queries N] [--epochs E] [--no-prmstar] [--report] [--scenes L,...] [--modes M,...] [--out DIR]" >&2
+  echo "usage: $0 [--quick] [--fresh] [--queries N] [--epochs E] [--no-prmstar] [--report] [--scenes L,...] [--modes M,...] [--planners P,...] [--out DIR]" >&2
   exit 2
 }
 while [ $# -gt 0 ]; do
@@ -32,6 +34,7 @@ while [ $# -gt 0 ]; do
     --report) report=1 ;;
     --scenes) only=${2:?}; shift ;;
     --modes) modes=${2:?}; shift ;;
+    --planners) planners_arg=${2:?}; shift ;;
     --out) out=${2:?}; shift ;;
     *) usage ;;
   esac
@@ -74,6 +77,7 @@ for mode in "${ablations[@]}"; do planners="$planners,HNTFields-mpc@$mode"; done
 planners="$planners,RRTConnect,LazyPRM,FMM"
 # PRM* optimises until the limit: 10 s for every query, so only the full run has it.
 [ $quick -eq 1 ] || [ $prmstar -eq 0 ] || planners="$planners,PRMstar"
+[ -z "$planners_arg" ] || planners=$planners_arg
 for entry in "${scenes[@]}"; do
   [ $report -eq 1 ] && break
   read -r label scene <<< "$entry"
