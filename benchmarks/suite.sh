@@ -14,8 +14,8 @@
 #            suite_scenes.sh); --modes trains only these loss modes (full always; the ablations' mpc planners
 #            need theirs: `--modes full` runs guided and mpc on full beside the baselines at a quarter of the
 #            training); --planners runs only these (names as `ompl-hnt bench --planners` takes them, e.g.
-#            HNTFields-mpc,HNTFields-mpc@roadmap,FMM: the ablations without the baselines' hours); --out writes elsewhere than benchmarks/results/suite (a full-size run beside the
-#            committed smaller one).
+#            HNTFields-mpc,HNTFields-mpc@roadmap,FMM: the ablations without the baselines' hours); --out
+#            writes elsewhere than benchmarks/results/suite (a full-size run beside the committed smaller one).
 set -euo pipefail
 all_args="$*"
 quick=0 fresh=0 queries_arg="" epochs_arg="" prmstar=1 report=0 only="" out="" modes="full,pde,roadmap,eikonal"
