@@ -148,6 +148,11 @@ TEST(Layers, GatePassesFiniteDifferences)
     expectGradient(f, V.tangents, dV.tangents, 1e-6, "V tangents");
     expectGradient(f, h.value, adj.value, 1e-6, "residual");  // the residual passes adjoints on unchanged
     expectGradient(f, h.tangents, adj.tangents, 1e-6, "residual tangents");
+    // Every block's gate adds its adjoints to what is there (the encoder zero-fills them once).
+    Dual<double> dU2 = dU, dV2 = dV;
+    gateBackward(a, U, V, adj, da, dU2, dV2);
+    EXPECT_TRUE(dU2.value.isApprox(2 * dU.value) && dU2.tangents.isApprox(2 * dU.tangents));
+    EXPECT_TRUE(dV2.value.isApprox(2 * dV.value) && dV2.tangents.isApprox(2 * dV.tangents));
 }
 
 class NetworkGradients : public ::testing::TestWithParam<std::uint32_t>
