@@ -98,6 +98,10 @@ namespace ompl_hnt::cli
         cmd->add_option("--lr-end", o->pipeline.trainer.finalRateShare,
                         "Share of --lr where the cosine schedule ends, in (0, 1]")
             ->capture_default_str();
+        cmd->add_option("--average", o->pipeline.trainer.weightAverage,
+                        "Decay of a moving average of the weights that the model keeps, in [0, 1) (0: the "
+                        "last step's)")
+            ->capture_default_str();
         cmd->add_option("--time-budget", o->pipeline.trainer.timeBudget,
                         "Stop after this many seconds (0: none)")
             ->capture_default_str();

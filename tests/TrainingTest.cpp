@@ -5,6 +5,7 @@
 
 #include "TestUtil.h"
 #include "ompl_hnt/Error.h"
+#include "ompl_hnt/field/FastMarching.h"
 #include "ompl_hnt/nn/TimeField.h"
 #include "ompl_hnt/roadmap/PairGenerator.h"
 #include "ompl_hnt/train/Evaluation.h"
@@ -89,6 +90,25 @@ TEST(Trainer, LossFallsAndTheTrainedFieldBeatsAnUntrainedOne)
     EXPECT_LT(std::abs(std::log(after.all.medianGradientRatio)), 0.5);
 }
 
+TEST(Evaluation, TheGroundTruthAgreesWithItselfAndBadShapesAreRefused)
+{
+    Small s;
+    const FastMarching fm(*s.field, defaultFmmResolution(*s.scene));
+    const TimePredictor fmm = fastMarchingPredictor(fm);
+    const FieldEvaluation e = evaluatePredictor(fmm, *s.field, 60, 6);
+    EXPECT_EQ(e.all.pairs, 60u);
+    EXPECT_EQ(e.all.medianRelativeError, 0.0);
+    EXPECT_EQ(e.all.directionAgreement, 1.0);
+    EXPECT_LT(e.all.straightLineAgreement, 1.0);
+    const TimePredictor truncated = [&](const Eigen::MatrixXd& starts, const Eigen::VectorXd& goal,
+                                        Eigen::VectorXd& T, Eigen::MatrixXd& grad)
+    {
+        fmm(starts, goal, T, grad);
+        T.conservativeResize(T.size() - 1);
+    };
+    EXPECT_THROW(evaluatePredictor(truncated, *s.field, 60, 6), ArgumentError);
+}
+
 TEST(Trainer, OneThreadIsReproducible)
 {
     Small s;
@@ -98,6 +118,23 @@ TEST(Trainer, OneThreadIsReproducible)
     Trainer(s.data, Normalisation::of(s.scene->bounds()), o).train(a);
     Trainer(s.data, Normalisation::of(s.scene->bounds()), o).train(b);
     EXPECT_EQ(a.parameters(), b.parameters());
+}
+
+TEST(Trainer, WeightAverageBlendsTheStepsWeightsWithTheWarmUp)
+{
+    Small s;
+    TrainerOptions o = s.options(1);
+    o.threads = 1;
+    o.batch = s.data->size();  // one step
+    nn::TimeNetwork<float> initial(Small::architecture()), plain = initial, averaged = initial;
+    Trainer(s.data, Normalisation::of(s.scene->bounds()), o).train(plain);
+    o.weightAverage = 0.5;
+    Trainer(s.data, Normalisation::of(s.scene->bounds()), o).train(averaged);
+    // After step 1 the warm-up keeps min(0.5, 2 / 11) of the initial weights.
+    const float keep = 2.0f / 11.0f;
+    const nn::Vector<float> expected = keep * initial.parameters() + (1 - keep) * plain.parameters();
+    EXPECT_FALSE(averaged.parameters().isApprox(plain.parameters(), 1e-4f));
+    EXPECT_TRUE(averaged.parameters().isApprox(expected, 1e-6f));
 }
 
 TEST(Trainer, DivergenceRollsBackAndTimeBudgetStops)
@@ -135,6 +172,12 @@ TEST(Trainer, BadInputIsRefused)
     {
         bad = s.options(1);
         bad.finalRateShare = share;
+        EXPECT_THROW(Trainer(s.data, Normalisation::of(s.scene->bounds()), bad), ArgumentError);
+    }
+    for (const double decay : {-0.1, 1.0, std::nan("")})
+    {
+        bad = s.options(1);
+        bad.weightAverage = decay;
         EXPECT_THROW(Trainer(s.data, Normalisation::of(s.scene->bounds()), bad), ArgumentError);
     }
     bad = s.options(1);

@@ -53,6 +53,22 @@ namespace ompl_hnt
         }
     }  // namespace
 
+    TimePredictor fastMarchingPredictor(const FastMarching& fm)
+    {
+        return [&fm](const Eigen::MatrixXd& starts, const Eigen::VectorXd& goal, Eigen::VectorXd& T,
+                     Eigen::MatrixXd& grad)
+        {
+            const TimeGrid times = *fm.solve(goal);
+            T.resize(starts.cols());
+            grad.resize(starts.rows(), starts.cols());
+            for (Eigen::Index k = 0; k < starts.cols(); ++k)
+            {
+                T[k] = times.time(starts.col(k));
+                grad.col(k) = times.gradient(starts.col(k));
+            }
+        };
+    }
+
     FieldEvaluation evaluateField(const TimeField& field, const SpeedField& speed, std::size_t pairs,
                                   std::size_t goals, std::uint64_t seed)
     {
@@ -61,6 +77,17 @@ namespace ompl_hnt
         if (fb.dimension() != scene.dimension() || !fb.lo().isApprox(scene.bounds().lo()) ||
             !fb.hi().isApprox(scene.bounds().hi()))
             throw ArgumentError("the model was trained for other bounds than scene '" + scene.name() + "'");
+        return evaluatePredictor(
+            [&](const Eigen::MatrixXd& starts, const Eigen::VectorXd& goal, Eigen::VectorXd& T,
+                Eigen::MatrixXd& grad)
+            { field.timesAndGradients(starts, goal.replicate(1, starts.cols()), T, &grad, nullptr); },
+            speed, pairs, goals, seed);
+    }
+
+    FieldEvaluation evaluatePredictor(const TimePredictor& predict, const SpeedField& speed,
+                                      std::size_t pairs, std::size_t goals, std::uint64_t seed)
+    {
+        const Scene& scene = speed.scene();
         if (pairs == 0 || goals == 0)
             throw ArgumentError("evaluation needs at least one pair and one goal");
         goals = std::min(goals, pairs);
@@ -82,8 +109,9 @@ namespace ompl_hnt
             }
             Eigen::VectorXd T;
             Eigen::MatrixXd grad;
-            field.timesAndGradients(starts, goal.replicate(1, static_cast<Eigen::Index>(count)), T, &grad,
-                                    nullptr);
+            predict(starts, goal, T, grad);
+            if (T.size() != starts.cols() || grad.rows() != starts.rows() || grad.cols() != starts.cols())
+                throw ArgumentError("evaluation: the predictor returned other shapes than its starts'");
             for (Eigen::Index k = 0; k < starts.cols(); ++k)
             {
                 const double t = truth.time(starts.col(k));

@@ -41,6 +41,9 @@ namespace ompl_hnt
         if (!(finalRateShare > 0) || !(finalRateShare <= 1))
             throw ArgumentError("trainer: the final learning-rate share must be in (0, 1], got " +
                                 std::to_string(finalRateShare));
+        if (!(weightAverage >= 0) || !(weightAverage < 1))
+            throw ArgumentError("trainer: the weight-average decay must be in [0, 1), got " +
+                                std::to_string(weightAverage));
         if (!(boundsFirst >= 0) || !(boundsFirst < 1))
             throw ArgumentError("trainer: the bounds-first share of epochs must be in [0, 1)");
         if (!(weightDecay >= 0) || !(timeBudget >= 0) || !(divergenceFactor > 1) || threads < 0)
@@ -101,7 +104,7 @@ namespace ompl_hnt
 
         using V = nn::Vector<float>;
         V& p = net.parameters();
-        V m = V::Zero(p.size()), v = V::Zero(p.size()), lastGood = p;
+        V m = V::Zero(p.size()), v = V::Zero(p.size()), lastGood = p, average = p;
         V decay(p.size());
         for (Eigen::Index i = 0; i < p.size(); ++i)
             decay[i] = net.decayMask()[static_cast<std::size_t>(i)] ? 1.0f : 0.0f;
@@ -197,6 +200,14 @@ namespace ompl_hnt
                             c2 = 1 - std::pow(b2, static_cast<float>(t));
                 p.array() -= lr * ((m.array() / c1) / ((v.array() / c2).sqrt() + eps) +
                                    static_cast<float>(options_.weightDecay) * decay.array() * p.array());
+                if (options_.weightAverage > 0)
+                {
+                    // The warm-up keeps the random initial weights from lingering in the average.
+                    const auto keep = static_cast<float>(
+                        std::min(options_.weightAverage,
+                                 (1.0 + static_cast<double>(t)) / (10.0 + static_cast<double>(t))));
+                    average = keep * average + (1 - keep) * p;
+                }
                 report.steps = t;
                 report.lastTerms = terms;
                 report.finalLoss = terms.total;
@@ -225,6 +236,8 @@ namespace ompl_hnt
                 start += std::chrono::steady_clock::now() - before;
             }
         }
+        if (options_.weightAverage > 0 && t > 0)
+            p = average;
         report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         report.stepMilliseconds =
             report.steps ? 1000.0 * report.seconds / static_cast<double>(report.steps) : 0.0;

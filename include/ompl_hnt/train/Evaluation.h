@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 
 #include "ompl_hnt/field/SpeedField.h"
@@ -24,6 +25,22 @@ namespace ompl_hnt
     {
         FieldAccuracy all, near, far;
     };
+
+    /** \brief A time field under test: \e times (one per column of \e starts) and \e gradients (d x n, grad T
+        at each start) toward \e goal. */
+    using TimePredictor = std::function<void(const Eigen::MatrixXd& starts, const Eigen::VectorXd& goal,
+                                             Eigen::VectorXd& times, Eigen::MatrixXd& gradients)>;
+
+    class FastMarching;
+
+    /** \brief Fast marching from each goal on \e fm's grid as a predictor (\e fm must outlive it). */
+    TimePredictor fastMarchingPredictor(const FastMarching& fm);
+
+    /** \brief evaluateField's pairs and measures for any predictor (another FMM grid, say, to see how well
+        the ground truth agrees with itself). */
+    FieldEvaluation evaluatePredictor(const TimePredictor& predict, const SpeedField& speed,
+                                      std::size_t pairs = 200, std::size_t goals = 20,
+                                      std::uint64_t seed = 7);
 
     /** \brief Random free pairs (clearance > d_min): \e goals goals, each with pairs / goals starts
         reachable from it, so only \e goals FMM solves are needed (default resolution). Throws

@@ -33,6 +33,9 @@ namespace ompl_hnt
         std::size_t epochs = 100;
         double learningRate = 1e-3;   ///< AdamW, cosine-decayed to learningRate * finalRateShare over the run
         double finalRateShare = 0.1;  ///< in (0, 1]: where the cosine schedule ends
+        /// In [0, 1): the decay of an exponential moving average of the weights, which the network gets at
+        /// the end instead of the last step's (Polyak averaging; 0: off)
+        double weightAverage = 0;
         double weightDecay = 1e-4;
         double timeBudget = 0;        ///< seconds; 0 = none. Stops cleanly after the step that crosses it
         std::uint64_t seed = 1;       ///< batch order
