@@ -9,6 +9,8 @@ train_args=${1-}
 bin=${OMPL_HNT_BUILD:-build}
 data=${OMPL_HNT_DATA:-../shared/data/movingai_hog2}
 source "$(dirname "$0")/suite_scenes.sh"
+planners=HNTFields,HNTFields-mpc,HNTFields-mpc@pde,HNTFields-mpc@roadmap,HNTFields-mpc@eikonal
+planners+=,RRTConnect,LazyPRM,FMM
 for entry in "${suite_scenes[@]}"; do
   read -r label scene <<< "$entry"
   case $label in rooms3x3|room-64-64-16) ;; *) continue ;; esac
@@ -19,6 +21,5 @@ for entry in "${suite_scenes[@]}"; do
     if [ "$mode" = full ]; then extra+=(--model "$model"); else extra+=(--extra-model "$mode=$model"); fi
   done
   "$bin/ompl-hnt" bench "$scene" "${extra[@]}" --queries 10 --seed 2 \
-    --planners HNTFields,HNTFields-mpc,HNTFields-mpc@pde,HNTFields-mpc@roadmap,HNTFields-mpc@eikonal,RRTConnect,LazyPRM,FMM \
-    --paths-png "benchmarks/results/figure3_$label.png" > /dev/null
+    --planners "$planners" --paths-png "benchmarks/results/figure3_$label.png" > /dev/null
 done
