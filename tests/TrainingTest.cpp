@@ -168,16 +168,17 @@ TEST(Trainer, BadInputIsRefused)
             *weight = value;
             EXPECT_THROW(Trainer(s.data, Normalisation::of(s.scene->bounds()), bad), ArgumentError);
         }
-    for (const double share : {0.0, 1.5, std::nan("")})
+    // The schedule's end share lies in (0, 1], the weight-average decay in [0, 1).
+    for (const auto& [option, value] : std::vector<std::pair<double TrainerOptions::*, double>>{
+             {&TrainerOptions::finalRateShare, 0.0},
+             {&TrainerOptions::finalRateShare, 1.5},
+             {&TrainerOptions::finalRateShare, std::nan("")},
+             {&TrainerOptions::weightAverage, -0.1},
+             {&TrainerOptions::weightAverage, 1.0},
+             {&TrainerOptions::weightAverage, std::nan("")}})
     {
         bad = s.options(1);
-        bad.finalRateShare = share;
-        EXPECT_THROW(Trainer(s.data, Normalisation::of(s.scene->bounds()), bad), ArgumentError);
-    }
-    for (const double decay : {-0.1, 1.0, std::nan("")})
-    {
-        bad = s.options(1);
-        bad.weightAverage = decay;
+        bad.*option = value;
         EXPECT_THROW(Trainer(s.data, Normalisation::of(s.scene->bounds()), bad), ArgumentError);
     }
     bad = s.options(1);
