@@ -90,6 +90,7 @@ add_library(ompl_hnt SHARED
   src/ompl/FMMPlanner.cpp
   src/ompl/HNTFields.cpp
   src/ompl/TimeFieldObjective.cpp
+  src/ompl/TravelTimeObjective.cpp
   src/planner/FieldInference.cpp
   src/ompl/RoadmapSphereSampler.cpp
   src/render/Picture.cpp

@@ -3,8 +3,8 @@
 // adds the field as motionCostHeuristic() too). BIT* and AIT* never call costToGo(): they build their
 // heuristics from motionCostHeuristic() and need it to bound every edge's cost from below, which the inflated
 // field does not; with it BIT* of OMPL 1.5.2 lost solutions or crashed, so their learned rows keep Euclidean
-// edges. Prints the time to the first solution (n/a: the planner does not report it) and the cost after the
-// limit
+// edges (ompl_hnt::TravelTimeObjective gives them the field on travel time: `benchmarks/informed.sh`). Prints
+// the time to the first solution (n/a: the planner does not report it) and the cost after the limit
 // (-1: none).
 // Usage: informed_heuristic [SCENE [MODEL.hnt [SECONDS]]]
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>

@@ -1,3 +1,4 @@
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/informedtrees/AITstar.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
@@ -8,10 +9,12 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <numeric>
+#include <thread>
 
 #include "Cli.h"
 #include "ompl_hnt/Error.h"
@@ -20,6 +23,7 @@
 #include "ompl_hnt/geometry/SceneLoader.h"
 #include "ompl_hnt/ompl/FMMPlanner.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
+#include "ompl_hnt/ompl/TravelTimeObjective.h"
 #include "ompl_hnt/render/Charts.h"
 #include "ompl_hnt/render/FieldPictures.h"
 #include "ompl_hnt/util/AtomicFile.h"
@@ -42,6 +46,8 @@ namespace ompl_hnt::cli
             int queries = 100;
             double timeLimit = 10.0;
             std::uint64_t seed = 1;
+            std::string objective = "length";
+            double heuristicScale = TravelTimeObjective::kDefaultFieldScale;
             std::vector<std::string> settings;
             bool json = false;
         };
@@ -51,7 +57,19 @@ namespace ompl_hnt::cli
         {
             bool success = false;
             double time = 0, length = 0;
+            double cost = 0;            ///< the unsimplified solution's cost under the objective
+            double firstSolution = -1;  ///< when an anytime planner reported its first solution (-1: never)
         };
+
+        /** The planner behind BITstar-learned and the like (the field in TravelTimeObjective's heuristics);
+            other names are their own. */
+        std::string withoutLearned(const std::string& name)
+        {
+            const std::string suffix = "-learned";
+            const bool learned = name.size() > suffix.size() &&
+                                 name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+            return learned ? name.substr(0, name.size() - suffix.size()) : name;
+        }
 
         // Planners that OMPL users simplify (their time includes it); ours are returned shortcut already.
         bool isSampling(const std::string& name)
@@ -63,7 +81,8 @@ namespace ompl_hnt::cli
             a little past it (and simplification comes on top). */
         bool optimisesUntilTheLimit(const std::string& name)
         {
-            return name == "PRMstar" || name == "RRTstar" || name == "BITstar" || name == "AITstar";
+            const std::string base = withoutLearned(name);
+            return base == "PRMstar" || base == "RRTstar" || base == "BITstar" || base == "AITstar";
         }
 
         /** The model of a planner named BASE@LABEL (from --extra-model LABEL=PATH), else --model. */
@@ -78,6 +97,17 @@ namespace ompl_hnt::cli
                     return entry.substr(label.size());
             throw ArgumentError("planner '" + name + "': no --extra-model " + label + "PATH");
         }
+
+        /** BIT* without progress properties: OMPL 1.5.2's read its graph's sizes from structures its search
+           is changing, and Benchmark's sampling thread crashed on them. */
+        class UnsampledBITstar : public og::BITstar
+        {
+          public:
+            explicit UnsampledBITstar(const ob::SpaceInformationPtr& si) : og::BITstar(si)
+            {
+                plannerProgressProperties_.clear();
+            }
+        };
 
         ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si,
                                    const std::shared_ptr<const Scene>& scene, const BenchOptions& o)
@@ -98,15 +128,33 @@ namespace ompl_hnt::cli
                 return std::make_shared<og::LazyPRM>(si);
             if (name == "PRMstar")
                 return std::make_shared<og::PRMstar>(si);
-            if (name == "RRTstar")
-                return std::make_shared<og::RRTstar>(si);
-            if (name == "BITstar")
-                return std::make_shared<og::BITstar>(si);
-            if (name == "AITstar")
-                return std::make_shared<og::AITstar>(si);
-            throw ArgumentError("unknown planner '" + name +
-                                "' (choose from HNTFields, HNTFields-mpc, HNTFields-gradient, RRTConnect, "
-                                "LazyPRM, PRMstar, RRTstar, BITstar, AITstar, FMM)");
+            const std::string informed = withoutLearned(name);
+            if (informed != name && o.objective != "time")
+                throw ArgumentError(
+                    "planner '" + name +
+                    "': the learned heuristic bounds travel time, not length (--objective time)");
+            ob::PlannerPtr planner;
+            if (informed == "RRTstar")
+                planner = std::make_shared<og::RRTstar>(si);
+            else if (informed == "BITstar")
+            {
+                auto bit = std::make_shared<UnsampledBITstar>(si);
+                // A learned heuristic can overestimate somewhere, and OMPL 1.5.2's BIT* then prunes vertices
+                // of its own best path and crashes publishing it (ompl/ompl#949, #1317): no pruning with it.
+                bit->setPruning(informed == name);
+                planner = bit;
+            }
+            else if (informed == "AITstar")
+                planner = std::make_shared<og::AITstar>(si);
+            else
+                throw ArgumentError(
+                    "unknown planner '" + name +
+                    "' (choose from HNTFields, HNTFields-mpc, HNTFields-gradient, RRTConnect, "
+                    "LazyPRM, PRMstar, RRTstar, BITstar, AITstar (each of the last three also "
+                    "with -learned), FMM)");
+            if (informed != name)
+                planner->setName(name);  // BIT* keeps its own default name ("kBITstar"): results use ours
+            return planner;
         }
 
         std::vector<std::string> splitList(const std::string& text)
@@ -128,7 +176,8 @@ namespace ompl_hnt::cli
             auto real = [&](const std::string& key) { return run.count(key) ? std::stod(run[key]) : 0.0; };
             auto yes = [&](const std::string& key) { return run.count(key) && run[key] == "1"; };
             Outcome o;
-            const bool simplify = isSampling(planner);
+            // Without simplification (--objective time) every planner is read as it returned its path.
+            const bool simplify = isSampling(planner) && run.count("simplified solution length REAL");
             o.time = real("time REAL") + (simplify ? real("simplification time REAL") : 0.0);
             o.length = simplify ? real("simplified solution length REAL") : real("solution length REAL");
             const bool valid =
@@ -152,7 +201,7 @@ namespace ompl_hnt::cli
         nlohmann::json summarise(const std::vector<Outcome>& outcomes, const std::vector<std::size_t>& subset,
                                  const std::vector<Outcome>* fmm)
         {
-            std::vector<double> times, lengths, ratios;
+            std::vector<double> times, lengths, ratios, costs, costRatios, firsts;
             std::size_t successes = 0;
             for (const std::size_t q : subset)
             {
@@ -162,8 +211,14 @@ namespace ompl_hnt::cli
                     continue;
                 ++successes;
                 lengths.push_back(o.length);
+                costs.push_back(o.cost);
+                if (o.firstSolution >= 0)
+                    firsts.push_back(o.firstSolution);
                 if (fmm && (*fmm)[q].success && (*fmm)[q].length > 0)
+                {
                     ratios.push_back(o.length / (*fmm)[q].length);
+                    costRatios.push_back(o.cost / (*fmm)[q].cost);
+                }
             }
             auto mean = [](const std::vector<double>& v) {
                 return v.empty() ? 0.0
@@ -180,7 +235,12 @@ namespace ompl_hnt::cli
                 {"time_mean_s", m},
                 {"time_sd_s", times.size() > 1 ? std::sqrt(var / double(times.size() - 1)) : 0.0},
                 {"length_mean", mean(lengths)}};
-            j["length_ratio_fmm_mean"] = ratios.empty() ? nlohmann::json() : nlohmann::json(mean(ratios));
+            auto orNull = [](const std::vector<double>& v, double value)
+            { return v.empty() ? nlohmann::json() : nlohmann::json(value); };
+            j["length_ratio_fmm_mean"] = orNull(ratios, mean(ratios));
+            j["cost_mean"] = mean(costs);
+            j["cost_ratio_fmm_mean"] = orNull(costRatios, mean(costRatios));
+            j["first_solution_median_s"] = orNull(firsts, median(firsts));
             return j;
         }
 
@@ -210,6 +270,69 @@ namespace ompl_hnt::cli
             }
             picture->label("query " + std::to_string(index), {1, 1, 1});
             picture->save(png);
+        }
+
+        /** When a run first has a solution: an anytime planner's first report through the
+           intermediate-solution callback (BIT*, RRT*), or the first exact solution its problem definition
+           holds, polled each millisecond (AIT* of OMPL 1.5.2 reports none but stores each). */
+        class FirstSolutionClock
+        {
+          public:
+            explicit FirstSolutionClock(const ob::ProblemDefinitionPtr& pdef) : pdef_(pdef)
+            {
+                pdef_->setIntermediateSolutionCallback(
+                    [this](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost&)
+                    { record(); });
+            }
+            ~FirstSolutionClock() { stop(); }
+
+            void start()
+            {
+                stop();
+                first_ = -1;
+                running_ = true;
+                start_ = std::chrono::steady_clock::now();
+                poller_ = std::thread(
+                    [this]
+                    {
+                        for (; running_; std::this_thread::sleep_for(std::chrono::milliseconds(1)))
+                            if (pdef_->hasExactSolution())
+                                record();
+                    });
+            }
+
+            /** Seconds from start() to the first solution, or -1. */
+            double stop()
+            {
+                running_ = false;
+                if (poller_.joinable())
+                    poller_.join();
+                return first_;
+            }
+
+          private:
+            void record()
+            {
+                double none = -1;
+                first_.compare_exchange_strong(none, secondsSince(start_));
+            }
+
+            ob::ProblemDefinitionPtr pdef_;
+            std::chrono::steady_clock::time_point start_;
+            std::atomic<double> first_{-1};
+            std::atomic<bool> running_{false};
+            std::thread poller_;
+        };
+
+        /** Path length (what OMPL's optimising planners minimise by default) or travel time under the speed
+            field, whose heuristics take the field for the -learned planners. */
+        ob::OptimizationObjectivePtr makeObjective(const BenchOptions& o, const ob::SpaceInformationPtr& si,
+                                                   const std::shared_ptr<const Scene>& scene)
+        {
+            if (o.objective == "length")
+                return std::make_shared<ob::PathLengthOptimizationObjective>(si);
+            return std::make_shared<TravelTimeObjective>(si, std::make_shared<const SpeedField>(scene),
+                                                         TimeField::load(o.model), o.heuristicScale);
         }
 
         void runBench(const BenchOptions& o)
@@ -247,6 +370,9 @@ namespace ompl_hnt::cli
                 ss.setStartAndGoalStates(s, g);
             };
             setQuery(0);
+            const ob::OptimizationObjectivePtr objective = makeObjective(o, si, scene);
+            ss.setOptimizationObjective(objective);
+            FirstSolutionClock firstSolution(ss.getProblemDefinition());
             ompl::tools::Benchmark benchmark(ss, "ompl-hnt bench " + scene->name());
             for (const auto& p : planners)
                 benchmark.addPlanner(p);
@@ -256,19 +382,37 @@ namespace ompl_hnt::cli
             std::vector<std::vector<Outcome>> outcomes(planners.size(), std::vector<Outcome>(n));
             std::vector<std::vector<Path>> paths(planners.size(), std::vector<Path>(n));
             Progress progress("bench", planners.size() * n);
-            benchmark.setPreRunEvent([&](const ob::PlannerPtr&) { setQuery(started++ % n); });
+            benchmark.setPreRunEvent(
+                [&](const ob::PlannerPtr&)
+                {
+                    const std::size_t run = started++;
+                    setQuery(run % n);
+                    if (const auto travel = std::dynamic_pointer_cast<TravelTimeObjective>(objective))
+                        travel->setFieldHeuristic(withoutLearned(names[run / n]) != names[run / n]);
+                    firstSolution.start();
+                });
             benchmark.setPostRunEvent(
                 [&](const ob::PlannerPtr& planner, ompl::tools::Benchmark::RunProperties& properties)
                 {
                     const std::size_t q = (started - 1) % n;
                     properties["query INTEGER"] = std::to_string(q);
-                    outcomes[(started - 1) / n][q] = readRun(planner->getName(), properties, o.timeLimit);
+                    Outcome& outcome = outcomes[(started - 1) / n][q];
+                    outcome = readRun(names[(started - 1) / n], properties, o.timeLimit);
+                    const auto pdef = planner->getProblemDefinition();
+                    if (pdef->hasExactSolution())
+                        outcome.cost = pdef->getSolutionPath()->cost(objective).value();
+                    outcome.firstSolution = firstSolution.stop();
+                    properties["cost REAL"] = std::to_string(outcome.cost);
+                    if (outcome.firstSolution >= 0)
+                        properties["time to first solution REAL"] = std::to_string(outcome.firstSolution);
                     if (!o.pathsPng.empty())
                         paths[(started - 1) / n][q] = solutionPath(planner, scene->dimension());
                     progress.add();
                 });
+            // No simplification for travel time: OMPL's shortcutting shortens length and would undo what a
+            // time optimiser found.
             ompl::tools::Benchmark::Request request(o.timeLimit, 8192.0, static_cast<unsigned>(n), 0.05,
-                                                    false, false, true);
+                                                    false, false, o.objective == "length");
             benchmark.benchmark(request);
             progress.finish();
             if (!o.log.empty())
@@ -318,6 +462,7 @@ namespace ompl_hnt::cli
                                      {"queries", n},
                                      {"hard_queries", hard.size()},
                                      {"time_limit_s", o.timeLimit},
+                                     {"objective", o.objective},
                                      {"seed", o.seed},
                                      {"log", o.log},
                                      {"planners", results}};
@@ -326,21 +471,29 @@ namespace ompl_hnt::cli
                 std::cout << out.dump(2) << "\n";
                 return;
             }
-            std::printf("%s: %zu queries (%zu hard), %.0f s limit\n\n%-20s %8s %8s %11s %11s %9s %9s\n",
-                        scene->name().c_str(), n, hard.size(), o.timeLimit, "planner", "success", "hard",
-                        "median [s]", "mean [s]", "length", "vs FMM");
+            std::printf(
+                "%s: %zu queries (%zu hard), %g s limit, %s cost\n\n%-24s %8s %8s %11s %11s %9s %9s "
+                "%10s %9s\n",
+                scene->name().c_str(), n, hard.size(), o.timeLimit, o.objective.c_str(), "planner", "success",
+                "hard", "median [s]", "mean [s]", "length", "vs FMM", "first [s]", "cost/FMM");
+            auto orDash = [](const nlohmann::json& value, const char* format)
+            {
+                char text[32] = "-";
+                if (!value.is_null())
+                    std::snprintf(text, sizeof text, format, value.get<double>());
+                return std::string(text);
+            };
             for (const auto& name : names)
             {
                 const auto& r = results[name];
-                std::printf(
-                    "%-20s %7.1f%% %7.1f%% %11.4f %11.4f %9.3f %9s\n", name.c_str(),
-                    100 * r["success_rate"].get<double>(),
-                    r["hard"].is_null() ? 0.0 : 100 * r["hard"]["success_rate"].get<double>(),
-                    r["time_median_s"].get<double>(), r["time_mean_s"].get<double>(),
-                    r["length_mean"].get<double>(),
-                    r["length_ratio_fmm_mean"].is_null()
-                        ? "-"
-                        : std::to_string(r["length_ratio_fmm_mean"].get<double>()).substr(0, 5).c_str());
+                std::printf("%-24s %7.1f%% %7.1f%% %11.4f %11.4f %9.3f %9s %10s %9s\n", name.c_str(),
+                            100 * r["success_rate"].get<double>(),
+                            r["hard"].is_null() ? 0.0 : 100 * r["hard"]["success_rate"].get<double>(),
+                            r["time_median_s"].get<double>(), r["time_mean_s"].get<double>(),
+                            r["length_mean"].get<double>(),
+                            orDash(r["length_ratio_fmm_mean"], "%.3f").c_str(),
+                            orDash(r["first_solution_median_s"], "%.4f").c_str(),
+                            orDash(r["cost_ratio_fmm_mean"], "%.3f").c_str());
             }
         }
     }  // namespace
@@ -376,6 +529,16 @@ namespace ompl_hnt::cli
             ->capture_default_str()
             ->check(CLI::PositiveNumber);
         cmd->add_option("--seed", o->seed, "Seed of the queries")->capture_default_str();
+        cmd->add_option("--objective", o->objective,
+                        "What the optimising planners minimise and cost_* reports: length, or time (the "
+                        "travel time under the speed field, the field's own cost; -learned planners need it; "
+                        "paths are then not simplified, as OMPL's shortcutting shortens length, not time)")
+            ->capture_default_str()
+            ->check(CLI::IsMember({"length", "time"}));
+        cmd->add_option("--heuristic-scale", o->heuristicScale,
+                        "Factor on the field in the -learned planners' heuristic, max(|a - b|, F T(a, b))")
+            ->capture_default_str()
+            ->check(CLI::PositiveNumber);
         cmd->add_option("--log", o->log, "Write OMPL's benchmark log (for ompl_benchmark_statistics)");
         cmd->add_option(
             "--paths-png", o->pathsPng,
@@ -384,7 +547,8 @@ namespace ompl_hnt::cli
                         "HNTFields parameter, PARAM=VALUE (repeatable), e.g. samples=32");
         cmd->add_flag("--json", o->json,
                       "Print JSON (planners.NAME.success_rate, time_median_s, time_mean_s, time_sd_s, "
-                      "length_mean, length_ratio_fmm_mean, hard, batched_time_per_query_s; queries)");
+                      "length_mean, length_ratio_fmm_mean, cost_mean, cost_ratio_fmm_mean, "
+                      "first_solution_median_s, hard, batched_time_per_query_s; queries)");
         cmd->callback([o] { runBench(*o); });
     }
 }  // namespace ompl_hnt::cli

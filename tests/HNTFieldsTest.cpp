@@ -2,6 +2,7 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 
@@ -12,6 +13,7 @@
 #include "ompl_hnt/ompl/HNTFields.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
 #include "ompl_hnt/ompl/TimeFieldObjective.h"
+#include "ompl_hnt/ompl/TravelTimeObjective.h"
 #include "ompl_hnt/roadmap/PairGenerator.h"
 #include "ompl_hnt/train/Trainer.h"
 
@@ -289,11 +291,12 @@ TEST(TimeFieldObjective, HeuristicComesFromTheFieldAndInformedRRTstarUsesIt)
     const auto a = state(si, 1.5, 1.5), b = state(si, 6.0, 6.0);
     const double expected = std::max((Eigen::Vector2d(6, 6) - Eigen::Vector2d(1.5, 1.5)).norm(),
                                      t.field->time(Eigen::Vector2d(1.5, 1.5), Eigen::Vector2d(6, 6)));
-    EXPECT_NEAR(objective->motionCostHeuristic(a.get(), b.get()).value(), expected, 1e-9);
+    // The bound divides out the network's smoothing of |a - b| (epsilon): 5e-8 of the value here.
+    EXPECT_NEAR(objective->motionCostHeuristic(a.get(), b.get()).value(), expected, 1e-6 * expected);
     ob::GoalState goal(si);
     goal.setState(b);
     EXPECT_TRUE(objective->hasCostToGoHeuristic());
-    EXPECT_NEAR(objective->costToGo(a.get(), &goal).value(), expected, 1e-9);
+    EXPECT_NEAR(objective->costToGo(a.get(), &goal).value(), expected, 1e-6 * expected);
     EXPECT_THROW(TimeFieldObjective(si, t.field, 0.0), ArgumentError);
 
     EXPECT_NEAR(TimeFieldObjective(si, t.field).motionCostHeuristic(a.get(), b.get()).value(),
@@ -306,4 +309,75 @@ TEST(TimeFieldObjective, HeuristicComesFromTheFieldAndInformedRRTstarUsesIt)
     ss.setPlanner(std::make_shared<og::InformedRRTstar>(si));
     EXPECT_EQ(ss.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(ss.getSolutionPath().check());
+}
+
+TEST(TravelTimeObjective, CostIsTimeUnderTheSpeedAndHeuristicsBoundItFromBelow)
+{
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    TravelTimeObjective euclidean(si, t.speed);
+    EXPECT_FALSE(euclidean.fieldHeuristic());
+    EXPECT_THROW(euclidean.setFieldHeuristic(true), ArgumentError);
+    const auto a = state(si, 1.5, 1.5), b = state(si, 1.5, 6.0);
+    // A motion next to a wall, where S* < 1, takes longer than its length; the Euclidean heuristic is the
+    // length, a lower bound of any motion's time since S* <= 1.
+    FreeStateSampler sampler(t.scene, 1, t.speed->dMin());
+    Eigen::VectorXd slow = sampler.sample();
+    while (t.speed->speed(slow) > 0.5)
+        slow = sampler.sample();
+    const auto s = state(si, slow[0], slow[1]), s2 = state(si, slow[0] + 1e-3, slow[1]);
+    EXPECT_NEAR(euclidean.stateCost(s.get()).value(), 1.0 / t.speed->speed(slow), 1e-12);
+    EXPECT_GT(euclidean.motionCost(s.get(), s2.get()).value(), 2e-3 * 0.99);
+    EXPECT_GE(euclidean.motionCost(a.get(), b.get()).value(), 4.5 * (1 - 1e-9));
+    EXPECT_NEAR(euclidean.motionCostHeuristic(a.get(), b.get()).value(), 4.5, 1e-9);
+
+    TravelTimeObjective learned(si, t.speed, t.field, 0.5);
+    EXPECT_TRUE(learned.fieldHeuristic());
+    const double T = t.field->time(Eigen::Vector2d(1.5, 1.5), Eigen::Vector2d(1.5, 6.0));
+    EXPECT_NEAR(learned.motionCostHeuristic(a.get(), b.get()).value(), std::max(4.5, 0.5 * T), 1e-3 * T);
+    // The network's smoothing leaves T(a, a) > 0; the bound must still vanish (BIT* takes the goal's
+    // cost-to-go from it and crashed on OMPL 1.5.2 without this).
+    EXPECT_GT(t.field->time(Eigen::Vector2d(1.5, 1.5), Eigen::Vector2d(1.5, 1.5)), 0.0);
+    EXPECT_EQ(learned.motionCostHeuristic(a.get(), a.get()).value(), 0.0);
+    ob::GoalState goal(si);
+    goal.setState(b);
+    EXPECT_DOUBLE_EQ(learned.costToGo(a.get(), &goal).value(),
+                     learned.motionCostHeuristic(a.get(), b.get()).value());
+    learned.setFieldHeuristic(false);
+    EXPECT_NEAR(learned.costToGo(a.get(), &goal).value(), 4.5, 1e-9);
+
+    EXPECT_THROW(TravelTimeObjective(si, nullptr), ArgumentError);
+    EXPECT_THROW(TravelTimeObjective(si, t.speed, t.field, 0.0), ArgumentError);
+    EXPECT_THROW(TravelTimeObjective(si, t.speed, t.field, std::nan("")), ArgumentError);
+    auto si3 = makeSpaceInformation(loadScene("gen:building3d?floors=2&rows=2&cols=2&seed=1"));
+    EXPECT_THROW(TravelTimeObjective(si3, t.speed), ArgumentError);
+}
+
+TEST(TravelTimeObjective, BITstarWithTheLearnedHeuristicSolvesRepeatedQueries)
+{
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    auto objective = std::make_shared<TravelTimeObjective>(si, t.speed, t.field, 0.6);
+    og::SimpleSetup ss(si);
+    ss.setOptimizationObjective(objective);
+    auto bit = std::make_shared<og::BITstar>(si);
+    bit->setPruning(
+        false);  // as ompl-hnt bench runs BITstar-learned: pruning on an overestimate crashes 1.5.2
+    ss.setPlanner(bit);
+    FreeStateSampler sampler(t.scene, 2, t.speed->dMin());
+    for (int query = 0; query < 3; ++query)
+    {
+        ss.clear();
+        ob::ScopedState<> s(si), g(si);
+        vectorToState(sampler.sample(), s.get());
+        vectorToState(sampler.sample(), g.get());
+        ss.setStartAndGoalStates(s, g);
+        ASSERT_EQ(ss.solve(0.3), ob::PlannerStatus::EXACT_SOLUTION) << "query " << query;
+        const og::PathGeometric& path = ss.getSolutionPath();
+        EXPECT_TRUE(path.check());
+        // The time of a path is at least its length and at most its length at the slowest speed.
+        const double time = path.cost(objective).value();
+        EXPECT_GE(time, path.length() * (1 - 1e-9));
+        EXPECT_LE(time, path.length() * t.speed->dMax() / t.speed->dMin() * (1 + 1e-9));
+    }
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <functional>
 #include <memory>
 
 #include "ompl_hnt/nn/TimeField.h"
@@ -19,11 +20,22 @@ namespace ompl_hnt
     ompl::base::CostToGoHeuristic timeFieldCostToGo(std::shared_ptr<const TimeField> field,
                                                     double scale = 1.0);
 
+    /** \brief A cost-to-go heuristic from a bound between two states: \e bound(state, goal state) toward a
+        GoalState, distanceGoal() toward another GoalRegion (a lower bound of length and of time), else 0. */
+    ompl::base::CostToGoHeuristic goalStateHeuristic(
+        std::function<double(const ompl::base::State*, const ompl::base::State*)> bound);
+
+    /** \brief max(|a - b|, scale * T(a, b)): the bound that timeFieldCostToGo() and the objectives build
+        (T without the network's smoothing of |a - b|, so the bound is 0 at a = b). */
+    double timeFieldBound(const TimeField& field, double scale, const ompl::base::State* a,
+                          const ompl::base::State* b);
+
     /** \brief Path length, with the time field as costToGo() (see timeFieldCostToGo()), which RRT*-family
         planners use to prune. With \e fieldMotionHeuristic the field also answers motionCostHeuristic();
         BIT* and AIT* build their heuristics from that and treat it as a lower bound of each edge's cost,
         which the inflated field is not: measured with OMPL 1.5.2, BIT* then lost its solutions or crashed
-        (demos/informed_heuristic.cpp), so it is off by default and meant for RRT*-family planners. Throws
+        (demos/informed_heuristic.cpp), so it is off by default and meant for RRT*-family planners; for BIT*
+       and AIT*, TravelTimeObjective's cost (travel time) is one the field does bound from below. Throws
        ArgumentError on a scale that is not positive or a space of another dimension than the field. */
     class TimeFieldObjective : public ompl::base::PathLengthOptimizationObjective
     {

@@ -1,0 +1,54 @@
+#include "ompl_hnt/ompl/TravelTimeObjective.h"
+
+#include <cmath>
+
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/ompl/SceneSpace.h"
+#include "ompl_hnt/ompl/TimeFieldObjective.h"
+
+namespace ompl_hnt
+{
+    namespace ob = ompl::base;
+
+    TravelTimeObjective::TravelTimeObjective(const ob::SpaceInformationPtr& si,
+                                             std::shared_ptr<const SpeedField> speed,
+                                             std::shared_ptr<const TimeField> field, double scale)
+        : ob::StateCostIntegralObjective(si, true),
+          speed_(std::move(speed)),
+          field_(std::move(field)),
+          scale_(scale)
+    {
+        const std::size_t d = si->getStateDimension();
+        if (!speed_ || speed_->scene().dimension() != d)
+            throw ArgumentError("TravelTimeObjective: needs the speed field of a " + std::to_string(d) +
+                                "-D scene");
+        if (field_ && field_->dimension() != d)
+            throw ArgumentError("TravelTimeObjective: the space is " + std::to_string(d) +
+                                "-D but the time field is " + std::to_string(field_->dimension()) + "-D");
+        if (!(scale_ > 0) || !std::isfinite(scale_))
+            throw ArgumentError(
+                "TravelTimeObjective: the field heuristic's scale must be positive and finite");
+        description_ = "Travel time under the H-NTFields speed";
+        useField_ = field_ != nullptr;
+        // motionCostHeuristic() reads useField_ at each call, so the goal heuristic follows the switch.
+        setCostToGoHeuristic(goalStateHeuristic([this](const ob::State* a, const ob::State* b)
+                                                { return motionCostHeuristic(a, b).value(); }));
+    }
+
+    ob::Cost TravelTimeObjective::stateCost(const ob::State* s) const
+    {
+        return ob::Cost(1.0 / speed_->speed(stateToVector(s, speed_->scene().dimension())));
+    }
+
+    ob::Cost TravelTimeObjective::motionCostHeuristic(const ob::State* s1, const ob::State* s2) const
+    {
+        return ob::Cost(useField_ ? timeFieldBound(*field_, scale_, s1, s2) : si_->distance(s1, s2));
+    }
+
+    void TravelTimeObjective::setFieldHeuristic(bool on)
+    {
+        if (on && !field_)
+            throw ArgumentError("TravelTimeObjective: no time field for the field heuristic");
+        useField_ = on;
+    }
+}  // namespace ompl_hnt
