@@ -129,6 +129,11 @@ namespace ompl_hnt::cli
             cmd->add_option(name, *weight, std::string("Weight of ") + what)
                 ->capture_default_str()
                 ->check(CLI::Range(0.0, 1e6));
+        cmd->add_option("--td-step", w.tdStep,
+                        "Step of the temporal-difference target down -grad T, in normalised units (at most "
+                        "half the pair's distance)")
+            ->capture_default_str()
+            ->check(CLI::PositiveNumber);
         cmd->add_option("--lower-stretch", o->pipeline.pairs.lowerStretch,
                         "Divide roadmap graph times by this in the lower bounds (graph routes run longer "
                         "than geodesics; 1: the paper's bound)")
