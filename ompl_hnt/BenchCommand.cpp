@@ -57,7 +57,7 @@ namespace ompl_hnt::cli
         {
             bool success = false;
             double time = 0, length = 0;
-            double cost = 0;            ///< the unsimplified solution's cost under the objective
+            double cost = 0;            ///< the cost under the objective of the path the run ends with
             double firstSolution = -1;  ///< when an anytime planner reported its first solution (-1: never)
         };
 
@@ -284,7 +284,11 @@ namespace ompl_hnt::cli
                     [this](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost&)
                     { record(); });
             }
-            ~FirstSolutionClock() { stop(); }
+            ~FirstSolutionClock()
+            {
+                stop();
+                pdef_->setIntermediateSolutionCallback(nullptr);
+            }
 
             void start()
             {

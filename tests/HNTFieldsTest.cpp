@@ -347,6 +347,8 @@ TEST(TravelTimeObjective, CostIsTimeUnderTheSpeedAndHeuristicsBoundItFromBelow)
     EXPECT_NEAR(learned.costToGo(a.get(), &goal).value(), 4.5, 1e-9);
 
     EXPECT_THROW(TravelTimeObjective(si, nullptr), ArgumentError);
+    auto slower = std::make_shared<SpeedField>(t.scene, t.speed->dMin(), 2 * t.speed->dMax());
+    EXPECT_THROW(TravelTimeObjective(si, slower, t.field), ArgumentError);
     EXPECT_THROW(TravelTimeObjective(si, t.speed, t.field, 0.0), ArgumentError);
     EXPECT_THROW(TravelTimeObjective(si, t.speed, t.field, std::nan("")), ArgumentError);
     auto si3 = makeSpaceInformation(loadScene("gen:building3d?floors=2&rows=2&cols=2&seed=1"));

@@ -25,6 +25,12 @@ namespace ompl_hnt
         if (field_ && field_->dimension() != d)
             throw ArgumentError("TravelTimeObjective: the space is " + std::to_string(d) +
                                 "-D but the time field is " + std::to_string(field_->dimension()) + "-D");
+        // The field's times are only a bound of this cost under the speed it learned.
+        if (field_ && (std::abs(field_->model().dMin - speed_->dMin()) > 1e-9 * speed_->dMax() ||
+                       std::abs(field_->model().dMax - speed_->dMax()) > 1e-9 * speed_->dMax()))
+            throw ArgumentError(
+                "TravelTimeObjective: the time field learned another speed (d_min, d_max) than "
+                "the one given");
         if (!(scale_ > 0) || !std::isfinite(scale_))
             throw ArgumentError(
                 "TravelTimeObjective: the field heuristic's scale must be positive and finite");

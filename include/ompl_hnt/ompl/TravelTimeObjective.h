@@ -29,8 +29,8 @@ namespace ompl_hnt
         static constexpr double kDefaultFieldScale = 0.6;
 
         /** \brief Without a field only the Euclidean heuristic is available. Throws ArgumentError when
-            \e speed is missing or made for another dimension, or \e field has another dimension or the
-            scale is not positive and finite. */
+            \e speed is missing or made for another dimension, or \e field has another dimension or learned
+            another speed (d_min, d_max), or the scale is not positive and finite. */
         TravelTimeObjective(const ompl::base::SpaceInformationPtr& si,
                             std::shared_ptr<const SpeedField> speed,
                             std::shared_ptr<const TimeField> field = nullptr,
