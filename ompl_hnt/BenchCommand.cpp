@@ -329,7 +329,7 @@ namespace ompl_hnt::cli
         };
 
         /** Path length (what OMPL's optimising planners minimise by default) or travel time under the speed
-            field, whose heuristics take the field for the -learned planners. */
+            field, whose heuristics take the field for the -learned planners: what cost_* measures. */
         ob::OptimizationObjectivePtr makeObjective(const BenchOptions& o, const ob::SpaceInformationPtr& si,
                                                    const std::shared_ptr<const Scene>& scene)
         {
@@ -375,7 +375,10 @@ namespace ompl_hnt::cli
             };
             setQuery(0);
             const ob::OptimizationObjectivePtr objective = makeObjective(o, si, scene);
-            ss.setOptimizationObjective(objective);
+            // Length is only measured: OMPL's PRM family stops at its first solution when no objective is
+            // set (an infinite cost threshold) and would optimise until the limit with one.
+            if (o.objective == "time")
+                ss.setOptimizationObjective(objective);
             FirstSolutionClock firstSolution(ss.getProblemDefinition());
             ompl::tools::Benchmark benchmark(ss, "ompl-hnt bench " + scene->name());
             for (const auto& p : planners)

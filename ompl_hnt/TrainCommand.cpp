@@ -15,7 +15,8 @@ namespace ompl_hnt::cli
     {
         struct TrainOptions
         {
-            std::string scene, out, mode = "full", weighting = "mixed", output = "sigmoid", eikonal = "paper";
+            std::string scene, out, mode = "full", weighting = "mixed", output = "sigmoid", eikonal = "paper",
+                                    tdSpeed = "start";
             RobotArguments robot;
             PipelineOptions pipeline;
             bool json = false;
@@ -31,6 +32,7 @@ namespace ompl_hnt::cli
             p.architecture.output =
                 o.output == "exp" ? nn::OutputForm::Exponential : nn::OutputForm::InverseSigmoid;
             p.trainer.weights.symmetricEikonal = o.eikonal == "symmetric";
+            p.trainer.weights.linearTdSpeed = o.tdSpeed == "linear";
             p.progress = true;
             const auto scene = loadCliScene(o.scene, o.robot);
             const TrainedField trained = trainTimeField(scene, p);
@@ -134,6 +136,11 @@ namespace ompl_hnt::cli
                         "half the pair's distance)")
             ->capture_default_str()
             ->check(CLI::PositiveNumber);
+        cmd->add_option("--td-speed", o->tdSpeed,
+                        "Speed over the TD step: start (its length over S* at its start) or linear (S* taken "
+                        "linear along the step, integrated exactly)")
+            ->capture_default_str()
+            ->check(CLI::IsMember({"start", "linear"}));
         cmd->add_option("--lower-stretch", o->pipeline.pairs.lowerStretch,
                         "Divide roadmap graph times by this in the lower bounds (graph routes run longer "
                         "than geodesics; 1: the paper's bound)")

@@ -144,6 +144,12 @@ add_test(NAME cli_bench_extra_model COMMAND ${CLI} bench ${SMALL_SCENE} --model 
          --queries 2 --time-limit 2 --planners HNTFields,HNTFields-mpc@again --json)
 set_tests_properties(cli_bench_extra_model PROPERTIES FIXTURES_REQUIRED small_model
   PASS_REGULAR_EXPRESSION "\"HNTFields-mpc@again\"")
+# Without --objective time the bench sets no objective, so LazyPRM stops at its first solution (with one it
+# optimised until the limit and failed every query).
+add_test(NAME cli_bench_lazyprm_stops_at_its_first_solution COMMAND ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL}
+         --queries 2 --time-limit 5 --planners LazyPRM --json)
+set_tests_properties(cli_bench_lazyprm_stops_at_its_first_solution PROPERTIES FIXTURES_REQUIRED small_model
+  PASS_REGULAR_EXPRESSION "\"LazyPRM\": {[^}]*\"success_rate\": 1\.0")
 # BIT* and AIT* minimising travel time, with and without the field in their heuristics.
 add_test(NAME cli_bench_informed_time COMMAND ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL} --objective time
          --queries 2 --time-limit 0.3 --planners BITstar,BITstar-learned,AITstar,AITstar-learned,FMM --json)

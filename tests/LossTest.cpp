@@ -117,12 +117,16 @@ TEST(Loss, EikonalNormalAndRoadmapTermsPassFiniteDifferences)
 
 TEST(Loss, TemporalDifferenceWithFixedTargetPassesFiniteDifferences)
 {
-    // On a prior, the shifted targets also take the prior's shortcut pass (forwardAgainst on its encoding).
-    for (const bool onPrior : {false, true})
+    // On a prior, the shifted targets also take the prior's shortcut pass (forwardAgainst on its encoding);
+    // with a linear speed, each step's time integrates S* along it (held fixed like the targets).
+    for (const auto& [onPrior, linear] : {std::pair{false, false}, {true, false}, {false, true}})
     {
         Problem p(3, onPrior);
         LossWeights lw;
         lw.eikonal = lw.normal = lw.roadmap = lw.causality = 0;
+        lw.linearTdSpeed = linear;
+        lw.speedSlope = 20;
+        lw.speedMin = 0.1;
         LossWorkspace<double> work;
         Vd grad = Vd::Zero(p.net.parameters().size());
         evaluateLoss(p.net, p.batch, TrainingMode::Pde, lw, work, &grad);
@@ -137,12 +141,26 @@ TEST(Loss, TemporalDifferenceWithFixedTargetPassesFiniteDifferences)
         const Md xs2 = p.batch.xs - gs * dt.cwiseQuotient(gs.colwise().norm().transpose()).asDiagonal();
         p.net.forward(p.batch.xs, xg2, w, targetG);
         p.net.forward(xs2, p.batch.xg, w, targetS);
+        auto stepTimes = [&](const Md& from, const Md& to, const Vd& speed, const Md& normal)
+        {
+            Vd t = dt.cwiseQuotient(speed);
+            for (Eigen::Index i = 0; linear && i < t.size(); ++i)
+            {
+                const double end =
+                    std::clamp(speed[i] + 20 * normal.col(i).dot(to.col(i) - from.col(i)), 0.1, 1.0);
+                t[i] = linearSpeedTime(dt[i], speed[i], end);  // checked against a sum below
+            }
+            return t;
+        };
+        const Vd timeG = stepTimes(p.batch.xg, xg2, p.batch.speedG, p.batch.normalG),
+                 timeS = stepTimes(p.batch.xs, xs2, p.batch.speedS, p.batch.normalS);
+        if (linear)
+            EXPECT_GT((timeG - dt.cwiseQuotient(p.batch.speedG)).norm(), 1e-3);  // the speed model matters
         auto frozen = [&]
         {
             Vd t;
             p.net.forward(p.batch.xs, p.batch.xg, w, t);
-            const Vd rg = t - dt.cwiseQuotient(p.batch.speedG) - targetG,
-                     rs = t - dt.cwiseQuotient(p.batch.speedS) - targetS;
+            const Vd rg = t - timeG - targetG, rs = t - timeS - targetS;
             return (rg.squaredNorm() + rs.squaredNorm()) / static_cast<double>(t.size());
         };
         EXPECT_NEAR(frozen(),
@@ -150,6 +168,25 @@ TEST(Loss, TemporalDifferenceWithFixedTargetPassesFiniteDifferences)
                     1e-12);
         expectParameterGradient(p.net, frozen, grad);
     }
+}
+
+TEST(Loss, LinearSpeedTimeIntegratesTheInverseSpeed)
+{
+    // Midpoint sums of 1 / S over a step of length 0.3 while S goes linearly from 0.2 to 0.9, and back.
+    for (const auto& [from, to] : {std::pair{0.2, 0.9}, {0.9, 0.2}, {0.5, 0.5}})
+    {
+        double sum = 0;
+        const int n = 100000;
+        for (int k = 0; k < n; ++k)
+            sum += 0.3 / n / (from + (to - from) * (k + 0.5) / n);
+        EXPECT_NEAR(linearSpeedTime(0.3, from, to), sum, 1e-8);
+    }
+    LossWeights lw;
+    lw.speedMin = 1.0;
+    EXPECT_THROW(lw.check(), ArgumentError);
+    lw.speedMin = 0.1;
+    lw.speedSlope = -1;
+    EXPECT_THROW(lw.check(), ArgumentError);
 }
 
 TEST(Loss, CausalityWeightsLongTimesDown)

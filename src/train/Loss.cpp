@@ -1,5 +1,6 @@
 #include "ompl_hnt/train/Loss.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "ompl_hnt/Error.h"
@@ -38,6 +39,8 @@ namespace ompl_hnt
                 throw ArgumentError("loss weights must be finite and >= 0, got " + std::to_string(w));
         if (!(tdStep > 0) || !std::isfinite(tdStep))
             throw ArgumentError("the TD step must be finite and > 0, got " + std::to_string(tdStep));
+        if (!(speedSlope >= 0) || !std::isfinite(speedSlope) || !(speedMin >= 0) || !(speedMin < 1))
+            throw ArgumentError("the speed's slope must be finite and >= 0 and its minimum in [0, 1)");
     }
 
     namespace
@@ -77,17 +80,33 @@ namespace ompl_hnt
         net.forward(b.xs, b.xg, work.main, T, &gs, &gg);
 
         // TD targets: one step of each end down its own gradient, values only.
-        V dt, targetG, targetS;
+        V dt, targetG, targetS, stepTimeG, stepTimeS;
         if (on.td)
         {
             dt = ((b.xs - b.xg).colwise().norm().transpose() * S(0.5)).cwiseMin(S(lw.tdStep));
-            auto step = [&](const M& x, const M& g)
+            auto step = [&](const M& g)
             {
                 const V norm = g.colwise().norm().transpose().cwiseMax(S(1e-12));
-                return M(x - g * (dt.cwiseQuotient(norm)).asDiagonal());
+                return M(-g * (dt.cwiseQuotient(norm)).asDiagonal());
             };
-            net.forwardAgainst(work.main, true, step(b.xg, gg), work.shifted, targetG);
-            net.forwardAgainst(work.main, false, step(b.xs, gs), work.shifted, targetS);
+            // How long each step takes, from its start's speed or from the speed taken linear along it.
+            auto stepTime = [&](const M& move, const V& speed, const M& normal)
+            {
+                V t = dt.cwiseQuotient(speed);
+                if (lw.linearTdSpeed)
+                    for (Eigen::Index i = 0; i < t.size(); ++i)
+                    {
+                        const S end = std::clamp(speed[i] + S(lw.speedSlope) * normal.col(i).dot(move.col(i)),
+                                                 S(lw.speedMin), S(1));
+                        t[i] = linearSpeedTime(dt[i], speed[i], std::max(end, S(1e-6)));
+                    }
+                return t;
+            };
+            const M moveG = step(gg), moveS = step(gs);
+            stepTimeG = stepTime(moveG, b.speedG, b.normalG);
+            stepTimeS = stepTime(moveS, b.speedS, b.normalS);
+            net.forwardAgainst(work.main, true, M(b.xg + moveG), work.shifted, targetG);
+            net.forwardAgainst(work.main, false, M(b.xs + moveS), work.shifted, targetS);
         }
 
         LossTerms terms;
@@ -136,8 +155,8 @@ namespace ompl_hnt
                     });
             if (on.td)
             {
-                const S rg = T[i] - dt[i] / b.speedG[i] - targetG[i];
-                const S rs = T[i] - dt[i] / b.speedS[i] - targetS[i];
+                const S rg = T[i] - stepTimeG[i] - targetG[i];
+                const S rs = T[i] - stepTimeS[i] - targetS[i];
                 td = rg * rg + rs * rs;
                 dTi += S(lw.td) * 2 * (rg + rs);
             }

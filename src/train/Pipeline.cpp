@@ -31,6 +31,10 @@ namespace ompl_hnt
             out.pairSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         }
         // One training run with its progress bar; validation (when asked) only for the final network.
+        // The TD step's linear speed needs S*'s slope and clip in the trainer's normalised units.
+        TrainerOptions trainerOptions = o.trainer;
+        trainerOptions.weights.speedSlope = Normalisation::of(scene->bounds()).scale / speed->dMax();
+        trainerOptions.weights.speedMin = speed->dMin() / speed->dMax();
         auto train = [&](nn::TimeNetwork<float>& net, const TrainerOptions& options, bool validated)
         {
             const Trainer trainer(data, Normalisation::of(scene->bounds()), options);
@@ -52,7 +56,7 @@ namespace ompl_hnt
         std::shared_ptr<const nn::TimeNetwork<float>> prior;
         if (o.priorEpochs > 0)
         {
-            TrainerOptions bounds = o.trainer;
+            TrainerOptions bounds = trainerOptions;
             bounds.mode = TrainingMode::Roadmap;
             bounds.epochs = o.priorEpochs;
             bounds.boundsFirst = 0;
@@ -67,7 +71,7 @@ namespace ompl_hnt
         }
         nn::TimeNetwork<float> net =
             prior ? nn::TimeNetwork<float>(architecture, prior) : nn::TimeNetwork<float>(architecture);
-        out.report = train(net, o.trainer, true);
+        out.report = train(net, trainerOptions, true);
         out.model = TimeFieldModel::fromNetwork(net, scene->bounds(), speed->dMin(), speed->dMax());
         out.model.scene = scene->name();
         out.model.mode = toString(o.trainer.mode);

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cmath>
+
 #include <string>
 
 #include "ompl_hnt/nn/TimeNetwork.h"
@@ -39,9 +41,27 @@ namespace ompl_hnt
         /// flat (x = 1/2) half what one twice too steep costs; sqrt(x) + 1/sqrt(x) - 2 costs both alike.
         bool symmetricEikonal = false;
 
+        /// The TD step's time: false divides its length by S* at its start, which overstates a step that
+        /// leaves a wall (S* grows along it) and understates one toward a wall; true takes S* linear along
+        /// the step (S* + speedSlope n . step, clipped to [speedMin, 1]) and integrates 1 / S* exactly.
+        bool linearTdSpeed = false;
+        double speedSlope = 0;  ///< |grad S*| where S* is between its clips, 1 / d_max in normalised units
+        double speedMin = 0;    ///< S*'s lower clip, d_min / d_max
+
         /** \brief Throws ArgumentError on a negative or non-finite weight or a TD step that is not > 0. */
         void check() const;
     };
+
+    /** \brief Time to travel \e distance while the speed changes linearly from \e from to \e to (both > 0):
+        distance ln(to / from) / (to - from), distance / from when they are (nearly) equal. */
+    template <typename S>
+    S linearSpeedTime(S distance, S from, S to)
+    {
+        const S change = to - from;
+        if (std::abs(change) <= S(1e-6) * from)
+            return distance / from;
+        return distance * std::log(to / from) / change;
+    }
 
     /** \brief One mini-batch in normalised coordinates (x = (q - centre) / L, times / L). */
     template <typename S>
