@@ -155,7 +155,9 @@ TEST(Loss, TemporalDifferenceWithFixedTargetPassesFiniteDifferences)
         const Vd timeG = stepTimes(p.batch.xg, xg2, p.batch.speedG, p.batch.normalG),
                  timeS = stepTimes(p.batch.xs, xs2, p.batch.speedS, p.batch.normalS);
         if (linear)
+        {
             EXPECT_GT((timeG - dt.cwiseQuotient(p.batch.speedG)).norm(), 1e-3);  // the speed model matters
+        }
         auto frozen = [&]
         {
             Vd t;
