@@ -25,7 +25,7 @@ namespace ompl_hnt
         /// The default field's times run 6 % long at the median and up to 12 % off at the 90th percentile on
         /// the 3x3 rooms, more on real maps (benchmarks/results/field.md). With 0.8, AIT* of OMPL 1.5.2
         /// stopped there on an assertion of its search (an overestimate breaks the consistency it assumes);
-        /// with 0.6 it ran through (benchmarks/results/informed.md).
+        /// with 0.6 it ran through there, though not always on real maps (benchmarks/README.md).
         static constexpr double kDefaultFieldScale = 0.6;
 
         /** \brief Without a field only the Euclidean heuristic is available. Throws ArgumentError when
