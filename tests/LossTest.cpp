@@ -189,6 +189,11 @@ TEST(Loss, LinearSpeedTimeIntegratesTheInverseSpeed)
     lw.speedMin = 0.1;
     lw.speedSlope = -1;
     EXPECT_THROW(lw.check(), ArgumentError);
+    lw.speedSlope = 0;
+    lw.linearTdSpeed = true;
+    EXPECT_THROW(lw.check(), ArgumentError);  // it would silently use the start's speed
+    lw.speedSlope = 20;
+    EXPECT_NO_THROW(lw.check());
 }
 
 TEST(Loss, CausalityWeightsLongTimesDown)

@@ -41,6 +41,9 @@ namespace ompl_hnt
             throw ArgumentError("the TD step must be finite and > 0, got " + std::to_string(tdStep));
         if (!(speedSlope >= 0) || !std::isfinite(speedSlope) || !(speedMin >= 0) || !(speedMin < 1))
             throw ArgumentError("the speed's slope must be finite and >= 0 and its minimum in [0, 1)");
+        // Without a slope the linear speed would silently be the start's (trainTimeField sets it).
+        if (linearTdSpeed && !(speedSlope > 0))
+            throw ArgumentError("a linear TD speed needs the speed's slope (1 / d_max in normalised units)");
     }
 
     namespace

@@ -48,7 +48,8 @@ namespace ompl_hnt
         double speedSlope = 0;  ///< |grad S*| where S* is between its clips, 1 / d_max in normalised units
         double speedMin = 0;    ///< S*'s lower clip, d_min / d_max
 
-        /** \brief Throws ArgumentError on a negative or non-finite weight or a TD step that is not > 0. */
+        /** \brief Throws ArgumentError on a negative or non-finite weight, a TD step that is not > 0, a speed
+            slope or minimum out of range, or a linear TD speed without a slope. */
         void check() const;
     };
 
