@@ -355,6 +355,29 @@ TEST(TravelTimeObjective, CostIsTimeUnderTheSpeedAndHeuristicsBoundItFromBelow)
     EXPECT_THROW(TravelTimeObjective(si3, t.speed), ArgumentError);
 }
 
+TEST(TravelTimeObjective, FieldHeuristicNeverExceedsTheMotionsOwnCost)
+{
+    // A field scaled far past its true times overestimates everywhere; the motion heuristic must still stay
+    // at or below the motion's cost, or AIT*'s forward search loses its consistency (OMPL 1.5.2 aborts:
+    // cli_bench_informed_time did in 6 of 20 runs before the cap).
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    TravelTimeObjective inflated(si, t.speed, t.field, 5.0);
+    FreeStateSampler sampler(t.scene, 4, t.speed->dMin());
+    int clamped = 0;
+    for (int i = 0; i < 200; ++i)
+    {
+        const Eigen::VectorXd qa = sampler.sample(), qb = sampler.sample();
+        const auto a = state(si, qa[0], qa[1]), b = state(si, qb[0], qb[1]);
+        const double motion = inflated.motionCost(a.get(), b.get()).value(),
+                     heuristic = inflated.motionCostHeuristic(a.get(), b.get()).value();
+        EXPECT_LE(heuristic, motion * (1 + 1e-12));
+        EXPECT_GE(heuristic, (qa - qb).norm() * (1 - 1e-9));
+        clamped += heuristic < 5.0 * t.field->time(qa, qb) * (1 - 1e-6);
+    }
+    EXPECT_GT(clamped, 100);  // the scale does overestimate, so the cap is what held the bound
+}
+
 TEST(TravelTimeObjective, BITstarWithTheLearnedHeuristicSolvesRepeatedQueries)
 {
     const Trained& t = Trained::get();

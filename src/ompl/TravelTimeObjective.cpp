@@ -1,5 +1,6 @@
 #include "ompl_hnt/ompl/TravelTimeObjective.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "ompl_hnt/Error.h"
@@ -48,7 +49,11 @@ namespace ompl_hnt
 
     ob::Cost TravelTimeObjective::motionCostHeuristic(const ob::State* s1, const ob::State* s2) const
     {
-        return ob::Cost(useField_ ? timeFieldBound(*field_, scale_, s1, s2) : si_->distance(s1, s2));
+        if (!useField_)
+            return ob::Cost(si_->distance(s1, s2));
+        // A bound above the motion's own cost would break AIT*'s consistency; the cap costs the motion's
+        // integral of 1 / S* (a speed lookup per validity-resolution step) beside the network's query.
+        return ob::Cost(std::min(timeFieldBound(*field_, scale_, s1, s2), motionCost(s1, s2).value()));
     }
 
     void TravelTimeObjective::setFieldHeuristic(bool on)
