@@ -49,11 +49,14 @@ namespace ompl_hnt
 
     ob::Cost TravelTimeObjective::motionCostHeuristic(const ob::State* s1, const ob::State* s2) const
     {
+        const double distance = si_->distance(s1, s2);
         if (!useField_)
-            return ob::Cost(si_->distance(s1, s2));
-        // A bound above the motion's own cost would break AIT*'s consistency; the cap costs the motion's
-        // integral of 1 / S* (a speed lookup per validity-resolution step) beside the network's query.
-        return ob::Cost(std::min(timeFieldBound(*field_, scale_, s1, s2), motionCost(s1, s2).value()));
+            return ob::Cost(distance);
+        // A bound above the motion's own cost would break AIT*'s consistency. The cap costs the motion's
+        // integral of 1 / S* (a speed lookup per validity-resolution step), so it is only paid where the
+        // field rises above the distance, which no motion's cost undercuts.
+        const double bound = timeFieldBound(*field_, scale_, s1, s2);
+        return ob::Cost(bound <= distance ? bound : std::min(bound, motionCost(s1, s2).value()));
     }
 
     void TravelTimeObjective::setFieldHeuristic(bool on)
