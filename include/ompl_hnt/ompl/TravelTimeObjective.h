@@ -17,17 +17,19 @@ namespace ompl_hnt
         heuristic on, motionCostHeuristic() and costToGo() are max(|a - b|, scale * T(a, b)), capped at the
         straight motion's own cost; the exact T is the least time over all paths, so it bounds a motion's time
         and the cost-to-go from below, and scale < 1 keeps a learned field (whose times run a few percent
-        long) on the admissible side. The cap holds the bound where the field still overestimates: AIT*'s
-        forward search assumes it (OMPL 1.5.2 aborts on an assertion otherwise). BIT* and AIT* build every
-        heuristic from motionCostHeuristic(), which is why this objective, unlike TimeFieldObjective's length
-        cost, can give them the field. */
+        long) on the admissible side. The cap holds the motion bound where the field still overestimates, as
+        AIT*'s forward search assumes (OMPL 1.5.2 aborts on an assertion otherwise); a learned T can still be
+        inconsistent along AIT*'s reverse search, so AIT* aborts less often, not never. BIT* and AIT* build
+        every heuristic from motionCostHeuristic(), which is why this objective, unlike TimeFieldObjective's
+        length cost, can give them the field. */
     class TravelTimeObjective : public ompl::base::StateCostIntegralObjective
     {
       public:
         /// The default field's times run 6 % long at the median and up to 12 % off at the 90th percentile on
         /// the 3x3 rooms, more on real maps (benchmarks/results/field.md). Before the cap on the motion's own
         /// cost, AIT* of OMPL 1.5.2 stopped on an assertion of its search at 0.8 there, and at 0.6 on real
-        /// maps (an overestimate breaks the consistency it assumes; benchmarks/README.md).
+        /// maps (an overestimate breaks the consistency it assumes); with the cap, once in ten scenes
+        /// (benchmarks/README.md).
         static constexpr double kDefaultFieldScale = 0.6;
 
         /** \brief Without a field only the Euclidean heuristic is available. Throws ArgumentError when
