@@ -359,7 +359,7 @@ TEST(TravelTimeObjective, FieldHeuristicNeverExceedsTheMotionsOwnCost)
 {
     // A field scaled far past its true times overestimates everywhere; the motion heuristic must still stay
     // at or below the motion's cost, or AIT*'s forward search loses its consistency (OMPL 1.5.2 aborts:
-    // cli_bench_informed_time did in 6 of 20 runs before the cap).
+    // AITstar-learned on cli_bench_informed_time's scene and model did in 6 of 20 runs before the cap).
     const Trained& t = Trained::get();
     auto si = makeSpaceInformation(t.scene);
     TravelTimeObjective inflated(si, t.speed, t.field, 5.0);
