@@ -128,6 +128,9 @@ endforeach()
 add_test(NAME cli_train_validation COMMAND ${CLI} train ${TRAIN_ARGS} --validate-every 1 --out ${CMAKE_CURRENT_BINARY_DIR}/validated.hnt --json)
 set_tests_properties(cli_train_validation PROPERTIES
   PASS_REGULAR_EXPRESSION "\"validation\": \\[.*\"direction_agreement\".*\"epoch\": 1,.*\"median_rel_error\".*\"epoch\": 2,")
+# The linear TD speed trains from the CLI (its slope comes from the scene; it was refused before that was set).
+add_test(NAME cli_train_td_speed_linear COMMAND ${CLI} train ${TRAIN_ARGS} --td-speed linear --out ${CMAKE_CURRENT_BINARY_DIR}/linear.hnt --json)
+set_tests_properties(cli_train_td_speed_linear PROPERTIES PASS_REGULAR_EXPRESSION "\"final_loss\"")
 # A residual on the roadmap prior: trained, then planned with (the model file carries the prior).
 add_test(NAME cli_train_prior COMMAND ${CLI} train ${TRAIN_ARGS} --prior-epochs 1 --out ${CMAKE_CURRENT_BINARY_DIR}/residual.hnt --json)
 set_tests_properties(cli_train_prior PROPERTIES FIXTURES_SETUP residual_model

@@ -280,3 +280,20 @@ TEST(Pipeline, ResidualOnTheRoadmapFieldTrainsAndItsFileKeepsThePrior)
     alone.prior = nullptr;
     EXPECT_GT((TimeField(alone).times(A, B) - t1).norm(), 1e-3 * t1.norm());
 }
+
+TEST(Pipeline, TrainsWithTheLinearTdSpeedItsSceneGivesTheSlopeOf)
+{
+    // The pipeline, not its caller, knows S*'s slope: a linear TD speed must not be refused before it is set
+    // (train --td-speed linear was, on every scene).
+    PipelineOptions o;
+    o.roadmap.maxNodes = 300;
+    o.pairs.pairs = 3000;
+    o.pairs.sources = 32;
+    o.architecture = Small::architecture();
+    o.trainer = Small().options(1);
+    o.trainer.weights.linearTdSpeed = true;
+    const auto scene = loadScene("gen:rooms2d?rows=2&cols=2&seed=2");
+    const TrainedField trained = trainTimeField(scene, o);
+    EXPECT_EQ(trained.report.epochs, 1u);
+    EXPECT_GT(trained.report.lastTerms.td, 0.0);
+}

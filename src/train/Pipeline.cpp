@@ -11,11 +11,15 @@ namespace ompl_hnt
 {
     TrainedField trainTimeField(const std::shared_ptr<const Scene>& scene, PipelineOptions o)
     {
+        // The TD step's linear speed needs S*'s slope and clip in the trainer's normalised units, which only
+        // the scene gives: set before the check, which refuses a linear speed without them.
+        const auto speed = std::make_shared<const SpeedField>(scene);
+        o.trainer.weights.speedSlope = Normalisation::of(scene->bounds()).scale / speed->dMax();
+        o.trainer.weights.speedMin = speed->dMin() / speed->dMax();
         o.trainer.check();
         if (!(o.priorSigma >= 0) || !std::isfinite(o.priorSigma))
             throw ArgumentError(
                 "pipeline: the prior's Fourier sigma must be finite and >= 0 (0: the network's)");
-        const auto speed = std::make_shared<const SpeedField>(scene);
         o.roadmap.seed = o.pairs.seed = o.architecture.seed = o.trainer.seed;
         o.architecture.dimension = static_cast<std::uint32_t>(scene->dimension());
         TrainedField out;
@@ -31,10 +35,6 @@ namespace ompl_hnt
             out.pairSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         }
         // One training run with its progress bar; validation (when asked) only for the final network.
-        // The TD step's linear speed needs S*'s slope and clip in the trainer's normalised units.
-        TrainerOptions trainerOptions = o.trainer;
-        trainerOptions.weights.speedSlope = Normalisation::of(scene->bounds()).scale / speed->dMax();
-        trainerOptions.weights.speedMin = speed->dMin() / speed->dMax();
         auto train = [&](nn::TimeNetwork<float>& net, const TrainerOptions& options, bool validated)
         {
             const Trainer trainer(data, Normalisation::of(scene->bounds()), options);
@@ -56,7 +56,7 @@ namespace ompl_hnt
         std::shared_ptr<const nn::TimeNetwork<float>> prior;
         if (o.priorEpochs > 0)
         {
-            TrainerOptions bounds = trainerOptions;
+            TrainerOptions bounds = o.trainer;
             bounds.mode = TrainingMode::Roadmap;
             bounds.epochs = o.priorEpochs;
             bounds.boundsFirst = 0;
@@ -71,7 +71,7 @@ namespace ompl_hnt
         }
         nn::TimeNetwork<float> net =
             prior ? nn::TimeNetwork<float>(architecture, prior) : nn::TimeNetwork<float>(architecture);
-        out.report = train(net, trainerOptions, true);
+        out.report = train(net, o.trainer, true);
         out.model = TimeFieldModel::fromNetwork(net, scene->bounds(), speed->dMin(), speed->dMax());
         out.model.scene = scene->name();
         out.model.mode = toString(o.trainer.mode);
