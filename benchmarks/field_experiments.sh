@@ -2,14 +2,18 @@
 # Trains and evaluates time fields side by side, one configuration per line, and writes
 # benchmarks/results/NAME.json and NAME.md. Each line of a configuration file: a label, then `ompl-hnt train`
 # arguments (EPOCHS unless they name --epochs). Usage (from the repository root after scripts/setup):
-#   benchmarks/field_experiments.sh [SCENE] [EPOCHS] [CONFIGS] [NAME]
+#   benchmarks/field_experiments.sh [SCENE] [EPOCHS] [CONFIGS] [NAME] [QUERIES]
 # defaults: the 3x3 rooms, 100 epochs (the default training), benchmarks/field_modes.configs, field
 # (benchmarks/field_sweep.configs with 60 epochs and NAME field_sweep is the architecture/schedule sweep).
+# QUERIES > 0 also runs pure-field MPC (HNTFields-mpc) on every model over the same QUERIES random queries
+# in one bench process (FMM beside it marks the hard ones), for the planner's success beside the field's
+# accuracy. OMPL_HNT names the binary (default build/ompl-hnt).
 set -euo pipefail
 scene=${1:-"gen:rooms2d?rows=3&cols=3&seed=1"}
 epochs=${2:-100}
 config_file=${3:-benchmarks/field_modes.configs}
 out=benchmarks/results/${4:-field}
+queries=${5:-0}
 ompl_hnt=${OMPL_HNT:-build/ompl-hnt}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -30,7 +34,28 @@ for config in "${configs[@]}"; do
     "$(cat "$work/train.json")" "$(cat "$work/eval.json")" >> "$work/rows.json"
 done
 echo "]" >> "$work/rows.json"
+if [ "$queries" -gt 0 ]; then
+  models=() planners=FMM
+  for config in "${configs[@]}"; do
+    read -r label _ <<< "$config"
+    models+=(--extra-model "$label=$work/$label.hnt")
+    planners="$planners,HNTFields-mpc@$label"
+  done
+  read -r first_label _ <<< "${configs[0]}"
+  echo "== bench: $queries queries, $planners" >&2
+  "$ompl_hnt" bench "$scene" --model "$work/$first_label.hnt" "${models[@]}" --queries "$queries" \
+    --planners "$planners" --json > "$work/bench.json"
+  python3 - "$work/rows.json" "$work/bench.json" <<'PY'
+import json, sys
+rows, bench = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+for r in rows:
+    r["mpc"] = dict(bench["planners"]["HNTFields-mpc@" + r["label"]], queries=bench["queries"],
+                    hard_queries=bench["hard_queries"])
+json.dump(rows, open(sys.argv[1], "w"), indent=1)
+PY
+fi
 cp "$work/rows.json" "$out.json.tmp" && mv "$out.json.tmp" "$out.json"
-python3 benchmarks/field_table.py "$out.json" "$scene" "$epochs" "'$scene'" "$epochs" "$config_file" "${4:-field}" > "$out.md.tmp"
+python3 benchmarks/field_table.py "$out.json" "$scene" "$epochs" "'$scene'" "$epochs" "$config_file" "${4:-field}" \
+  $([ "$queries" -gt 0 ] && echo "$queries" || true) > "$out.md.tmp"
 mv "$out.md.tmp" "$out.md"
 cat "$out.md"
