@@ -55,6 +55,18 @@ namespace
         }
     };
 
+    // The whole pipeline (roadmap, pairs, training) at the small network's size, for \e epochs.
+    PipelineOptions smallPipeline(std::size_t epochs)
+    {
+        PipelineOptions o;
+        o.roadmap.maxNodes = 300;
+        o.pairs.pairs = 3000;
+        o.pairs.sources = 32;
+        o.architecture = Small::architecture();
+        o.trainer = Small().options(epochs);
+        return o;
+    }
+
     // Bit-identical times and start gradients of two fields on the pairs (A, B); returns the times.
     Eigen::VectorXd expectSameOutputs(const TimeField& a, const TimeField& b, const Eigen::MatrixXd& A,
                                       const Eigen::MatrixXd& B)
@@ -249,12 +261,7 @@ TEST(Trainer, BoundsFirstTrainsOnTheRoadmapBoundsBeforeThePhysics)
 
 TEST(Pipeline, ResidualOnTheRoadmapFieldTrainsAndItsFileKeepsThePrior)
 {
-    PipelineOptions o;
-    o.roadmap.maxNodes = 300;
-    o.pairs.pairs = 3000;
-    o.pairs.sources = 32;
-    o.architecture = Small::architecture();
-    o.trainer = Small().options(3);
+    PipelineOptions o = smallPipeline(3);
     o.priorEpochs = 2;
     const auto scene = loadScene("gen:rooms2d?rows=2&cols=2&seed=2");
     const TrainedField trained = trainTimeField(scene, o);
@@ -285,12 +292,7 @@ TEST(Pipeline, TrainsWithTheLinearTdSpeedItsSceneGivesTheSlopeOf)
 {
     // The pipeline, not its caller, knows S*'s slope: a linear TD speed must not be refused before it is set
     // (train --td-speed linear was, on every scene).
-    PipelineOptions o;
-    o.roadmap.maxNodes = 300;
-    o.pairs.pairs = 3000;
-    o.pairs.sources = 32;
-    o.architecture = Small::architecture();
-    o.trainer = Small().options(1);
+    PipelineOptions o = smallPipeline(1);
     o.trainer.weights.linearTdSpeed = true;
     const auto scene = loadScene("gen:rooms2d?rows=2&cols=2&seed=2");
     const TrainedField trained = trainTimeField(scene, o);
