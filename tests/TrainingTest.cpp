@@ -40,7 +40,7 @@ namespace
             return a;
         }
 
-        TrainerOptions options(std::size_t epochs) const
+        static TrainerOptions options(std::size_t epochs)
         {
             TrainerOptions o;
             o.epochs = epochs;
@@ -63,7 +63,7 @@ namespace
         o.pairs.pairs = 3000;
         o.pairs.sources = 32;
         o.architecture = Small::architecture();
-        o.trainer = Small().options(epochs);
+        o.trainer = Small::options(epochs);
         return o;
     }
 
