@@ -39,16 +39,14 @@ endif()
 
 set(OMPL_HNT_WARNINGS -Wall -Wextra)
 
-# The network's float GEMMs gain most from the machine's widest vectors (AVX2/AVX-512 here). Builds are
-# made on the machine that runs them (scripts/setup); turn this off to build portable binaries.
-option(OMPL_HNT_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
+# The network's float GEMMs gain most from the machine's widest vectors (AVX2/AVX-512 here), but Eigen's
+# allocator and alignment follow the instruction set a file is compiled for: an Eigen object made by code built
+# with -march=native and freed by code built without it (a user's program, OMPL, MoveIt) corrupts the heap. So
+# only the product kernel (src/nn/NativeProducts.cpp, its own private copy of Eigen, plain pointers at its
+# interface) is compiled for the build machine; everything else keeps the compiler's default Eigen ABI.
+option(OMPL_HNT_NATIVE "Compile the network's product kernel for the build machine's CPU (-march=native)" ON)
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native OMPL_HNT_HAS_MARCH_NATIVE)
-if(OMPL_HNT_NATIVE AND OMPL_HNT_HAS_MARCH_NATIVE)
-  add_compile_options(-march=native)
-  # GCC 12 reports false "maybe uninitialized" values inside its own AVX-512 intrinsics as Eigen uses them.
-  list(APPEND OMPL_HNT_WARNINGS -Wno-maybe-uninitialized)
-endif()
 
 # ---- the library ------------------------------------------------------------------------------
 add_library(ompl_hnt SHARED
@@ -77,12 +75,14 @@ add_library(ompl_hnt SHARED
   src/roadmap/SphereRoadmap.cpp
   src/roadmap/PairDataset.cpp
   src/roadmap/PairGenerator.cpp
+  src/nn/NativeProducts.cpp
   src/nn/TimeNetwork.cpp
   src/nn/TimeFieldModel.cpp
   src/nn/TimeField.cpp
   src/train/Loss.cpp
   src/train/Trainer.cpp
   src/train/Pipeline.cpp
+  src/train/ModelFiles.cpp
   src/train/Evaluation.cpp
   src/ompl/SceneValidityChecker.cpp
   src/ompl/ClearanceMotionValidator.cpp
@@ -101,16 +101,14 @@ add_library(ompl_hnt SHARED
   src/util/BinaryFile.cpp
 )
 add_library(ompl_hnt::ompl_hnt ALIAS ompl_hnt)
-# Eigen's templates are instantiated both here and inside libompl, and the dynamic linker would let our
-# copies serve libompl too: built with -march=native (64-byte AVX-512 alignment, Eigen's own aligned malloc),
-# a matrix libompl allocates with malloc was then freed by our copy (a crash in OMPL's projection destructor
-# on 3D spaces). The library exports only its own symbols.
+# Eigen's and std's templates are instantiated both here and in libompl; exported, the dynamic linker could let
+# our copies serve libompl's calls. The library exports only its own symbols.
 target_link_options(ompl_hnt PRIVATE "-Wl,--version-script=${PROJECT_SOURCE_DIR}/cmake/ompl_hnt.map")
 set_target_properties(ompl_hnt PROPERTIES LINK_DEPENDS ${PROJECT_SOURCE_DIR}/cmake/ompl_hnt.map)
 if(OMPL_HNT_NATIVE AND OMPL_HNT_HAS_MARCH_NATIVE)
-  # Eigen's AVX-512 float sin/cos (the Fourier features) use _mm512_undefined_epi32, which GCC 12 reports
-  # as "used uninitialized" inside its own intrinsics header: a false positive, silenced for this file only.
-  set_source_files_properties(src/nn/TimeNetwork.cpp PROPERTIES COMPILE_OPTIONS -Wno-uninitialized)
+  # GCC 12 reports false "maybe uninitialized" values inside its own AVX-512 intrinsics as Eigen uses them.
+  set_source_files_properties(src/nn/NativeProducts.cpp PROPERTIES
+    COMPILE_OPTIONS "-march=native;-Wno-maybe-uninitialized;-Wno-uninitialized")
 endif()
 set_target_properties(ompl_hnt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                                           EXPORT_NAME ompl_hnt)
@@ -128,6 +126,7 @@ find_package(CLI11 REQUIRED)
 add_executable(ompl-hnt
   ompl_hnt/main.cpp
   ompl_hnt/Cli.cpp
+  ompl_hnt/Suggestions.cpp
   ompl_hnt/InfoCommand.cpp
   ompl_hnt/FmmCommand.cpp
   ompl_hnt/RoadmapCommand.cpp
@@ -139,6 +138,9 @@ add_executable(ompl-hnt
   ompl_hnt/BenchCommand.cpp)
 target_compile_options(ompl-hnt PRIVATE ${OMPL_HNT_WARNINGS})
 target_link_libraries(ompl-hnt PRIVATE ompl_hnt CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The installed program finds the installed library beside it (bin/../lib), wherever the prefix is.
+file(RELATIVE_PATH OMPL_HNT_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set_target_properties(ompl-hnt PROPERTIES INSTALL_RPATH "$ORIGIN/${OMPL_HNT_BIN_TO_LIB}")
 
 # ---- install and package config ---------------------------------------------------------------
 install(TARGETS ompl_hnt EXPORT ompl_hntTargets

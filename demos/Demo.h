@@ -11,6 +11,7 @@
 #include "ompl_hnt/nn/TimeField.h"
 #include "ompl_hnt/ompl/HNTFields.h"
 #include "ompl_hnt/roadmap/PairGenerator.h"
+#include "ompl_hnt/train/ModelFiles.h"
 #include "ompl_hnt/train/Trainer.h"
 
 namespace demo
@@ -43,10 +44,9 @@ namespace demo
         m.scene = loadScene(argc > 1 ? argv[1] : "gen:rooms2d?rows=3&cols=3&seed=1");
         if (argc > 2)
         {
-            m.field = TimeField::load(argv[2]);
-            auto speed =
-                std::make_shared<const SpeedField>(m.scene, m.field->model().dMin, m.field->model().dMax);
-            m.roadmap = SphereRoadmap::load(HNTFields::roadmapPathFor(argv[2]), speed);
+            const LoadedModel loaded = loadModel(m.scene, argv[2]);
+            m.field = loaded.field;
+            m.roadmap = loaded.roadmap;
             return m;
         }
         auto speed = std::make_shared<const SpeedField>(m.scene);

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "Suggestions.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/geometry/PlanningSceneFile.h"
 #include "ompl_hnt/geometry/SceneLoader.h"
@@ -100,15 +101,21 @@ namespace ompl_hnt::cli
         for (const std::string& setting : settings)
         {
             const std::size_t eq = setting.find('=');
-            if (eq == std::string::npos || !planner->params().hasParam(setting.substr(0, eq)))
-                throw ArgumentError("--set '" + setting +
-                                    "': expected PARAM=VALUE with an HNTFields parameter");
+            if (eq == std::string::npos)
+                throw ArgumentError("--set '" + setting + "': expected PARAM=VALUE with an HNTFields parameter");
+            if (!planner->params().hasParam(setting.substr(0, eq)))
+            {
+                std::vector<std::string> names;
+                planner->params().getParamNames(names);
+                throw ArgumentError("--set: " + unknownNameMessage("HNTFields parameter", setting.substr(0, eq), names));
+            }
             if (!planner->params().setParam(setting.substr(0, eq), setting.substr(eq + 1)))
                 throw ArgumentError("--set '" + setting + "': value out of range or malformed");
         }
         planner->setModelPath(model);
-        planner->setRoadmapPath(roadmap.empty() ? HNTFields::roadmapPathFor(model) : roadmap);
+        planner->setRoadmapPath(roadmap.empty() ? TimeFieldModel::roadmapPathFor(model) : roadmap);
         planner->setup();
+        planner->rethrowSetupError();
         return planner;
     }
 
@@ -120,11 +127,6 @@ namespace ompl_hnt::cli
         return length;
     }
 
-    void saveTrainedField(const TrainedField& trained, const std::string& modelPath)
-    {
-        trained.model.save(modelPath);
-        trained.roadmap->save(HNTFields::roadmapPathFor(modelPath));
-    }
 
     nlohmann::json trainingJson(const TrainedField& trained, const std::string& modelPath)
     {
@@ -156,6 +158,6 @@ namespace ompl_hnt::cli
                 {"parameters", trained.model.parameters.size()},
                 {"validation", validation},
                 {"out", modelPath},
-                {"roadmap", HNTFields::roadmapPathFor(modelPath)}};
+                {"roadmap", TimeFieldModel::roadmapPathFor(modelPath)}};
     }
 }  // namespace ompl_hnt::cli

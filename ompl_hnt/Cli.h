@@ -8,6 +8,7 @@
 
 #include "ompl_hnt/geometry/Scene.h"
 #include "ompl_hnt/ompl/HNTFields.h"
+#include "ompl_hnt/train/ModelFiles.h"
 #include "ompl_hnt/train/Pipeline.h"
 
 namespace ompl_hnt::cli
@@ -44,7 +45,7 @@ namespace ompl_hnt::cli
         ArgumentError when the scene has no URDF robot. */
     FieldInference::Query loadRequest(const Scene& scene, const std::string& path);
 
-    /** \brief An HNTFields planner for \e si from a model file and its roadmap (HNTFields::roadmapPathFor
+    /** \brief An HNTFields planner for \e si from a model file and its roadmap (TimeFieldModel::roadmapPathFor
         when \e roadmap is empty), named \e name, with \e inference and the "param=value" \e settings, set up
         (so a mismatch throws here). */
     std::shared_ptr<HNTFields> makeHNTFields(const ompl::base::SpaceInformationPtr& si,
@@ -53,8 +54,6 @@ namespace ompl_hnt::cli
                                              const std::vector<std::string>& settings = {},
                                              const std::string& name = "HNTFields");
 
-    /** \brief Writes the model to \e modelPath and its roadmap beside it (HNTFields::roadmapPathFor). */
-    void saveTrainedField(const TrainedField& trained, const std::string& modelPath);
 
     /** \brief What a training run did, as `train --json` prints it (mode, pairs, epochs, steps, train_time_s,
         step_ms, final_loss, final_terms, stop_reason, rollbacks, roadmap_nodes, parameters, validation, out,

@@ -112,7 +112,7 @@ namespace ompl_hnt::cli
             PipelineOptions p = o.training;
             p.progress = !o.json;
             TrainedField trained = trainTimeField(scene, p);
-            saveTrainedField(trained, o.out + "/model.hnt");
+            saveModel(trained, o.out + "/model.hnt");
             if (!o.json)
                 std::printf("trained in %.1f s (%zu steps, %.1f ms/step), saved %s/model.hnt\n",
                             trained.report.seconds, trained.report.steps, trained.report.stepMilliseconds,
@@ -175,7 +175,7 @@ namespace ompl_hnt::cli
             for (std::size_t p = 0; p < planners.size(); ++p)
             {
                 Progress progress(planners[p].first->getName(), queries.size(),
-                                  !o.json && Progress::stderrIsTerminal());
+                                  !o.json);
                 for (const Query& q : queries)
                 {
                     outcomes[p].push_back(plan(si, planners[p].first, q, o.timeLimit, planners[p].second));

@@ -31,9 +31,11 @@ namespace ompl_hnt::cli
         void runEval(const EvalOptions& o)
         {
             const auto scene = loadScene(o.scene);
-            const auto field = TimeField::load(o.model);
-            const SpeedField speed(scene, field->model().dMin, field->model().dMax);
-            const FieldEvaluation e = evaluateField(*field, speed, o.pairs, o.goals, o.seed);
+            ModelLoadOptions load;
+            load.loadRoadmap = false;
+            const LoadedModel model = loadModel(scene, o.model, load);
+            const auto& field = model.field;
+            const FieldEvaluation e = evaluateField(*field, *model.speed, o.pairs, o.goals, o.seed);
             if (o.json)
             {
                 nlohmann::json out = toJson(e.all);

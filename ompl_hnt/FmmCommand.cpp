@@ -5,6 +5,8 @@
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/field/FastMarching.h"
 #include "ompl_hnt/geometry/SceneLoader.h"
+#include "ompl_hnt/ompl/FMMPlanner.h"
+#include "ompl_hnt/ompl/SceneSpace.h"
 #include "ompl_hnt/render/FieldPictures.h"
 
 namespace ompl_hnt::cli
@@ -18,6 +20,27 @@ namespace ompl_hnt::cli
             bool json = false;
         };
 
+        /** The FMM planner's path from \e query to \e goal (the same field, traced down -grad T). */
+        std::vector<Eigen::VectorXd> fmmPath(const std::shared_ptr<const Scene>& scene,
+                                             const std::shared_ptr<const SpeedField>& speed, int resolution,
+                                             const Eigen::VectorXd& query, const Eigen::VectorXd& goal)
+        {
+            const auto si = makeSpaceInformation(scene);
+            auto planner = std::make_shared<FMMPlanner>(si, speed, resolution);
+            auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+            ompl::base::ScopedState<> start(si), end(si);
+            vectorToState(query, start.get());
+            vectorToState(goal, end.get());
+            pdef->setStartAndGoalStates(start, end);
+            planner->setProblemDefinition(pdef);
+            planner->setup();
+            std::vector<Eigen::VectorXd> path;
+            if (planner->solve(10.0))
+                for (const ompl::base::State* s : pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->getStates())
+                    path.push_back(stateToVector(s, scene->dimension()));
+            return path;
+        }
+
         void runFmm(const FmmOptions& o)
         {
             const auto scene = loadScene(o.scene);
@@ -29,7 +52,8 @@ namespace ompl_hnt::cli
                 query = parsePoint(o.query, "--query");
                 scene->checkFreeState(*query, "query");
             }
-            const SpeedField speed(scene);
+            const auto speedField = std::make_shared<const SpeedField>(scene);
+            const SpeedField& speed = *speedField;
             const int resolution = o.resolution ? o.resolution : defaultFmmResolution(*scene);
             auto start = std::chrono::steady_clock::now();
             const FastMarching marching(speed, resolution);
@@ -44,7 +68,13 @@ namespace ompl_hnt::cli
                 const double z = scene->dimension() == 3 ? goal[2] : 0.0;
                 auto picture = drawSpeedField(speed, z);
                 drawTimeContours(*picture, times, z);
-                if (query)
+                picture->label("fast marching: speed S* (colour), T contours from the goal");
+                if (query && std::isfinite(t))
+                {
+                    drawPath(*picture, fmmPath(scene, speedField, resolution, *query, goal), {1.0, 0.6, 0.0}, true);
+                    picture->label("path from the query down -grad T", {1.0, 0.6, 0.0}, 1);
+                }
+                else if (query)
                     picture->dot(query->head<2>(), {1.0, 0.6, 0.0}, 6.0);
                 picture->save(o.png);
             }
@@ -95,8 +125,8 @@ namespace ompl_hnt::cli
                         "cell for maps)")
             ->check(CLI::Range(0, 4096));
         cmd->add_option("--png", options->png,
-                        "Write a picture: speed field (colour) and T contours (for 3D, the "
-                        "slice through the goal)");
+                        "Write a picture: speed field (colour), T contours and, with --query, its path to the "
+                        "goal (for 3D, the slice through the goal)");
         cmd->add_flag("--json", options->json, "Print JSON (keys: T, grid, time_s, ...)");
         cmd->callback([options] { runFmm(*options); });
     }

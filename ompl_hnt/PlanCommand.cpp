@@ -61,7 +61,7 @@ namespace ompl_hnt::cli
                     scene->dimension() == 3 ? goal[2] : 0.0);
                 if (planner->roadmap())
                     drawRoadmap(*picture, *planner->roadmap());
-                drawPath(*picture, path, {1.0, 0.35, 0.1});
+                drawPath(*picture, path, {1.0, 0.35, 0.1}, true);
                 picture->label("HNTFields (" + o.inference + "): " + status.asString());
                 picture->save(o.png);
             }

@@ -20,14 +20,12 @@ namespace ompl_hnt::cli
         void runRender(const RenderOptions& o)
         {
             const auto scene = loadScene(o.scene);
-            const auto field = TimeField::load(o.model);
-            if (field->dimension() != scene->dimension())
-                throw ArgumentError("the model is " + std::to_string(field->dimension()) + "D, the scene " +
-                                    std::to_string(scene->dimension()) + "D");
+            ModelLoadOptions load;
+            load.loadRoadmap = false;
+            const LoadedModel model = loadModel(scene, o.model, load);
             const Eigen::VectorXd goal = parsePoint(o.goal, "--goal");
             scene->checkFreeState(goal, "goal");
-            const SpeedField speed(scene, field->model().dMin, field->model().dMax);
-            const auto picture = drawLearnedBesideFmm(*field, speed, goal, o.resolution);
+            const auto picture = drawLearnedBesideFmm(*model.field, *model.speed, goal, o.resolution);
             picture->save(o.png);
             std::printf("picture %s\n", o.png.c_str());
         }

@@ -37,7 +37,7 @@ namespace ompl_hnt::cli
             const auto scene = loadCliScene(o.scene, o.robot);
             const TrainedField trained = trainTimeField(scene, p);
             const TrainingReport& report = trained.report;
-            saveTrainedField(trained, o.out);
+            saveModel(trained, o.out);
             for (const TrainingReport* r : {&trained.priorReport, &report})
                 if (r->stopReason == "diverged")
                     std::fprintf(
@@ -58,7 +58,7 @@ namespace ompl_hnt::cli
                 "final loss %.5g\nsaved %s and its roadmap %s\n",
                 o.mode.c_str(), scene->name().c_str(), trained.pairs, report.epochs, report.steps,
                 report.stopReason.c_str(), report.seconds, report.stepMilliseconds, report.finalLoss,
-                o.out.c_str(), HNTFields::roadmapPathFor(o.out).c_str());
+                o.out.c_str(), TimeFieldModel::roadmapPathFor(o.out).c_str());
         }
     }  // namespace
 

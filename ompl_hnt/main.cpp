@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "Cli.h"
+#include "Suggestions.h"
 #include "ompl_hnt/Error.h"
 
 int main(int argc, char** argv)
@@ -25,11 +26,14 @@ int main(int argc, char** argv)
     ompl_hnt::cli::addDemoCommand(app);
     try
     {
+        ompl_hnt::cli::checkEveryOptionHasHelp(app);
         app.parse(argc, argv);
     }
     catch (const CLI::ParseError& e)
     {
         const int code = app.exit(e);
+        if (code != 0)
+            ompl_hnt::cli::printParseHints(app, argc, argv);
         return code == 0 ? 0 : 2;
     }
     catch (const ompl_hnt::Error& e)

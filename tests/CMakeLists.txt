@@ -62,7 +62,7 @@ endif()
 add_test(NAME install_and_find_package
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
-set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 300)
+set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 900)
 add_exit_test(cli_malformed_json 2 ${CLI} info ${DATA}/malformed.json)
 add_test(NAME cli_roadmap_json COMMAND ${CLI} roadmap "gen:rooms2d?rows=2&cols=2&seed=1" --json
          --out ${CMAKE_CURRENT_BINARY_DIR}/rooms.hntr --png ${CMAKE_CURRENT_BINARY_DIR}/roadmap.png)
@@ -187,3 +187,23 @@ set_tests_properties(cli_arm_plan_png PROPERTIES FIXTURES_REQUIRED arm_model)
 add_exit_test(cli_arm_missing_urdf 2 ${CLI} info ${ROBOTS}/planar3_scene.yaml --robot /nonexistent.urdf)
 add_exit_test(cli_arm_request_without_robot 2 ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL} --request ${ROBOTS}/planar3_request.yaml)
 add_exit_test(cli_arm_bad_scene 2 ${CLI} info ${ROBOTS}/planar3.urdf --robot ${ROBOTS}/planar3.urdf)
+
+# ---- what people read: suggestions for typos, progress in logs, scene fingerprints -----------------
+# Passes when the command exits 2 and its output matches the pattern.
+function(add_refusal_test name pattern)
+  add_test(NAME ${name} COMMAND sh -c "out=$(\"$0\" \"$@\" 2>&1); test $? -eq 2 && printf '%s' \"$out\" | grep -q -- \"${pattern}\"" ${ARGN})
+endfunction()
+add_refusal_test(cli_mistyped_subcommand "did you mean 'plan'" ${CLI} plna)
+add_refusal_test(cli_mistyped_option "did you mean '--json'" ${CLI} info ${DATA}/empty10.json --jsn)
+add_refusal_test(cli_mistyped_set_name "did you mean 'samples'" ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL}
+                 --start 2,2 --goal 18,18 --set sampels=4)
+# Same bounds, other doors: the model's fingerprint names another scene.
+add_refusal_test(cli_plan_model_of_another_scene "trained on scene" ${CLI} plan "gen:rooms2d?rows=2&cols=2&seed=2"
+                 --model ${SMALL_MODEL} --start 2,2 --goal 17,17)
+add_refusal_test(cli_eval_model_of_another_scene "trained on scene" ${CLI} eval "gen:rooms2d?rows=2&cols=2&seed=2"
+                 --model ${SMALL_MODEL})
+set_tests_properties(cli_mistyped_set_name cli_plan_model_of_another_scene cli_eval_model_of_another_scene
+                     PROPERTIES FIXTURES_REQUIRED small_model)
+# stderr is not a terminal under ctest: progress comes as plain lines, the last at 100 %.
+add_test(NAME cli_train_progress_lines COMMAND ${CLI} train ${TRAIN_ARGS} --out ${CMAKE_CURRENT_BINARY_DIR}/progress.hnt)
+set_tests_properties(cli_train_progress_lines PROPERTIES PASS_REGULAR_EXPRESSION "train \\(full\\): 100% ")

@@ -1,20 +1,26 @@
 #include <gtest/gtest.h>
 #include <ompl/base/goals/GoalState.h>
+#include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/goals/GoalStates.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 
 #include "TestUtil.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/geometry/FreeStateSampler.h"
 #include "ompl_hnt/geometry/SceneLoader.h"
+#include "ompl_hnt/ompl/ClearanceMotionValidator.h"
 #include "ompl_hnt/ompl/HNTFields.h"
+#include "ompl_hnt/ompl/SceneValidityChecker.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
 #include "ompl_hnt/ompl/TimeFieldObjective.h"
 #include "ompl_hnt/ompl/TravelTimeObjective.h"
 #include "ompl_hnt/roadmap/PairGenerator.h"
+#include "ompl_hnt/train/ModelFiles.h"
 #include "ompl_hnt/train/Trainer.h"
 
 using namespace ompl_hnt;
@@ -49,8 +55,10 @@ namespace
             to.batch = 500;
             to.learningRate = 3e-3;
             Trainer(data, Normalisation::of(scene->bounds()), to).train(net);
-            field = std::make_shared<TimeField>(
-                TimeFieldModel::fromNetwork(net, scene->bounds(), speed->dMin(), speed->dMax()));
+            TimeFieldModel model = TimeFieldModel::fromNetwork(net, scene->bounds(), speed->dMin(), speed->dMax());
+            model.scene = scene->name();
+            model.sceneFingerprint = scene->fingerprint();
+            field = std::make_shared<TimeField>(std::move(model));
         }
 
         static const Trained& get()
@@ -186,7 +194,7 @@ TEST(HNTFields, ParametersRoundTripAndRejectNonsense)
     auto p = planner(si);
     ob::ParamSet& params = p->params();
     for (const char* name : {"inference", "samples", "horizon", "step", "noise", "temperature", "patience",
-                             "max_steps", "shortcut", "seed", "model_path", "roadmap_path"})
+                             "max_steps", "shortcut", "seed", "model_path", "roadmap_path", "allow_other_scene"})
         EXPECT_TRUE(params.hasParam(name)) << name;
     EXPECT_TRUE(params.setParam("samples", "32"));
     EXPECT_EQ(p->getSamples(), 32u);
@@ -196,7 +204,9 @@ TEST(HNTFields, ParametersRoundTripAndRejectNonsense)
     EXPECT_THROW(params.setParam("inference", "teleport"), ArgumentError);
     EXPECT_EQ(p->getInference(), "mpc");
     p->setSamples(1);
-    EXPECT_THROW(p->setup(), ArgumentError);
+    p->setup();
+    EXPECT_NE(p->setupError().find("samples"), std::string::npos) << p->setupError();
+    EXPECT_THROW(p->rethrowSetupError(), ArgumentError);
 }
 
 TEST(HNTFields, InvalidStartAndGoalGetTheirStatuses)
@@ -232,19 +242,183 @@ TEST(HNTFields, SeveralStartsAndASampleableGoalRegion)
     EXPECT_TRUE(goals->isSatisfied(path->getState(path->getStateCount() - 1)));
 }
 
-TEST(HNTFields, ModelAndSpaceMismatchFailsInSetup)
+namespace
+{
+    /** What setup() said was wrong (it logs and keeps the reason instead of throwing). */
+    std::string setupErrorOf(const std::shared_ptr<HNTFields>& p)
+    {
+        p->setup();
+        return p->setupError();
+    }
+
+    bool mentions(const std::string& text, const std::string& what)
+    {
+        return text.find(what) != std::string::npos;
+    }
+}  // namespace
+
+TEST(HNTFields, SetupSaysWhatDoesNotFitWithoutThrowing)
 {
     const Trained& t = Trained::get();
     auto other = makeSpaceInformation(loadScene("gen:rooms2d?rows=3&cols=3&seed=1"));  // other bounds
-    auto p = std::make_shared<HNTFields>(other, t.field, t.roadmap);
-    EXPECT_THROW(p->setup(), ArgumentError);
+    EXPECT_TRUE(mentions(setupErrorOf(std::make_shared<HNTFields>(other, t.field, t.roadmap)), "bounds on axis 0"));
     auto threeD = makeSpaceInformation(loadScene("gen:building3d?floors=2&rows=1&cols=2&seed=1"));
-    EXPECT_THROW(std::make_shared<HNTFields>(threeD, t.field, t.roadmap)->setup(), ArgumentError);
+    const std::string dims = setupErrorOf(std::make_shared<HNTFields>(threeD, t.field, t.roadmap));
+    EXPECT_TRUE(mentions(dims, "3-D") && mentions(dims, "model is 2-D")) << dims;
     auto noModel = std::make_shared<HNTFields>(makeSpaceInformation(t.scene));
-    EXPECT_THROW(noModel->setup(), ArgumentError);
+    EXPECT_TRUE(mentions(setupErrorOf(noModel), "no time field"));
+    EXPECT_THROW(noModel->rethrowSetupError(), ArgumentError);
     auto missing = std::make_shared<HNTFields>(makeSpaceInformation(t.scene));
     missing->setModelPath("/nonexistent/model.hnt");
-    EXPECT_THROW(missing->setup(), FileError);
+    EXPECT_TRUE(mentions(setupErrorOf(missing), "/nonexistent/model.hnt"));
+    EXPECT_THROW(missing->rethrowSetupError(), FileError);
+    ob::PlannerTerminationCondition never = ob::plannerNonTerminatingCondition();
+    og::SimpleSetup ss(missing->getSpaceInformation());
+    ss.setPlanner(missing);
+    setFarQuery(ss, *t.scene);
+    EXPECT_EQ(ss.solve(1.0), ob::PlannerStatus::ABORT);
+    EXPECT_THROW(missing->planBatch({}, never), ArgumentError);
+}
+
+TEST(HNTFields, ChecksTheSpaceTypeBeforeReadingAnyFile)
+{
+    auto plane = std::make_shared<ob::SE2StateSpace>();
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0);
+    bounds.setHigh(20);
+    plane->setBounds(bounds);
+    auto se2 = std::make_shared<ob::SpaceInformation>(plane);
+    se2->setStateValidityChecker([](const ob::State*) { return true; });
+    se2->setup();
+    auto p = std::make_shared<HNTFields>(se2);
+    p->setModelPath("/nonexistent/model.hnt");
+    const std::string error = setupErrorOf(p);
+    EXPECT_TRUE(mentions(error, "SE2") && mentions(error, "real coordinates")) << error;
+    EXPECT_FALSE(mentions(error, "nonexistent")) << error;
+    const Trained& t = Trained::get();
+    EXPECT_TRUE(mentions(setupErrorOf(std::make_shared<HNTFields>(se2, t.field, t.roadmap)), "SE2"));
+}
+
+TEST(HNTFields, ABrokenModelFailsItsRunsButNotTheBenchmark)
+{
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    og::SimpleSetup ss(si);
+    setFarQuery(ss, *t.scene);
+    ompl::tools::Benchmark benchmark(ss, "broken model");
+    auto broken = std::make_shared<HNTFields>(si);
+    broken->setModelPath("/nonexistent/model.hnt");
+    benchmark.addPlanner(broken);
+    benchmark.addPlanner(std::make_shared<og::RRTConnect>(si));
+    benchmark.benchmark(ompl::tools::Benchmark::Request(2.0, 4096.0, 2, 0.05, false, false, false));
+    const auto& planners = benchmark.getRecordedExperimentData().planners;
+    ASSERT_EQ(planners.size(), 2u);
+    ASSERT_EQ(planners[0].runs.size(), 2u);
+    ASSERT_EQ(planners[1].runs.size(), 2u);
+    for (const auto& run : planners[0].runs)
+    {
+        EXPECT_EQ(run.at("solved BOOLEAN"), "0");
+        EXPECT_EQ(run.at("status ENUM"), std::to_string(static_cast<int>(ob::PlannerStatus::ABORT)));
+    }
+    for (const auto& run : planners[1].runs)
+        EXPECT_EQ(run.at("solved BOOLEAN"), "1");
+}
+
+TEST(HNTFields, PlansTowardEveryGoalStateAndKeepsTheShortestPath)
+{
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->addStartState(state(si, 1.5, 1.5));
+    auto goals = std::make_shared<ob::GoalStates>(si);
+    const auto hi = t.scene->bounds().hi();
+    goals->addState(state(si, hi[0] - 1.5, hi[1] - 1.5));  // far, listed first
+    goals->addState(state(si, 3.0, 3.0));                  // near
+    pdef->setGoal(goals);
+    auto p = planner(si);
+    p->setProblemDefinition(pdef);
+    ASSERT_EQ(p->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+    EXPECT_TRUE(path->check());
+    const auto* end = path->getState(path->getStateCount() - 1)->as<ob::RealVectorStateSpace::StateType>();
+    EXPECT_NEAR(end->values[0], 3.0, 1e-9);
+    EXPECT_NEAR(end->values[1], 3.0, 1e-9);
+}
+
+namespace
+{
+    /** A goal that can say whether a state is in it but cannot produce one. */
+    class DiscGoal : public ob::GoalRegion
+    {
+      public:
+        explicit DiscGoal(const ob::SpaceInformationPtr& si) : ob::GoalRegion(si) { setThreshold(1.0); }
+        double distanceGoal(const ob::State* s) const override
+        {
+            const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+            return std::hypot(v->values[0] - 3.0, v->values[1] - 3.0);
+        }
+    };
+}  // namespace
+
+TEST(HNTFields, RecognisesSampleableGoalsOnlyAndRefusesOthers)
+{
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    auto p = planner(si);
+    EXPECT_EQ(p->getSpecs().recognizedGoal, ob::GOAL_SAMPLEABLE_REGION);
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->addStartState(state(si, 1.5, 1.5));
+    pdef->setGoal(std::make_shared<DiscGoal>(si));
+    p->setProblemDefinition(pdef);
+    EXPECT_EQ(p->solve(1.0), ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
+}
+
+TEST(HNTFields, PlansInACompoundSpaceOfRealVectorSubspaces)
+{
+    const Trained& t = Trained::get();
+    // Two one-joint groups, as MoveIt composes joint-model spaces: the coordinates are (x, y).
+    auto space = std::make_shared<ob::CompoundStateSpace>();
+    for (int axis = 0; axis < 2; ++axis)
+    {
+        auto sub = std::make_shared<ob::RealVectorStateSpace>(1);
+        sub->setBounds(t.scene->bounds().lo()[axis], t.scene->bounds().hi()[axis]);
+        space->addSubspace(sub, 1.0);
+    }
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker(std::make_shared<SceneValidityChecker>(si, t.scene));
+    si->setMotionValidator(std::make_shared<ClearanceMotionValidator>(si, t.scene, t.scene->segmentTolerance()));
+    si->setup();
+    og::SimpleSetup ss(si);
+    auto p = std::make_shared<HNTFields>(si, t.field, t.roadmap);
+    ss.setPlanner(p);
+    ob::ScopedState<> start(space), goal(space);
+    const auto hi = t.scene->bounds().hi();
+    start[0] = 1.5;
+    start[1] = 1.5;
+    goal[0] = hi[0] - 1.5;
+    goal[1] = hi[1] - 1.5;
+    ss.setStartAndGoalStates(start, goal);
+    ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION) << p->setupError();
+    const og::PathGeometric& path = ss.getSolutionPath();
+    EXPECT_TRUE(path.check());
+    for (std::size_t i = 1; i < path.getStateCount(); ++i)
+        EXPECT_TRUE(t.scene->isSegmentValid(stateToVector(*space, path.getState(i - 1)),
+                                            stateToVector(*space, path.getState(i))));
+}
+
+TEST(HNTFields, RefusesAModelOfAnotherSceneUnlessAllowed)
+{
+    const Trained& t = Trained::get();
+    // Same building size (same bounds), other doors: the model does not describe this world.
+    auto otherScene = loadScene("gen:rooms2d?rows=2&cols=2&seed=4");
+    ASSERT_LT(t.scene->bounds().firstDifferingAxis(otherScene->bounds()), 0);
+    ASSERT_NE(t.scene->fingerprint(), otherScene->fingerprint());
+    auto si = makeSpaceInformation(otherScene);
+    auto p = std::make_shared<HNTFields>(si, t.field, nullptr);
+    p->setInference("mpc");
+    EXPECT_TRUE(mentions(setupErrorOf(p), "trained on scene")) << p->setupError();
+    ASSERT_TRUE(p->params().setParam("allow_other_scene", "1"));
+    EXPECT_EQ(setupErrorOf(p), "");
 }
 
 TEST(HNTFields, LoadsModelAndRoadmapFromFiles)
@@ -253,7 +427,7 @@ TEST(HNTFields, LoadsModelAndRoadmapFromFiles)
     test::TempDir dir;
     const std::string model = dir.path("m.hnt");
     t.field->model().save(model);
-    t.roadmap->save(HNTFields::roadmapPathFor(model));
+    t.roadmap->save(TimeFieldModel::roadmapPathFor(model));
     auto si = makeSpaceInformation(t.scene);
     og::SimpleSetup ss(si);
     auto p = std::make_shared<HNTFields>(si);
@@ -262,6 +436,44 @@ TEST(HNTFields, LoadsModelAndRoadmapFromFiles)
     setFarQuery(ss, *t.scene);
     EXPECT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_EQ(p->roadmap()->size(), t.roadmap->size());
+}
+
+TEST(ModelFiles, LoadModelLoadsFieldRoadmapAndSpeedAndChecksTheScene)
+{
+    const Trained& t = Trained::get();
+    test::TempDir dir;
+    const std::string model = dir.path("m.hnt");
+    TrainedField trained;
+    trained.model = t.field->model();
+    trained.roadmap = t.roadmap;
+    saveModel(trained, model);
+    EXPECT_TRUE(std::filesystem::exists(dir.path("m.hntr")));
+    const LoadedModel loaded = loadModel(t.scene, model);
+    ASSERT_TRUE(loaded.field && loaded.roadmap && loaded.speed);
+    EXPECT_EQ(loaded.roadmap->size(), t.roadmap->size());
+    EXPECT_EQ(loaded.speed->dMax(), t.field->model().dMax);
+    EXPECT_EQ(loaded.field->model().sceneFingerprint, t.scene->fingerprint());
+    auto other = loadScene("gen:rooms2d?rows=2&cols=2&seed=4");
+    EXPECT_THROW(loadModel(other, model), FileError);
+    ModelLoadOptions allow;
+    allow.allowOtherScene = true;
+    allow.loadRoadmap = false;
+    EXPECT_FALSE(loadModel(other, model, allow).sceneMatches);
+    EXPECT_THROW(loadModel(loadScene("gen:rooms2d?rows=3&cols=3&seed=1"), model, allow), FileError);
+}
+
+TEST(HNTFields, AnAllocatorMakesAPlannerFromTheModelFile)
+{
+    const Trained& t = Trained::get();
+    test::TempDir dir;
+    const std::string model = dir.path("m.hnt");
+    t.field->model().save(model);
+    t.roadmap->save(TimeFieldModel::roadmapPathFor(model));
+    og::SimpleSetup ss(makeSpaceInformation(t.scene));
+    ss.setPlannerAllocator(hntFieldsAllocator(model));
+    setFarQuery(ss, *t.scene);
+    EXPECT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(ss.getPlanner()->getName(), "HNTFields");
 }
 
 TEST(HNTFields, BenchmarkRunsItThreeTimes)

@@ -214,11 +214,15 @@ TEST(TimeFieldModel, SaveLoadGivesBitIdenticalOutputsAndBadFilesAreNamed)
         TimeFieldModel::fromNetwork(net, s.scene->bounds(), s.field->dMin(), s.field->dMax());
     model.mode = "full";
     model.scene = s.scene->name();
+    model.sceneFingerprint = s.scene->fingerprint();
     const std::string path = dir.path("m.hnt");
     model.save(path);
     const TimeField original(model);
     const auto loaded = TimeField::load(path);
     EXPECT_EQ(loaded->model().mode, "full");
+    EXPECT_EQ(loaded->model().sceneFingerprint, s.scene->fingerprint());
+    EXPECT_TRUE(loaded->model().fitsScene(*s.scene));
+    EXPECT_FALSE(loaded->model().fitsScene(*loadScene("gen:rooms2d?rows=2&cols=2&seed=9")));
     const Eigen::MatrixXd A = (Eigen::MatrixXd::Random(2, 700).array() + 1) * 9,
                           B = (Eigen::MatrixXd::Random(2, 700).array() + 1) * 9;
     const Eigen::VectorXd t2 = expectSameOutputs(original, *loaded, A, B);

@@ -64,4 +64,14 @@ namespace ompl_hnt
             out << (i ? "," : "") << q[i];
         return out.str();
     }
+
+    int Bounds::firstDifferingAxis(const Bounds& other) const
+    {
+        const Eigen::Index d = std::min(lo_.size(), other.lo_.size());
+        const double tolerance = 1e-9 * maxExtent();
+        for (Eigen::Index i = 0; i < d; ++i)
+            if (std::abs(lo_[i] - other.lo_[i]) > tolerance || std::abs(hi_[i] - other.hi_[i]) > tolerance)
+                return static_cast<int>(i);
+        return lo_.size() == other.lo_.size() ? -1 : static_cast<int>(d);
+    }
 }  // namespace ompl_hnt

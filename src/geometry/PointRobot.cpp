@@ -4,6 +4,7 @@
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/geometry/CollisionWorld.h"
 #include "ompl_hnt/geometry/Robot.h"
+#include "ompl_hnt/util/Fingerprint.h"
 
 namespace ompl_hnt
 {
@@ -20,6 +21,11 @@ namespace ompl_hnt
         std::ostringstream out;
         out << "point robot, radius " << radius_;
         return out.str();
+    }
+
+    std::uint64_t PointRobot::fingerprint() const
+    {
+        return Fingerprint().add(std::string("point robot")).add(dimension_).add(radius_).value();
     }
 
     double PointRobot::clearance(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q,

@@ -1,9 +1,41 @@
 #include "ompl_hnt/geometry/Scene.h"
 
 #include "ompl_hnt/Error.h"
+#include "ompl_hnt/util/Fingerprint.h"
 
 namespace ompl_hnt
 {
+    namespace
+    {
+        void addObstacle(Fingerprint& f, const Obstacle& o)
+        {
+            f.add(static_cast<int>(o.type)).add(o.radius).add(o.height);
+            for (int i = 0; i < 3; ++i)
+                f.add(o.center[i]).add(o.size[i]);
+            for (int i = 0; i < 9; ++i)
+                f.add(o.rotation(i));
+            if (!o.mesh)
+                return;
+            f.add<std::uint64_t>(o.mesh->vertices.size()).add<std::uint64_t>(o.mesh->triangles.size());
+            for (const Eigen::Vector3d& v : o.mesh->vertices)
+                f.add(v.x()).add(v.y()).add(v.z());
+            for (const auto& t : o.mesh->triangles)
+                f.add(t);
+        }
+
+        std::uint64_t sceneFingerprint(const Bounds& bounds, const CollisionWorld& world, const Robot& robot)
+        {
+            Fingerprint f;
+            f.add<std::uint64_t>(bounds.dimension()).add(world.dimension());
+            for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(bounds.dimension()); ++i)
+                f.add(bounds.lo()[i]).add(bounds.hi()[i]);
+            f.add<std::uint64_t>(world.obstacles().size());
+            for (const Obstacle& o : world.obstacles())
+                addObstacle(f, o);
+            return f.add(robot.fingerprint()).value();
+        }
+    }  // namespace
+
     Scene::Scene(std::string name, Bounds bounds, std::shared_ptr<const CollisionWorld> world,
                  std::shared_ptr<const Robot> robot, std::shared_ptr<const OccupancyGrid> grid)
         : name_(std::move(name)),
@@ -18,6 +50,7 @@ namespace ompl_hnt
             throw ArgumentError("scene '" + name_ + "': robot has dimension " +
                                 std::to_string(robot_->dimension()) + " but the bounds have " +
                                 std::to_string(bounds_.dimension()));
+        fingerprint_ = sceneFingerprint(bounds_, *world_, *robot_);
     }
 
     bool Scene::isValid(const Eigen::Ref<const Eigen::VectorXd>& q) const

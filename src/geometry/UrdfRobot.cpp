@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <functional>
 #include <limits>
 #include <map>
@@ -18,6 +20,7 @@
 #include "FclGeometry.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/geometry/SceneLoader.h"
+#include "ompl_hnt/util/Fingerprint.h"
 
 namespace ompl_hnt
 {
@@ -466,6 +469,31 @@ namespace ompl_hnt
         }
     }  // namespace
 
+    namespace
+    {
+        void addFileBytes(Fingerprint& f, const std::string& path)
+        {
+            std::ifstream in(path, std::ios::binary);
+            f.add(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+        }
+
+        /** \brief The robot's files and the options that pick its joints and self-collision pairs. */
+        std::uint64_t robotFingerprint(const UrdfRobotOptions& o)
+        {
+            Fingerprint f;
+            f.add(std::string("URDF robot"));
+            addFileBytes(f, o.urdf);
+            if (!o.srdf.empty())
+                addFileBytes(f, o.srdf);
+            for (const std::string& j : o.activeJoints)
+                f.add(j);
+            f.add(o.baseLink).add(o.tipLink);
+            for (const auto& [joint, position] : o.fixedPositions)
+                f.add(joint).add(position);
+            return f.add(o.selfCollision).add(o.disableDefaultCollisions).value();
+        }
+    }  // namespace
+
     UrdfRobot::UrdfRobot(const UrdfRobotOptions& o) : model_(std::make_unique<Model>())
     {
         if (!fs::is_regular_file(o.urdf))
@@ -522,6 +550,7 @@ namespace ompl_hnt
         if (o.disableDefaultCollisions)
             m.dropStaticPairs();
         lipschitz_ = lipschitzBound(m.bodies, active.size());
+        fingerprint_ = robotFingerprint(o);
     }
 
     UrdfRobot::~UrdfRobot() = default;

@@ -10,7 +10,7 @@ namespace ompl_hnt
     namespace
     {
         constexpr char kMagic[9] = "HNTMODL1";
-        constexpr std::uint32_t kVersion = 2;  // 2 added the prior section (before the weights)
+        constexpr std::uint32_t kVersion = 3;  // 2: the prior section (before the weights); 3: the scene's fingerprint
 
         void putArchitecture(BinaryWriter& w, const nn::Architecture& a)
         {
@@ -97,6 +97,19 @@ namespace ompl_hnt
         return nn::TimeNetwork<float>(architecture, parameters, fourier, prior);
     }
 
+    bool TimeFieldModel::fitsScene(const Scene& scene) const
+    {
+        return sceneFingerprint == 0 || sceneFingerprint == scene.fingerprint();
+    }
+
+    std::string TimeFieldModel::roadmapPathFor(const std::string& modelPath)
+    {
+        const std::string ext = ".hnt";
+        const bool hnt = modelPath.size() >= ext.size() &&
+                         modelPath.compare(modelPath.size() - ext.size(), ext.size(), ext) == 0;
+        return hnt ? modelPath + "r" : modelPath + ".hntr";
+    }
+
     void TimeFieldModel::save(const std::string& path) const
     {
         BinaryWriter w;
@@ -110,6 +123,7 @@ namespace ompl_hnt
         w.put(pairs);
         w.put(epochs);
         w.put(trainSeconds);
+        w.put(sceneFingerprint);
         // The prior comes first: the network is built on it.
         w.put<std::uint32_t>(prior ? 1 : 0);
         if (prior)
@@ -149,6 +163,8 @@ namespace ompl_hnt
         m.pairs = r.get<std::uint64_t>();
         m.epochs = r.get<std::uint64_t>();
         m.trainSeconds = r.get<double>();
+        if (r.version() >= 3)
+            m.sceneFingerprint = r.get<std::uint64_t>();
         if (r.version() >= 2 && r.get<std::uint32_t>() != 0)
             m.prior =
                 std::make_shared<const nn::TimeNetwork<float>>(getNetwork(r, getArchitecture(r), nullptr));

@@ -14,9 +14,9 @@ namespace ompl_hnt
 
     bool ClearanceMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const
     {
-        const std::size_t d = scene_->dimension();
+        const ompl::base::StateSpace& space = *si_->getStateSpace();
         const bool ok =
-            scene_->segmentValidFraction(stateToVector(s1, d), stateToVector(s2, d), tolerance_) >= 1.0;
+            scene_->segmentValidFraction(stateToVector(space, s1), stateToVector(space, s2), tolerance_) >= 1.0;
         ok ? ++valid_ : ++invalid_;
         return ok;
     }
@@ -24,9 +24,9 @@ namespace ompl_hnt
     bool ClearanceMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
                                                std::pair<ompl::base::State*, double>& lastValid) const
     {
-        const std::size_t d = scene_->dimension();
+        const ompl::base::StateSpace& space = *si_->getStateSpace();
         const double fraction =
-            scene_->segmentValidFraction(stateToVector(s1, d), stateToVector(s2, d), tolerance_);
+            scene_->segmentValidFraction(stateToVector(space, s1), stateToVector(space, s2), tolerance_);
         if (fraction >= 1.0)
         {
             ++valid_;

@@ -2,11 +2,12 @@
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/goals/GoalState.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/goals/GoalStates.h>
 
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
 #include "ompl_hnt/ompl/SceneValidityChecker.h"
+#include "ompl_hnt/train/ModelFiles.h"
 
 namespace ompl_hnt
 {
@@ -38,6 +39,7 @@ namespace ompl_hnt
 
     void HNTFields::declareParams()
     {
+        specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
         specs_.approximateSolutions = true;
         specs_.multithreaded = false;
         specs_.optimizingPaths = false;
@@ -57,14 +59,8 @@ namespace ompl_hnt
         declareParam<std::string>("model_path", this, &HNTFields::setModelPath, &HNTFields::getModelPath);
         declareParam<std::string>("roadmap_path", this, &HNTFields::setRoadmapPath,
                                   &HNTFields::getRoadmapPath);
-    }
-
-    std::string HNTFields::roadmapPathFor(const std::string& modelPath)
-    {
-        const std::string ext = ".hnt";
-        const bool hnt = modelPath.size() >= ext.size() &&
-                         modelPath.compare(modelPath.size() - ext.size(), ext.size(), ext) == 0;
-        return hnt ? modelPath + "r" : modelPath + ".hntr";
+        declareParam<bool>("allow_other_scene", this, &HNTFields::setAllowOtherScene,
+                           &HNTFields::getAllowOtherScene, "0,1");
     }
 
     void HNTFields::setInference(const std::string& name)
@@ -87,63 +83,101 @@ namespace ompl_hnt
         setup_ = false;
     }
 
-    void HNTFields::loadFiles()
+    void HNTFields::setAllowOtherScene(bool allow)
     {
-        if (!field_ && !modelPath_.empty())
-            field_ = TimeField::load(modelPath_);
-        if (!field_)
-            throw ArgumentError("HNTFields: no time field (set model_path or pass one to the constructor)");
+        allowOtherScene_ = allow;
+        setup_ = false;
+    }
+
+    const Scene* HNTFields::scene() const
+    {
+        const auto* checker = dynamic_cast<const SceneValidityChecker*>(si_->getStateValidityChecker().get());
+        return checker ? &checker->scene() : nullptr;
+    }
+
+    void HNTFields::loadField()
+    {
+        if (field_)
+            return;
+        if (modelPath_.empty())
+            throw ArgumentError(getName() + ": no time field (set model_path or pass one to the constructor)");
+        field_ = TimeField::load(modelPath_);
+    }
+
+    void HNTFields::loadRoadmap()
+    {
         if (roadmap_ || options_.inference != Inference::Guided)
             return;
         std::string path = roadmapPath_;
         if (path.empty() && !modelPath_.empty())
-            path = roadmapPathFor(modelPath_);
+            path = TimeFieldModel::roadmapPathFor(modelPath_);
         if (path.empty())
-            throw ArgumentError("HNTFields: guided inference needs a roadmap (set roadmap_path or pass one)");
-        const auto* checker = dynamic_cast<const SceneValidityChecker*>(si_->getStateValidityChecker().get());
-        if (!checker)
-            throw ArgumentError(
-                "HNTFields: loading roadmap_path needs a SceneValidityChecker (see makeSpaceInformation); "
-                "otherwise pass the roadmap to the constructor");
+            throw ArgumentError(getName() +
+                                ": guided inference needs a roadmap (set roadmap_path or pass one to the constructor)");
+        if (!scene())
+            throw ArgumentError(getName() +
+                                ": loading roadmap_path needs a SceneValidityChecker (see makeSpaceInformation); "
+                                "otherwise pass the roadmap to the constructor");
         const TimeFieldModel& m = field_->model();
         auto speed = std::make_shared<const SpeedField>(
-            std::shared_ptr<const Scene>(si_->getStateValidityChecker(), &checker->scene()), m.dMin, m.dMax);
+            std::shared_ptr<const Scene>(si_->getStateValidityChecker(), scene()), m.dMin, m.dMax);
         roadmap_ = SphereRoadmap::load(path, speed);
     }
 
     void HNTFields::checkModelMatchesSpace() const
     {
-        const auto* space = dynamic_cast<const ob::RealVectorStateSpace*>(si_->getStateSpace().get());
-        if (!space)
-            throw ArgumentError("HNTFields: the state space must be a RealVectorStateSpace");
-        const Bounds& b = field_->model().bounds;
-        if (space->getDimension() != b.dimension())
-            throw ArgumentError("HNTFields: the space is " + std::to_string(space->getDimension()) +
-                                "-D but the model is " + std::to_string(b.dimension()) + "-D");
-        const double tolerance = 1e-9 * b.maxExtent();
-        const ob::RealVectorBounds& sb = space->getBounds();
-        for (unsigned i = 0; i < space->getDimension(); ++i)
-        {
-            const auto k = static_cast<Eigen::Index>(i);
-            if (std::abs(sb.low[i] - b.lo()[k]) > tolerance || std::abs(sb.high[i] - b.hi()[k]) > tolerance)
-                throw ArgumentError("HNTFields: the space's bounds differ from the model's in coordinate " +
-                                    std::to_string(i) + " (was the model trained on another scene?)");
-        }
-        if (roadmap_ && roadmap_->dimension() != b.dimension())
-            throw ArgumentError("HNTFields: the roadmap's dimension differs from the model's");
+        const TimeFieldModel& m = field_->model();
+        checkSpaceBounds(*si_->getStateSpace(), m.bounds, getName(), "model");
+        const Scene* s = scene();
+        if (!s || m.fitsScene(*s))
+            return;
+        const std::string file = modelPath_.empty() ? "the model given to " + getName() : modelPath_;
+        if (!allowOtherScene_)
+            checkModelFitsScene(m, *s, file);
+        OMPL_WARN("%s: %s was trained on scene '%s', not this one (allow_other_scene is set)", getName().c_str(),
+                  file.c_str(), m.scene.c_str());
+    }
+
+    void HNTFields::configure()
+    {
+        options_.check();
+        realVectorBounds(*si_->getStateSpace(), getName());  // the space's type, before any file is read
+        loadField();
+        checkModelMatchesSpace();
+        loadRoadmap();
+        if (roadmap_ && roadmap_->dimension() != field_->dimension())
+            throw ArgumentError(getName() + ": the roadmap is " + std::to_string(roadmap_->dimension()) +
+                                "-D, the model " + std::to_string(field_->dimension()) + "-D");
     }
 
     void HNTFields::setup()
     {
         ob::Planner::setup();
-        options_.check();
-        loadFiles();
-        checkModelMatchesSpace();
+        setupError_.clear();
+        setupFailure_ = nullptr;
+        try
+        {
+            configure();
+        }
+        catch (const std::exception& e)
+        {
+            const std::string what = e.what();
+            setupError_ = what.rfind(getName() + ":", 0) == 0 ? what : getName() + ": " + what;  // name the planner
+            setupFailure_ = std::current_exception();
+            OMPL_ERROR("%s", setupError_.c_str());
+            return;
+        }
         if (!from_)
         {
             from_ = si_->allocState();
             to_ = si_->allocState();
         }
+    }
+
+    void HNTFields::rethrowSetupError() const
+    {
+        if (setupFailure_)
+            std::rethrow_exception(setupFailure_);
     }
 
     void HNTFields::clear()
@@ -155,8 +189,9 @@ namespace ompl_hnt
 
     bool HNTFields::motionValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const
     {
-        vectorToState(a, from_);
-        vectorToState(b, to_);
+        const ob::StateSpace& space = *si_->getStateSpace();
+        vectorToState(space, a, from_);
+        vectorToState(space, b, to_);
         return si_->checkMotion(from_, to_);
     }
 
@@ -164,16 +199,17 @@ namespace ompl_hnt
                                                       const ob::PlannerTerminationCondition& ptc) const
     {
         if (!setup_)
-            throw ArgumentError("HNTFields: call setup() before planBatch()");
+            throw ArgumentError(getName() + ": call setup() before planBatch()");
+        if (!setupError_.empty())
+            throw ArgumentError(getName() + ": setup() failed: " + setupError_);
         // With a scene the free C-space ball (inside the bounds) certifies short motions at once.
         FieldInference::Clearance clearance;
-        if (const auto* checker =
-                dynamic_cast<const SceneValidityChecker*>(si_->getStateValidityChecker().get()))
-            clearance = [scene = &checker->scene()](const Eigen::VectorXd& q)
+        if (const Scene* s = scene())
+            clearance = [s](const Eigen::VectorXd& q)
             {
-                const Bounds& b = scene->bounds();
+                const Bounds& b = s->bounds();
                 const double inside = std::min((q - b.lo()).minCoeff(), (b.hi() - q).minCoeff());
-                return std::min(inside, scene->robot().freeRadius(scene->clearance(q)));
+                return std::min(inside, s->robot().freeRadius(s->clearance(q)));
             };
         const FieldInference inference(
             field_, roadmap_,
@@ -189,7 +225,7 @@ namespace ompl_hnt
         *complete = true;
         for (std::size_t i = 0; i < path.size(); ++i)
         {
-            vectorToState(path[i], to_);
+            vectorToState(*si_->getStateSpace(), path[i], to_);
             if (!si_->isValid(to_) || (i > 0 && !motionValid(path[i - 1], path[i])))
             {
                 *complete = false;
@@ -200,38 +236,95 @@ namespace ompl_hnt
         return out;
     }
 
+    std::vector<FieldInference::Query> HNTFields::queriesOfProblem(const ob::PlannerTerminationCondition& ptc,
+                                                                   ob::PlannerStatus* status)
+    {
+        const ob::StateSpace& space = *si_->getStateSpace();
+        std::vector<Eigen::VectorXd> starts, goals;
+        while (const ob::State* s = pis_.nextStart())
+            starts.push_back(stateToVector(space, s));
+        if (starts.empty())
+        {
+            *status = ob::PlannerStatus::INVALID_START;
+            return {};
+        }
+        if (const auto* states = dynamic_cast<const ob::GoalStates*>(pdef_->getGoal().get()))
+        {
+            bool anyValid = false;
+            for (std::size_t i = 0; i < states->getStateCount() && !anyValid; ++i)
+                anyValid = si_->isValid(states->getState(i));
+            if (!anyValid)
+            {
+                *status = ob::PlannerStatus::INVALID_GOAL;
+                return {};
+            }
+        }
+        if (const auto* single = dynamic_cast<const ob::GoalState*>(pdef_->getGoal().get());
+            single && !si_->isValid(single->getState()))
+        {
+            *status = ob::PlannerStatus::INVALID_GOAL;
+            return {};
+        }
+        // The first goal may take a while (lazy goal samplers); the others are taken as they are available.
+        // nextGoal() reuses one state, so each is copied before the next.
+        const std::size_t maxGoals = std::max<std::size_t>(1, kMaxQueries / starts.size());
+        if (const ob::State* first = pis_.nextGoal(ptc))
+            goals.push_back(stateToVector(space, first));
+        while (!goals.empty() && goals.size() < maxGoals && pis_.haveMoreGoalStates())
+        {
+            const ob::State* g = pis_.nextGoal();
+            if (!g)
+                break;
+            goals.push_back(stateToVector(space, g));
+        }
+        if (goals.empty())
+        {
+            *status = ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::INVALID_GOAL;
+            return {};
+        }
+        std::vector<FieldInference::Query> queries;
+        for (std::size_t i = 0; i < starts.size() && queries.size() < kMaxQueries; ++i)
+            for (const Eigen::VectorXd& goal : goals)
+                queries.push_back({starts[i], goal});
+        return queries;
+    }
+
     ob::PlannerStatus HNTFields::solve(const ob::PlannerTerminationCondition& ptc)
     {
         checkValidity();
-        pis_.restart();  // every solve plans afresh from all starts
-        auto* goal = dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get());
-        if (!goal)
-            return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
-        if (auto* single = dynamic_cast<ob::GoalState*>(goal); single && !si_->isValid(single->getState()))
-            return ob::PlannerStatus::INVALID_GOAL;
-        const std::size_t d = si_->getStateDimension();
-        std::vector<FieldInference::Query> queries;
-        while (const ob::State* s = pis_.nextStart())
-            queries.push_back({stateToVector(s, d), Eigen::VectorXd()});
-        if (queries.empty())
-            return ob::PlannerStatus::INVALID_START;
-        const ob::State* goalState = pis_.nextGoal(ptc);
-        if (!goalState)
-            return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::INVALID_GOAL;
-        for (auto& q : queries)
-            q.goal = stateToVector(goalState, d);
-
-        std::vector<InferenceResult> results = planBatch(queries, ptc);
-        // The shortest path that reached the goal, else the one that ends nearest it.
-        auto score = [&](const InferenceResult& r)
+        if (!setupError_.empty())
         {
+            OMPL_ERROR("%s: cannot plan, setup failed: %s", getName().c_str(), setupError_.c_str());
+            return ob::PlannerStatus::ABORT;
+        }
+        if (!dynamic_cast<const ob::GoalSampleableRegion*>(pdef_->getGoal().get()))
+        {
+            OMPL_ERROR("%s: the goal must be a GoalSampleableRegion (GoalState, GoalStates, ...): HNTFields "
+                       "plans toward goal states",
+                       getName().c_str());
+            return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+        }
+        pis_.restart();  // every solve plans afresh from all starts toward all goals
+        ob::PlannerStatus status = ob::PlannerStatus::UNKNOWN;
+        const std::vector<FieldInference::Query> queries = queriesOfProblem(ptc, &status);
+        if (queries.empty())
+            return status;
+
+        const std::vector<InferenceResult> results = planBatch(queries, ptc);
+        // The shortest path that reached its goal, else the one that ends nearest its goal.
+        auto score = [&](std::size_t i)
+        {
+            const InferenceResult& r = results[i];
             double length = 0;
-            for (std::size_t i = 1; i < r.path.size(); ++i)
-                length += (r.path[i] - r.path[i - 1]).norm();
-            return r.reached ? length : 1e300 + (r.path.back() - queries.front().goal).norm();
+            for (std::size_t k = 1; k < r.path.size(); ++k)
+                length += (r.path[k] - r.path[k - 1]).norm();
+            return r.reached ? length : 1e300 + (r.path.back() - queries[i].goal).norm();
         };
-        lastResult_ = *std::min_element(results.begin(), results.end(),
-                                        [&](const auto& a, const auto& b) { return score(a) < score(b); });
+        std::size_t best = 0;
+        for (std::size_t i = 1; i < results.size(); ++i)
+            if (score(i) < score(best))
+                best = i;
+        lastResult_ = results[best];
         bool complete = false;
         lastPath_ = validPrefix(lastResult_.path, &complete);
         if (!complete)
@@ -249,5 +342,17 @@ namespace ompl_hnt
         data.properties["rejected rollouts INTEGER"] = std::to_string(lastResult_.rejected);
         if (lastPath_)
             addPathToPlannerData(*lastPath_, data);
+    }
+
+    ob::PlannerAllocator hntFieldsAllocator(const std::string& modelPath, const std::string& roadmapPath)
+    {
+        return [modelPath, roadmapPath](const ob::SpaceInformationPtr& si)
+        {
+            auto planner = std::make_shared<HNTFields>(si);
+            planner->setModelPath(modelPath);
+            if (!roadmapPath.empty())
+                planner->setRoadmapPath(roadmapPath);
+            return ob::PlannerPtr(planner);
+        };
     }
 }  // namespace ompl_hnt

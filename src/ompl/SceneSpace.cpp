@@ -41,24 +41,87 @@ namespace ompl_hnt
         Eigen::Map<Eigen::VectorXd>(values, q.size()) = q;
     }
 
+    Eigen::VectorXd stateToVector(const ob::StateSpace& space, const ob::State* state)
+    {
+        Eigen::VectorXd q(space.getDimension());
+        for (unsigned i = 0; i < space.getDimension(); ++i)
+            q[i] = *space.getValueAddressAtIndex(state, i);
+        return q;
+    }
+
+    void vectorToState(const ob::StateSpace& space, const Eigen::Ref<const Eigen::VectorXd>& q,
+                       ob::State* state)
+    {
+        for (unsigned i = 0; i < space.getDimension(); ++i)
+            *space.getValueAddressAtIndex(state, i) = q[i];
+    }
+
+    namespace
+    {
+        /** Appends the bounds of \e space's coordinates; false when a (sub)space of it is not real-vector. */
+        bool collectBounds(const ob::StateSpace& space, std::vector<double>& lo, std::vector<double>& hi,
+                           std::string& offender)
+        {
+            if (const auto* real = dynamic_cast<const ob::RealVectorStateSpace*>(&space))
+            {
+                const ob::RealVectorBounds& b = real->getBounds();
+                lo.insert(lo.end(), b.low.begin(), b.low.end());
+                hi.insert(hi.end(), b.high.begin(), b.high.end());
+                return true;
+            }
+            const auto* compound = dynamic_cast<const ob::CompoundStateSpace*>(&space);
+            if (!compound)
+            {
+                offender = space.getName();
+                return false;
+            }
+            for (unsigned i = 0; i < compound->getSubspaceCount(); ++i)
+                if (!collectBounds(*compound->getSubspace(i), lo, hi, offender))
+                    return false;
+            return true;
+        }
+    }  // namespace
+
+    Bounds realVectorBounds(const ob::StateSpace& space, const std::string& who)
+    {
+        std::vector<double> lo, hi;
+        std::string offender;
+        if (!collectBounds(space, lo, hi, offender))
+            throw ArgumentError(who + ": needs a state space of real coordinates (a RealVectorStateSpace or a "
+                                      "compound of them), got " + space.getName() +
+                                (offender == space.getName() ? "" : " (its subspace " + offender + " is not)"));
+        const auto d = static_cast<Eigen::Index>(lo.size());
+        try
+        {
+            return Bounds(Eigen::Map<Eigen::VectorXd>(lo.data(), d), Eigen::Map<Eigen::VectorXd>(hi.data(), d));
+        }
+        catch (const ArgumentError& e)
+        {
+            throw ArgumentError(who + ": the state space's bounds: " + e.what());
+        }
+    }
+
+    void checkSpaceBounds(const ob::StateSpace& space, const Bounds& expected, const std::string& who,
+                          const std::string& what)
+    {
+        const Bounds bounds = realVectorBounds(space, who);
+        if (bounds.dimension() != expected.dimension())
+            throw ArgumentError(who + ": the state space is " + std::to_string(bounds.dimension()) + "-D, the " +
+                                what + " is " + std::to_string(expected.dimension()) + "-D");
+        const int axis = expected.firstDifferingAxis(bounds);
+        if (axis >= 0)
+        {
+            const auto k = static_cast<Eigen::Index>(axis);
+            throw ArgumentError(who + ": the state space's bounds on axis " + std::to_string(axis) + " are [" +
+                                std::to_string(bounds.lo()[k]) + ", " + std::to_string(bounds.hi()[k]) +
+                                "], the " + what + "'s [" + std::to_string(expected.lo()[k]) + ", " +
+                                std::to_string(expected.hi()[k]) + "]");
+        }
+    }
+
     void checkSpaceMatchesScene(const ob::SpaceInformation& si, const Scene& scene, const std::string& who)
     {
-        const auto* space = dynamic_cast<const ob::RealVectorStateSpace*>(si.getStateSpace().get());
-        if (!space)
-            throw ArgumentError(who + ": needs a RealVectorStateSpace, got " + si.getStateSpace()->getName());
-        if (space->getDimension() != scene.dimension())
-            throw ArgumentError(who + ": state space has dimension " + std::to_string(space->getDimension()) +
-                                ", the scene has " + std::to_string(scene.dimension()));
-        const double tol = 1e-9 * scene.bounds().maxExtent();
-        const auto& b = space->getBounds();
-        for (std::size_t i = 0; i < scene.dimension(); ++i)
-        {
-            const auto k = static_cast<Eigen::Index>(i);
-            if (std::abs(b.low[i] - scene.bounds().lo()[k]) > tol ||
-                std::abs(b.high[i] - scene.bounds().hi()[k]) > tol)
-                throw ArgumentError(who + ": state-space bounds on axis " + std::to_string(i) +
-                                    " differ from the scene's");
-        }
+        checkSpaceBounds(*si.getStateSpace(), scene.bounds(), who, "scene");
     }
 
     void addPathToPlannerData(const ompl::geometric::PathGeometric& path, ob::PlannerData& data)

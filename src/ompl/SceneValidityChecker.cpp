@@ -13,7 +13,7 @@ namespace ompl_hnt
 
     Eigen::VectorXd SceneValidityChecker::toVector(const ompl::base::State* state) const
     {
-        return stateToVector(state, scene_->dimension());
+        return stateToVector(*si_->getStateSpace(), state);
     }
 
     bool SceneValidityChecker::isValid(const ompl::base::State* state) const

@@ -37,7 +37,8 @@ namespace ompl_hnt
         picture.dot(times.source().head<2>(), {0.9, 0.1, 0.1}, 6.0);
     }
 
-    void drawPath(Picture& picture, const std::vector<Eigen::VectorXd>& path, const Colour& colour)
+    void drawPath(Picture& picture, const std::vector<Eigen::VectorXd>& path, const Colour& colour,
+                  bool labelEnds)
     {
         if (path.empty())
             return;
@@ -47,6 +48,11 @@ namespace ompl_hnt
         picture.polyline(points, colour, 2.5);
         picture.dot(points.front(), colour, 5.0);
         picture.dot(points.back(), colour, 5.0);
+        if (labelEnds)
+        {
+            picture.text(points.front(), " start", {1, 1, 1}, 14.0);
+            picture.text(points.back(), " goal", {1, 1, 1}, 14.0);
+        }
     }
 
     void drawRoadmap(Picture& picture, const SphereRoadmap& roadmap)

@@ -523,15 +523,24 @@ namespace ompl_hnt
         if (d != scene.dimension())
             r.fail("built for a " + std::to_string(d) + "D scene ('" + name + "'), this scene is " +
                    std::to_string(scene.dimension()) + "D");
-        const auto lo = r.getArray<double>(d), hi = r.getArray<double>(d);
-        const double tol = 1e-9 * scene.bounds().maxExtent();
-        for (std::size_t a = 0; a < d; ++a)
+        auto lo = r.getArray<double>(d), hi = r.getArray<double>(d);
+        if (lo.size() != d || hi.size() != d)
+            r.fail("bounds of the wrong dimension");
+        const bool sameBounds = [&]
         {
-            const auto k = static_cast<Eigen::Index>(a);
-            if (lo.size() != d || hi.size() != d || std::abs(lo[a] - scene.bounds().lo()[k]) > tol ||
-                std::abs(hi[a] - scene.bounds().hi()[k]) > tol)
-                r.fail("built for scene '" + name + "' whose bounds differ from this scene's");
-        }
+            try
+            {
+                const auto k = static_cast<Eigen::Index>(d);
+                return scene.bounds().firstDifferingAxis(Bounds(Eigen::Map<Eigen::VectorXd>(lo.data(), k),
+                                                                Eigen::Map<Eigen::VectorXd>(hi.data(), k))) < 0;
+            }
+            catch (const ArgumentError& e)
+            {
+                r.fail(e.what());
+            }
+        }();
+        if (!sameBounds)
+            r.fail("built for scene '" + name + "' whose bounds differ from this scene's");
         const double dMin = r.get<double>(), dMax = r.get<double>();
         if (std::abs(dMin - field->dMin()) > 1e-12 * dMax || std::abs(dMax - field->dMax()) > 1e-12 * dMax)
             r.fail("built with speed parameters d_min " + std::to_string(dMin) + ", d_max " +

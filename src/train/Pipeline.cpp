@@ -24,13 +24,13 @@ namespace ompl_hnt
         o.architecture.dimension = static_cast<std::uint32_t>(scene->dimension());
         TrainedField out;
         {
-            Progress progress("roadmap", o.roadmap.maxNodes, o.progress && Progress::stderrIsTerminal());
+            Progress progress("roadmap", o.roadmap.maxNodes, o.progress);
             out.roadmap = SphereRoadmap::build(speed, o.roadmap, &progress);
         }
         std::shared_ptr<PairDataset> data;
         {
             const auto start = std::chrono::steady_clock::now();
-            Progress progress("pairs", o.pairs.pairs, o.progress && Progress::stderrIsTerminal());
+            Progress progress("pairs", o.pairs.pairs, o.progress);
             data = std::make_shared<PairDataset>(PairGenerator(out.roadmap).generate(o.pairs, &progress));
             out.pairSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         }
@@ -39,8 +39,7 @@ namespace ompl_hnt
         {
             const Trainer trainer(data, Normalisation::of(scene->bounds()), options);
             const std::size_t steps = options.epochs * ((data->size() + options.batch - 1) / options.batch);
-            Progress progress("train (" + toString(options.mode) + ")", steps,
-                              o.progress && Progress::stderrIsTerminal());
+            Progress progress("train (" + toString(options.mode) + ")", steps, o.progress);
             auto validate = [&](const TrainingReport& r)
             {
                 if (!validated || !o.validateEvery || r.epochs % o.validateEvery)
@@ -74,6 +73,7 @@ namespace ompl_hnt
         out.report = train(net, o.trainer, true);
         out.model = TimeFieldModel::fromNetwork(net, scene->bounds(), speed->dMin(), speed->dMax());
         out.model.scene = scene->name();
+        out.model.sceneFingerprint = scene->fingerprint();
         out.model.mode = toString(o.trainer.mode);
         out.model.pairs = out.pairs = data->size();
         out.model.epochs = out.report.epochs;

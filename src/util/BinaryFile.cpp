@@ -5,6 +5,7 @@
 
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/util/AtomicFile.h"
+#include "ompl_hnt/util/Fingerprint.h"
 
 namespace ompl_hnt
 {
@@ -12,13 +13,9 @@ namespace ompl_hnt
     {
         std::uint64_t fnv1a(const std::vector<char>& data)
         {
-            std::uint64_t h = 1469598103934665603ull;
-            for (char c : data)
-            {
-                h ^= static_cast<unsigned char>(c);
-                h *= 1099511628211ull;
-            }
-            return h;
+            Fingerprint f;
+            f.addBytes(data.data(), data.size());
+            return f.value();
         }
 
         constexpr std::size_t kHeader = 8 + sizeof(std::uint32_t) + sizeof(std::uint64_t);

@@ -6,13 +6,20 @@
 
 namespace ompl_hnt
 {
-    Progress::Progress(std::string label, std::size_t total)
-        : Progress(std::move(label), total, stderrIsTerminal())
+    namespace
     {
-    }
+        constexpr auto kBarRedraw = std::chrono::milliseconds(100);
+        constexpr auto kLineEvery = std::chrono::seconds(5);
+    }  // namespace
+
+    Progress::Progress(std::string label, std::size_t total) : Progress(std::move(label), total, true) {}
 
     Progress::Progress(std::string label, std::size_t total, bool enabled)
-        : label_(std::move(label)), total_(total), enabled_(enabled), start_(std::chrono::steady_clock::now())
+        : label_(std::move(label)),
+          total_(total),
+          enabled_(enabled),
+          terminal_(stderrIsTerminal()),
+          start_(std::chrono::steady_clock::now())
     {
         lastDraw_ = start_;
     }
@@ -34,7 +41,8 @@ namespace ompl_hnt
             return;
         const auto now = std::chrono::steady_clock::now();
         std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
-        if (lock.owns_lock() && now - lastDraw_ > std::chrono::milliseconds(100))
+        const std::chrono::milliseconds every = terminal_ ? kBarRedraw : kLineEvery;
+        if (lock.owns_lock() && now - lastDraw_ > every)
         {
             lastDraw_ = now;
             draw(false);
@@ -63,6 +71,14 @@ namespace ompl_hnt
         const double elapsed =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
         const double eta = fraction > 0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
+        if (!terminal_)
+        {
+            std::fprintf(stderr, "%s: %3.0f%% %zu/%zu %.1fs%s%s %s\n", label_.c_str(), 100.0 * fraction, done,
+                         total_, elapsed, final ? "" : " eta ",
+                         final ? "" : std::to_string(static_cast<int>(eta)).append("s").c_str(), status_.c_str());
+            std::fflush(stderr);
+            return;
+        }
         constexpr int kWidth = 30;
         const int filled = static_cast<int>(fraction * kWidth);
         std::string bar(static_cast<std::size_t>(filled), '#');

@@ -1,4 +1,4 @@
-# A user's project: finds the installed ompl_hnt and plans with it.
+# A user's project: finds the installed ompl_hnt and plans with it, built with the compiler's default flags.
 cmake_minimum_required(VERSION 3.16)
 project(ompl_hnt_consumer CXX)
 set(CMAKE_CXX_STANDARD 17)

@@ -35,6 +35,10 @@ namespace ompl_hnt
          */
         void checkPoint(const Eigen::Ref<const Eigen::VectorXd>& q, const std::string& what) const;
 
+        /** \brief The first axis on which \e other's corners differ from these by more than 1e-9 of the
+            longest side (the size of the smaller when the dimensions differ), or -1 when they match. */
+        int firstDifferingAxis(const Bounds& other) const;
+
         /** \brief Volume (area in 2D) of the box. */
         double volume() const { return extents().prod(); }
 

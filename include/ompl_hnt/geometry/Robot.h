@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 
 namespace ompl_hnt
@@ -30,6 +31,10 @@ namespace ompl_hnt
             collision-free, given the clearance c at q. For a point robot r = c; an arm divides by a
             Lipschitz bound of its link motion. */
         virtual double freeRadius(double clearance) const = 0;
+
+        /** \brief A hash of everything that makes this robot what it is (its kind, shape and kinematics), so
+            a model trained for one robot can tell another apart (see Scene::fingerprint()). */
+        virtual std::uint64_t fingerprint() const = 0;
     };
 
     /** \brief A disc (2D) or ball (3D) of radius \e radius whose configuration is its centre. */
@@ -44,6 +49,7 @@ namespace ompl_hnt
         double clearance(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q,
                          Eigen::VectorXd* gradient = nullptr) const override;
         double freeRadius(double clearance) const override { return clearance; }
+        std::uint64_t fingerprint() const override;
         double radius() const { return radius_; }
 
       private:

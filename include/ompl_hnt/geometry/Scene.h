@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -30,6 +31,10 @@ namespace ompl_hnt
         /** \brief The occupancy grid of a Moving AI map scene; null for other scenes. */
         const OccupancyGrid* occupancyGrid() const { return grid_.get(); }
         std::size_t obstacleCount() const { return world_->obstacles().size(); }
+
+        /** \brief A hash of the bounds, every obstacle (shape, pose, mesh triangles) and the robot
+            (Robot::fingerprint()), not the name: a model file records it to recognise its scene. */
+        std::uint64_t fingerprint() const { return fingerprint_; }
 
         /** \brief Clearance of the robot at q (see Robot::clearance); q must have the scene's dimension. */
         double clearance(const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -64,5 +69,6 @@ namespace ompl_hnt
         std::shared_ptr<const CollisionWorld> world_;
         std::shared_ptr<const Robot> robot_;
         std::shared_ptr<const OccupancyGrid> grid_;
+        std::uint64_t fingerprint_ = 0;
     };
 }  // namespace ompl_hnt

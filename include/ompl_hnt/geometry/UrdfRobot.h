@@ -61,6 +61,8 @@ namespace ompl_hnt
         double clearance(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q,
                          Eigen::VectorXd* gradient = nullptr) const override;
         double freeRadius(double clearance) const override { return clearance / lipschitz_; }
+        /** \brief Hashes the URDF's and SRDF's bytes and the options that choose joints and pairs. */
+        std::uint64_t fingerprint() const override { return fingerprint_; }
 
         /** \brief The robot's name in the URDF. */
         const std::string& name() const;
@@ -88,6 +90,7 @@ namespace ompl_hnt
         struct Model;
         std::unique_ptr<Model> model_;
         double lipschitz_ = 1.0;
+        std::uint64_t fingerprint_ = 0;
     };
 
     /** \brief The link pairs of an SRDF's disable_collisions elements. Throws FileError when the file is

@@ -1,9 +1,40 @@
 #pragma once
 
+#include <type_traits>
+
 #include "ompl_hnt/nn/Dual.h"
+#include "ompl_hnt/nn/NativeProducts.h"
 
 namespace ompl_hnt::nn
 {
+    /** \brief C = op(A) op(B) (or += when \e accumulate) on column-major matrices or views: for float through
+        nativeProduct(), the network's hot path; for double (the gradient checks) through Eigen. */
+    template <typename S, typename MA, typename MB, typename MC>
+    void product(const MA& A, bool transposeA, const MB& B, bool transposeB, bool accumulate, MC&& C)
+    {
+        if constexpr (std::is_same_v<S, float>)
+            nativeProduct(transposeA, transposeB, C.rows(), C.cols(), transposeA ? A.rows() : A.cols(), A.data(),
+                          A.outerStride(), B.data(), B.outerStride(), accumulate, C.data(), C.outerStride());
+        else
+        {
+            auto assign = [&](const auto& ab)
+            {
+                if (accumulate)
+                    C.noalias() += ab;
+                else
+                    C.noalias() = ab;
+            };
+            if (transposeA && transposeB)
+                assign(A.transpose() * B.transpose());
+            else if (transposeA)
+                assign(A.transpose() * B);
+            else if (transposeB)
+                assign(A * B.transpose());
+            else
+                assign(A * B);
+        }
+    }
+
     /** \brief The building blocks of the time network as free functions on Dual values: forward carries
         tangents, backward takes adjoints of values and tangents (second order). Weights are views into
         the network's flat parameter vector; gradients accumulate (+=) into views of the same layout.
@@ -18,22 +49,23 @@ namespace ompl_hnt::nn
     {
         // The bias fills the output that the product then adds to (an assigned product zero-fills first).
         out.value = b.rowwise().replicate(in.batch());
-        out.value.noalias() += W * in.value;
-        out.tangents.noalias() = W * in.tangents;
+        product<S>(W, false, in.value, false, true, out.value);
+        out.tangents.resize(W.rows(), in.tangents.cols());
+        product<S>(W, false, in.tangents, false, false, out.tangents);
     }
 
     /** \brief Accumulates (+=) dW, db and, when \e dIn is given, the input adjoints (sized like \e in). */
     template <typename S, typename MW, typename GW, typename GB>
     void denseBackward(const MW& W, const Dual<S>& in, const Dual<S>& dOut, GW&& dW, GB&& db, Dual<S>* dIn)
     {
-        dW.noalias() += dOut.value * in.value.transpose();
+        product<S>(dOut.value, false, in.value, true, true, dW);
         if (dOut.tangents.size())
-            dW.noalias() += dOut.tangents * in.tangents.transpose();
+            product<S>(dOut.tangents, false, in.tangents, true, true, dW);
         db += dOut.value.rowwise().sum();
         if (dIn)
         {
-            dIn->value.noalias() += W.transpose() * dOut.value;
-            dIn->tangents.noalias() += W.transpose() * dOut.tangents;
+            product<S>(W, true, dOut.value, false, true, dIn->value);
+            product<S>(W, true, dOut.tangents, false, true, dIn->tangents);
         }
     }
 

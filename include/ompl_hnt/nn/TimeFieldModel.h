@@ -1,10 +1,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <string>
 
 #include "ompl_hnt/geometry/Bounds.h"
+#include "ompl_hnt/geometry/Scene.h"
 #include "ompl_hnt/nn/TimeNetwork.h"
 
 namespace ompl_hnt
@@ -13,7 +15,8 @@ namespace ompl_hnt
         scene's bounds (which fix the normalisation x = (q - centre) / longest side), the speed parameters
         it was trained with, and how it was trained; for a residual field, also the frozen prior network it
         corrects. Saved as a versioned binary ".hnt" file with a checksum, written atomically; load() checks
-        all of it and says exactly what is wrong (format 1, without a prior section, still loads). */
+        all of it and says exactly what is wrong (formats 1, without a prior section, and 2, without the
+        scene's fingerprint, still load). A model travels with its roadmap, x.hnt beside x.hntr. */
     struct TimeFieldModel
     {
         nn::Architecture architecture;
@@ -25,6 +28,7 @@ namespace ompl_hnt
         std::string scene, mode;
         std::uint64_t pairs = 0, epochs = 0;
         double trainSeconds = 0;
+        std::uint64_t sceneFingerprint = 0;  ///< Scene::fingerprint() of the training scene; 0: not recorded
 
         /** \brief Takes the network's current weights. */
         static TimeFieldModel fromNetwork(const nn::TimeNetwork<float>& net, const Bounds& bounds,
@@ -35,7 +39,13 @@ namespace ompl_hnt
         Eigen::VectorXd centre() const { return bounds.center(); }
         double scale() const { return bounds.maxExtent(); }
 
+        /** \brief True when the model was trained on \e scene (same fingerprint) or does not say (0). */
+        bool fitsScene(const Scene& scene) const;
+
         void save(const std::string& path) const;
         static TimeFieldModel load(const std::string& path);
+
+        /** \brief Where the roadmap of model file \e modelPath lives: x.hnt -> x.hntr, else path + ".hntr". */
+        static std::string roadmapPathFor(const std::string& modelPath);
     };
 }  // namespace ompl_hnt

@@ -22,8 +22,27 @@ namespace ompl_hnt
     /** \brief Copies \e q into a RealVectorStateSpace state. */
     void vectorToState(const Eigen::Ref<const Eigen::VectorXd>& q, ompl::base::State* state);
 
-    /** \brief Throws ArgumentError unless \e si's space is a RealVectorStateSpace of the scene's dimension
-        whose bounds match the scene's (to 1e-9 of its size). \e who names the caller in the message. */
+    /** \brief The real coordinates of a state of \e space, in copyToReals() order (any space whose
+        coordinates are real values: real-vector spaces and compounds of them). */
+    Eigen::VectorXd stateToVector(const ompl::base::StateSpace& space, const ompl::base::State* state);
+
+    /** \brief Sets the real coordinates of a state of \e space from \e q (copyFromReals() order). */
+    void vectorToState(const ompl::base::StateSpace& space, const Eigen::Ref<const Eigen::VectorXd>& q,
+                       ompl::base::State* state);
+
+    /** \brief The coordinate bounds of a RealVectorStateSpace, or of a CompoundStateSpace whose subspaces
+        are (recursively) such spaces, in copyToReals() order: the spaces whose states are plain vectors of
+        bounded coordinates, as MoveIt's joint-group spaces of revolute and prismatic joints are. Throws
+        ArgumentError naming \e who and the first subspace of another type (SE2, SO3, ...). */
+    Bounds realVectorBounds(const ompl::base::StateSpace& space, const std::string& who);
+
+    /** \brief Throws ArgumentError naming \e who unless \e space's coordinates are real values
+        (realVectorBounds) with the dimension and bounds of \e expected (to 1e-9 of its size); \e what names
+        the owner of \e expected in the message ("scene", "model"). */
+    void checkSpaceBounds(const ompl::base::StateSpace& space, const Bounds& expected, const std::string& who,
+                          const std::string& what);
+
+    /** \brief checkSpaceBounds() against the scene's bounds. */
     void checkSpaceMatchesScene(const ompl::base::SpaceInformation& si, const Scene& scene,
                                 const std::string& who);
 

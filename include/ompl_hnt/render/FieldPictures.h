@@ -18,8 +18,10 @@ namespace ompl_hnt
     /** \brief Adds iso-lines of a time field (same slice) and marks its source. */
     void drawTimeContours(Picture& picture, const TimeGrid& times, double z = 0.0, int levels = 24);
 
-    /** \brief Adds a path (its x-y projection) with its start and end marked. */
-    void drawPath(Picture& picture, const std::vector<Eigen::VectorXd>& path, const Colour& colour);
+    /** \brief Adds a path (its x-y projection) with its start and end marked, and named "start" and "goal"
+        when \e labelEnds. */
+    void drawPath(Picture& picture, const std::vector<Eigen::VectorXd>& path, const Colour& colour,
+                  bool labelEnds = false);
 
     /** \brief Adds a roadmap's spheres (outlines) and edges (x-y projections). */
     void drawRoadmap(Picture& picture, const SphereRoadmap& roadmap);

@@ -8,12 +8,15 @@
 
 namespace ompl_hnt
 {
-    /** \brief A progress bar with rate and ETA on stderr, drawn only when stderr is a terminal (so logs and
-        CI stay clean). add() is thread-safe and cheap; the bar redraws at most ten times a second. */
+    /** \brief Progress with rate and ETA on stderr: on a terminal a bar redrawn at most ten times a second;
+        otherwise (a log file, CI) a plain line every few seconds and one at the end, so logs show that long
+        work moves. add() is thread-safe and cheap. */
     class Progress
     {
       public:
+        /** \brief Reports progress (bar or lines, by what stderr is). */
         Progress(std::string label, std::size_t total);
+        /** \brief Reports nothing unless \e enabled. */
         Progress(std::string label, std::size_t total, bool enabled);
         ~Progress();
         Progress(const Progress&) = delete;
@@ -33,6 +36,7 @@ namespace ompl_hnt
         std::string label_;
         std::size_t total_;
         bool enabled_;
+        bool terminal_;
         bool finished_ = false;
         std::atomic<std::size_t> done_{0};
         std::chrono::steady_clock::time_point start_, lastDraw_;
