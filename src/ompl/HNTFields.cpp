@@ -14,6 +14,24 @@ namespace ompl_hnt
     namespace ob = ompl::base;
     namespace og = ompl::geometric;
 
+    namespace
+    {
+        /** A GoalState or GoalStates with no valid state: no goal sample will ever come (nextGoal() would wait
+            until the time is up). */
+        bool everyGoalStateInvalid(const ob::Goal& goal, const ob::SpaceInformation& si)
+        {
+            if (const auto* single = dynamic_cast<const ob::GoalState*>(&goal))
+                return !si.isValid(single->getState());
+            const auto* states = dynamic_cast<const ob::GoalStates*>(&goal);
+            if (!states)
+                return false;
+            for (std::size_t i = 0; i < states->getStateCount(); ++i)
+                if (si.isValid(states->getState(i)))
+                    return false;
+            return true;
+        }
+    }  // namespace
+
     HNTFields::HNTFields(const ob::SpaceInformationPtr& si) : ob::Planner(si, "HNTFields")
     {
         declareParams();
@@ -248,19 +266,7 @@ namespace ompl_hnt
             *status = ob::PlannerStatus::INVALID_START;
             return {};
         }
-        if (const auto* states = dynamic_cast<const ob::GoalStates*>(pdef_->getGoal().get()))
-        {
-            bool anyValid = false;
-            for (std::size_t i = 0; i < states->getStateCount() && !anyValid; ++i)
-                anyValid = si_->isValid(states->getState(i));
-            if (!anyValid)
-            {
-                *status = ob::PlannerStatus::INVALID_GOAL;
-                return {};
-            }
-        }
-        if (const auto* single = dynamic_cast<const ob::GoalState*>(pdef_->getGoal().get());
-            single && !si_->isValid(single->getState()))
+        if (everyGoalStateInvalid(*pdef_->getGoal(), *si_))
         {
             *status = ob::PlannerStatus::INVALID_GOAL;
             return {};

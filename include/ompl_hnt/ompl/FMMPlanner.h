@@ -32,6 +32,7 @@ namespace ompl_hnt
 
         /** \brief Grid cells along the longest side of the scene (16 to 2048); resets the grid. */
         void setResolution(int resolution);
+        /** \brief Grid cells along the longest side of the scene. */
         int getResolution() const { return resolution_; }
 
         /** \brief The time field of the last solve (for pictures and tests); empty before. */
