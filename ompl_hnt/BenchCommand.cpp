@@ -264,11 +264,11 @@ namespace ompl_hnt::cli
             auto picture = drawSpeedField(SpeedField(scene), scene->dimension() == 3 ? query.goal[2] : 0.0);
             for (std::size_t p = 0; p < names.size(); ++p)
             {
-                drawPath(*picture, paths[p], categoricalColour(p));
-                picture->label(names[p] + (paths[p].empty() ? ": no path" : ""), categoricalColour(p),
-                               static_cast<int>(p) + 1);
+                drawPath(*picture, paths[p], categoricalColour(p), p == 0);
+                picture->legend(names[p] + (paths[p].empty() ? ": no path" : ""), categoricalColour(p),
+                                static_cast<int>(p));
             }
-            picture->label("query " + std::to_string(index), {1, 1, 1});
+            picture->title(scene->name() + ": every planner's path for query " + std::to_string(index));
             picture->save(png);
         }
 

@@ -102,12 +102,14 @@ namespace ompl_hnt::cli
         {
             const std::size_t eq = setting.find('=');
             if (eq == std::string::npos)
-                throw ArgumentError("--set '" + setting + "': expected PARAM=VALUE with an HNTFields parameter");
+                throw ArgumentError("--set '" + setting +
+                                    "': expected PARAM=VALUE with an HNTFields parameter");
             if (!planner->params().hasParam(setting.substr(0, eq)))
             {
                 std::vector<std::string> names;
                 planner->params().getParamNames(names);
-                throw ArgumentError("--set: " + unknownNameMessage("HNTFields parameter", setting.substr(0, eq), names));
+                throw ArgumentError("--set: " +
+                                    unknownNameMessage("HNTFields parameter", setting.substr(0, eq), names));
             }
             if (!planner->params().setParam(setting.substr(0, eq), setting.substr(eq + 1)))
                 throw ArgumentError("--set '" + setting + "': value out of range or malformed");
@@ -126,7 +128,6 @@ namespace ompl_hnt::cli
             length += (path[i] - path[i - 1]).norm();
         return length;
     }
-
 
     nlohmann::json trainingJson(const TrainedField& trained, const std::string& modelPath)
     {

@@ -45,15 +45,14 @@ namespace ompl_hnt::cli
         ArgumentError when the scene has no URDF robot. */
     FieldInference::Query loadRequest(const Scene& scene, const std::string& path);
 
-    /** \brief An HNTFields planner for \e si from a model file and its roadmap (TimeFieldModel::roadmapPathFor
-        when \e roadmap is empty), named \e name, with \e inference and the "param=value" \e settings, set up
-        (so a mismatch throws here). */
+    /** \brief An HNTFields planner for \e si from a model file and its roadmap
+       (TimeFieldModel::roadmapPathFor when \e roadmap is empty), named \e name, with \e inference and the
+       "param=value" \e settings, set up (so a mismatch throws here). */
     std::shared_ptr<HNTFields> makeHNTFields(const ompl::base::SpaceInformationPtr& si,
                                              const std::string& model, const std::string& roadmap,
                                              const std::string& inference,
                                              const std::vector<std::string>& settings = {},
                                              const std::string& name = "HNTFields");
-
 
     /** \brief What a training run did, as `train --json` prints it (mode, pairs, epochs, steps, train_time_s,
         step_ms, final_loss, final_terms, stop_reason, rollbacks, roadmap_nodes, parameters, validation, out,

@@ -36,7 +36,8 @@ namespace ompl_hnt::cli
             planner->setup();
             std::vector<Eigen::VectorXd> path;
             if (planner->solve(10.0))
-                for (const ompl::base::State* s : pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->getStates())
+                for (const ompl::base::State* s :
+                     pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->getStates())
                     path.push_back(stateToVector(s, scene->dimension()));
             return path;
         }
@@ -68,11 +69,14 @@ namespace ompl_hnt::cli
                 const double z = scene->dimension() == 3 ? goal[2] : 0.0;
                 auto picture = drawSpeedField(speed, z);
                 drawTimeContours(*picture, times, z);
-                picture->label("fast marching: speed S* (colour), T contours from the goal");
+                picture->title("fast marching on " + scene->name() + ": S* and T from the goal");
+                picture->legend("T contours (equal times)", {1, 1, 1}, 0);
+                picture->legend("goal", {0.9, 0.1, 0.1}, 1);
                 if (query && std::isfinite(t))
                 {
-                    drawPath(*picture, fmmPath(scene, speedField, resolution, *query, goal), {1.0, 0.6, 0.0}, true);
-                    picture->label("path from the query down -grad T", {1.0, 0.6, 0.0}, 1);
+                    drawPath(*picture, fmmPath(scene, speedField, resolution, *query, goal), {1.0, 0.6, 0.0},
+                             true);
+                    picture->legend("path from the query", {1.0, 0.6, 0.0}, 2);
                 }
                 else if (query)
                     picture->dot(query->head<2>(), {1.0, 0.6, 0.0}, 6.0);
@@ -124,9 +128,10 @@ namespace ompl_hnt::cli
                         "Grid cells along the longest side (default: 256 in 2D, 64 in 3D, whole nodes per "
                         "cell for maps)")
             ->check(CLI::Range(0, 4096));
-        cmd->add_option("--png", options->png,
-                        "Write a picture: speed field (colour), T contours and, with --query, its path to the "
-                        "goal (for 3D, the slice through the goal)");
+        cmd->add_option(
+            "--png", options->png,
+            "Write a picture: speed field (colour), T contours and, with --query, its path to the "
+            "goal (for 3D, the slice through the goal)");
         cmd->add_flag("--json", options->json, "Print JSON (keys: T, grid, time_s, ...)");
         cmd->callback([options] { runFmm(*options); });
     }

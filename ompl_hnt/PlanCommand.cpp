@@ -60,9 +60,14 @@ namespace ompl_hnt::cli
                     SpeedField(scene, planner->timeField()->model().dMin, planner->timeField()->model().dMax),
                     scene->dimension() == 3 ? goal[2] : 0.0);
                 if (planner->roadmap())
+                {
                     drawRoadmap(*picture, *planner->roadmap());
+                    picture->legend("roadmap spheres", {0.8, 0.8, 0.8}, 1);
+                }
                 drawPath(*picture, path, {1.0, 0.35, 0.1}, true);
-                picture->label("HNTFields (" + o.inference + "): " + status.asString());
+                picture->legend("HNTFields path", {1.0, 0.35, 0.1}, 0);
+                picture->title("HNTFields (" + o.inference + ") on " + scene->name() + ": " +
+                               status.asString());
                 picture->save(o.png);
             }
             ob::PlannerData data(si);

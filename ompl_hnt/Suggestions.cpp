@@ -19,8 +19,8 @@ namespace ompl_hnt::cli
             for (std::size_t i = 1; i <= a.size(); ++i)
                 for (std::size_t j = 1; j <= b.size(); ++j)
                 {
-                    d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1,
-                                        d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+                    d[i][j] = std::min(
+                        {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
                     if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
                         d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
                 }
@@ -73,8 +73,8 @@ namespace ompl_hnt::cli
                                    const std::vector<std::string>& names)
     {
         const std::string guess = closestName(word, names);
-        return "unknown " + kind + " '" + word + "'" + (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
-               "; valid: " + joined(names);
+        return "unknown " + kind + " '" + word + "'" +
+               (guess.empty() ? "" : " (did you mean '" + guess + "'?)") + "; valid: " + joined(names);
     }
 
     void printParseHints(const CLI::App& app, int argc, char** argv)

@@ -15,6 +15,7 @@ add_executable(ompl_hnt_tests
   LossTest.cpp
   TrainingTest.cpp
   HNTFieldsTest.cpp
+  PictureTest.cpp
   ArmTest.cpp)
 target_compile_options(ompl_hnt_tests PRIVATE ${OMPL_HNT_WARNINGS})
 target_compile_definitions(ompl_hnt_tests PRIVATE OMPL_HNT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/data/robots"
@@ -42,6 +43,8 @@ set_tests_properties(cli_info_generated PROPERTIES PASS_REGULAR_EXPRESSION "\"co
 add_test(NAME cli_fmm_empty COMMAND ${CLI} fmm ${DATA}/empty10.json --goal 1,1 --query 9,8 --json)
 set_tests_properties(cli_fmm_empty PROPERTIES PASS_REGULAR_EXPRESSION "\"T\": 10\\.6[0-5]")
 add_test(NAME cli_fmm_png COMMAND ${CLI} fmm "gen:rooms2d?rows=2&cols=2&seed=1" --goal 2,2 --png ${CMAKE_CURRENT_BINARY_DIR}/fmm.png)
+add_test(NAME cli_fmm_png_query_path COMMAND ${CLI} fmm "gen:rooms2d?rows=2&cols=2&seed=1" --goal 2,2 --query 17,17
+         --png ${CMAKE_CURRENT_BINARY_DIR}/fmm_query.png)
 add_exit_test(cli_bad_map 2 ${CLI} info ${DATA}/bad_width.map)
 add_exit_test(cli_missing_scene 2 ${CLI} info ${DATA}/does_not_exist.map)
 add_exit_test(cli_unknown_generator_parameter 2 ${CLI} info "gen:rooms2d?rooms=3")

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
-#include <ompl/base/goals/GoalState.h>
 #include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -15,8 +15,8 @@
 #include "ompl_hnt/geometry/SceneLoader.h"
 #include "ompl_hnt/ompl/ClearanceMotionValidator.h"
 #include "ompl_hnt/ompl/HNTFields.h"
-#include "ompl_hnt/ompl/SceneValidityChecker.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
+#include "ompl_hnt/ompl/SceneValidityChecker.h"
 #include "ompl_hnt/ompl/TimeFieldObjective.h"
 #include "ompl_hnt/ompl/TravelTimeObjective.h"
 #include "ompl_hnt/roadmap/PairGenerator.h"
@@ -55,7 +55,8 @@ namespace
             to.batch = 500;
             to.learningRate = 3e-3;
             Trainer(data, Normalisation::of(scene->bounds()), to).train(net);
-            TimeFieldModel model = TimeFieldModel::fromNetwork(net, scene->bounds(), speed->dMin(), speed->dMax());
+            TimeFieldModel model =
+                TimeFieldModel::fromNetwork(net, scene->bounds(), speed->dMin(), speed->dMax());
             model.scene = scene->name();
             model.sceneFingerprint = scene->fingerprint();
             field = std::make_shared<TimeField>(std::move(model));
@@ -193,8 +194,9 @@ TEST(HNTFields, ParametersRoundTripAndRejectNonsense)
     auto si = makeSpaceInformation(Trained::get().scene);
     auto p = planner(si);
     ob::ParamSet& params = p->params();
-    for (const char* name : {"inference", "samples", "horizon", "step", "noise", "temperature", "patience",
-                             "max_steps", "shortcut", "seed", "model_path", "roadmap_path", "allow_other_scene"})
+    for (const char* name :
+         {"inference", "samples", "horizon", "step", "noise", "temperature", "patience", "max_steps",
+          "shortcut", "seed", "model_path", "roadmap_path", "allow_other_scene"})
         EXPECT_TRUE(params.hasParam(name)) << name;
     EXPECT_TRUE(params.setParam("samples", "32"));
     EXPECT_EQ(p->getSamples(), 32u);
@@ -261,7 +263,8 @@ TEST(HNTFields, SetupSaysWhatDoesNotFitWithoutThrowing)
 {
     const Trained& t = Trained::get();
     auto other = makeSpaceInformation(loadScene("gen:rooms2d?rows=3&cols=3&seed=1"));  // other bounds
-    EXPECT_TRUE(mentions(setupErrorOf(std::make_shared<HNTFields>(other, t.field, t.roadmap)), "bounds on axis 0"));
+    EXPECT_TRUE(
+        mentions(setupErrorOf(std::make_shared<HNTFields>(other, t.field, t.roadmap)), "bounds on axis 0"));
     auto threeD = makeSpaceInformation(loadScene("gen:building3d?floors=2&rows=1&cols=2&seed=1"));
     const std::string dims = setupErrorOf(std::make_shared<HNTFields>(threeD, t.field, t.roadmap));
     EXPECT_TRUE(mentions(dims, "3-D") && mentions(dims, "model is 2-D")) << dims;
@@ -386,7 +389,8 @@ TEST(HNTFields, PlansInACompoundSpaceOfRealVectorSubspaces)
     }
     auto si = std::make_shared<ob::SpaceInformation>(space);
     si->setStateValidityChecker(std::make_shared<SceneValidityChecker>(si, t.scene));
-    si->setMotionValidator(std::make_shared<ClearanceMotionValidator>(si, t.scene, t.scene->segmentTolerance()));
+    si->setMotionValidator(
+        std::make_shared<ClearanceMotionValidator>(si, t.scene, t.scene->segmentTolerance()));
     si->setup();
     og::SimpleSetup ss(si);
     auto p = std::make_shared<HNTFields>(si, t.field, t.roadmap);

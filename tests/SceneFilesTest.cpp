@@ -171,7 +171,8 @@ TEST(Scene, FingerprintTellsObstaclesBoundsAndRobotsApartButNotNames)
 {
     TempDir dir;
     const auto a = loadScene(dir.file("a.map", test::mapText({"....", ".@..", "....", "...."})));
-    const auto sameCells = loadScene(dir.file("renamed.map", test::mapText({"....", ".@..", "....", "...."})));
+    const auto sameCells =
+        loadScene(dir.file("renamed.map", test::mapText({"....", ".@..", "....", "...."})));
     const auto otherCell = loadScene(dir.file("b.map", test::mapText({"....", "..@.", "....", "...."})));
     const auto wider = loadScene(dir.file("c.map", test::mapText({".....", ".@...", ".....", "....."})));
     EXPECT_EQ(a->fingerprint(), sameCells->fingerprint());

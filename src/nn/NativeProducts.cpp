@@ -25,8 +25,8 @@ namespace ompl_hnt::nn
     }  // namespace
 
     void nativeProduct(bool transposeA, bool transposeB, std::ptrdiff_t m, std::ptrdiff_t n, std::ptrdiff_t k,
-                       const float* A, std::ptrdiff_t lda, const float* B, std::ptrdiff_t ldb, bool accumulate,
-                       float* C, std::ptrdiff_t ldc)
+                       const float* A, std::ptrdiff_t lda, const float* B, std::ptrdiff_t ldb,
+                       bool accumulate, float* C, std::ptrdiff_t ldc)
     {
         View c(C, m, n, Eigen::OuterStride<>(ldc));
         const ConstView a(A, transposeA ? k : m, transposeA ? m : k, Eigen::OuterStride<>(lda));

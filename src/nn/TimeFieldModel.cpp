@@ -10,7 +10,8 @@ namespace ompl_hnt
     namespace
     {
         constexpr char kMagic[9] = "HNTMODL1";
-        constexpr std::uint32_t kVersion = 3;  // 2: the prior section (before the weights); 3: the scene's fingerprint
+        constexpr std::uint32_t kVersion =
+            3;  // 2: the prior section (before the weights); 3: the scene's fingerprint
 
         void putArchitecture(BinaryWriter& w, const nn::Architecture& a)
         {

@@ -15,8 +15,8 @@ namespace ompl_hnt
     bool ClearanceMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const
     {
         const ompl::base::StateSpace& space = *si_->getStateSpace();
-        const bool ok =
-            scene_->segmentValidFraction(stateToVector(space, s1), stateToVector(space, s2), tolerance_) >= 1.0;
+        const bool ok = scene_->segmentValidFraction(stateToVector(space, s1), stateToVector(space, s2),
+                                                     tolerance_) >= 1.0;
         ok ? ++valid_ : ++invalid_;
         return ok;
     }

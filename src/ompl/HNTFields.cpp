@@ -16,8 +16,8 @@ namespace ompl_hnt
 
     namespace
     {
-        /** A GoalState or GoalStates with no valid state: no goal sample will ever come (nextGoal() would wait
-            until the time is up). */
+        /** A GoalState or GoalStates with no valid state: no goal sample will ever come (nextGoal() would
+           wait until the time is up). */
         bool everyGoalStateInvalid(const ob::Goal& goal, const ob::SpaceInformation& si)
         {
             if (const auto* single = dynamic_cast<const ob::GoalState*>(&goal))
@@ -118,7 +118,8 @@ namespace ompl_hnt
         if (field_)
             return;
         if (modelPath_.empty())
-            throw ArgumentError(getName() + ": no time field (set model_path or pass one to the constructor)");
+            throw ArgumentError(getName() +
+                                ": no time field (set model_path or pass one to the constructor)");
         field_ = TimeField::load(modelPath_);
     }
 
@@ -130,12 +131,14 @@ namespace ompl_hnt
         if (path.empty() && !modelPath_.empty())
             path = TimeFieldModel::roadmapPathFor(modelPath_);
         if (path.empty())
-            throw ArgumentError(getName() +
-                                ": guided inference needs a roadmap (set roadmap_path or pass one to the constructor)");
+            throw ArgumentError(
+                getName() +
+                ": guided inference needs a roadmap (set roadmap_path or pass one to the constructor)");
         if (!scene())
-            throw ArgumentError(getName() +
-                                ": loading roadmap_path needs a SceneValidityChecker (see makeSpaceInformation); "
-                                "otherwise pass the roadmap to the constructor");
+            throw ArgumentError(
+                getName() +
+                ": loading roadmap_path needs a SceneValidityChecker (see makeSpaceInformation); "
+                "otherwise pass the roadmap to the constructor");
         const TimeFieldModel& m = field_->model();
         auto speed = std::make_shared<const SpeedField>(
             std::shared_ptr<const Scene>(si_->getStateValidityChecker(), scene()), m.dMin, m.dMax);
@@ -152,8 +155,8 @@ namespace ompl_hnt
         const std::string file = modelPath_.empty() ? "the model given to " + getName() : modelPath_;
         if (!allowOtherScene_)
             checkModelFitsScene(m, *s, file);
-        OMPL_WARN("%s: %s was trained on scene '%s', not this one (allow_other_scene is set)", getName().c_str(),
-                  file.c_str(), m.scene.c_str());
+        OMPL_WARN("%s: %s was trained on scene '%s', not this one (allow_other_scene is set)",
+                  getName().c_str(), file.c_str(), m.scene.c_str());
     }
 
     void HNTFields::configure()
@@ -180,7 +183,8 @@ namespace ompl_hnt
         catch (const std::exception& e)
         {
             const std::string what = e.what();
-            setupError_ = what.rfind(getName() + ":", 0) == 0 ? what : getName() + ": " + what;  // name the planner
+            setupError_ =
+                what.rfind(getName() + ":", 0) == 0 ? what : getName() + ": " + what;  // name the planner
             setupFailure_ = std::current_exception();
             OMPL_ERROR("%s", setupError_.c_str());
             return;
@@ -305,9 +309,10 @@ namespace ompl_hnt
         }
         if (!dynamic_cast<const ob::GoalSampleableRegion*>(pdef_->getGoal().get()))
         {
-            OMPL_ERROR("%s: the goal must be a GoalSampleableRegion (GoalState, GoalStates, ...): HNTFields "
-                       "plans toward goal states",
-                       getName().c_str());
+            OMPL_ERROR(
+                "%s: the goal must be a GoalSampleableRegion (GoalState, GoalStates, ...): HNTFields "
+                "plans toward goal states",
+                getName().c_str());
             return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
         }
         pis_.restart();  // every solve plans afresh from all starts toward all goals

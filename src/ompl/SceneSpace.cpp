@@ -87,13 +87,17 @@ namespace ompl_hnt
         std::vector<double> lo, hi;
         std::string offender;
         if (!collectBounds(space, lo, hi, offender))
-            throw ArgumentError(who + ": needs a state space of real coordinates (a RealVectorStateSpace or a "
-                                      "compound of them), got " + space.getName() +
-                                (offender == space.getName() ? "" : " (its subspace " + offender + " is not)"));
+            throw ArgumentError(
+                who +
+                ": needs a state space of real coordinates (a RealVectorStateSpace or a "
+                "compound of them), got " +
+                space.getName() +
+                (offender == space.getName() ? "" : " (its subspace " + offender + " is not)"));
         const auto d = static_cast<Eigen::Index>(lo.size());
         try
         {
-            return Bounds(Eigen::Map<Eigen::VectorXd>(lo.data(), d), Eigen::Map<Eigen::VectorXd>(hi.data(), d));
+            return Bounds(Eigen::Map<Eigen::VectorXd>(lo.data(), d),
+                          Eigen::Map<Eigen::VectorXd>(hi.data(), d));
         }
         catch (const ArgumentError& e)
         {
@@ -106,16 +110,16 @@ namespace ompl_hnt
     {
         const Bounds bounds = realVectorBounds(space, who);
         if (bounds.dimension() != expected.dimension())
-            throw ArgumentError(who + ": the state space is " + std::to_string(bounds.dimension()) + "-D, the " +
-                                what + " is " + std::to_string(expected.dimension()) + "-D");
+            throw ArgumentError(who + ": the state space is " + std::to_string(bounds.dimension()) +
+                                "-D, the " + what + " is " + std::to_string(expected.dimension()) + "-D");
         const int axis = expected.firstDifferingAxis(bounds);
         if (axis >= 0)
         {
             const auto k = static_cast<Eigen::Index>(axis);
-            throw ArgumentError(who + ": the state space's bounds on axis " + std::to_string(axis) + " are [" +
-                                std::to_string(bounds.lo()[k]) + ", " + std::to_string(bounds.hi()[k]) +
-                                "], the " + what + "'s [" + std::to_string(expected.lo()[k]) + ", " +
-                                std::to_string(expected.hi()[k]) + "]");
+            throw ArgumentError(
+                who + ": the state space's bounds on axis " + std::to_string(axis) + " are [" +
+                std::to_string(bounds.lo()[k]) + ", " + std::to_string(bounds.hi()[k]) + "], the " + what +
+                "'s [" + std::to_string(expected.lo()[k]) + ", " + std::to_string(expected.hi()[k]) + "]");
         }
     }
 

@@ -17,7 +17,7 @@ namespace ompl_hnt
     {
         const Scene& scene = field.scene();
         auto picture = std::make_unique<Picture>(scene.bounds().lo().head<2>(), scene.bounds().hi().head<2>(),
-                                                 maxPixels);
+                                                 maxPixels, mapFigureMargins());
         const std::size_t d = scene.dimension();
         picture->paint(
             [&](const Eigen::Vector2d& p)
@@ -26,6 +26,7 @@ namespace ompl_hnt
                 const double c = scene.clearance(q);
                 return c > 0 ? viridis(field.speedFromClearance(c)) : Colour{0.18, 0.18, 0.2};
             });
+        picture->colourBar("speed S* (share of the top speed)", field.dMin() / field.dMax(), 1.0);
         return picture;
     }
 
@@ -35,6 +36,7 @@ namespace ompl_hnt
         picture.contours([&](const Eigen::Vector2d& p) { return times.time(liftToScene(p, d, z)); }, levels,
                          {1.0, 1.0, 1.0});
         picture.dot(times.source().head<2>(), {0.9, 0.1, 0.1}, 6.0);
+        picture.text(times.source().head<2>(), " goal", {1, 1, 1}, 14.0);
     }
 
     void drawPath(Picture& picture, const std::vector<Eigen::VectorXd>& path, const Colour& colour,
@@ -59,9 +61,9 @@ namespace ompl_hnt
     {
         for (const auto& e : roadmap.edges())
             picture.polyline({roadmap.centers().col(e.a).head<2>(), roadmap.centers().col(e.b).head<2>()},
-                             {1.0, 0.45, 0.2}, 0.8);
+                             {0.95, 0.7, 0.55}, 0.6);
         for (std::uint32_t i = 0; i < roadmap.size(); ++i)
-            picture.circle(roadmap.centers().col(i).head<2>(), roadmap.radii()[i], {0.95, 0.95, 0.95}, 0.7);
+            picture.circle(roadmap.centers().col(i).head<2>(), roadmap.radii()[i], {0.8, 0.8, 0.8}, 0.5);
     }
 
     namespace
@@ -105,7 +107,8 @@ namespace ompl_hnt
         // Two panels side by side: learned (left) and FMM (right), one window twice as wide.
         const Eigen::Vector2d lo = scene.bounds().lo().head<2>(), hi = scene.bounds().hi().head<2>();
         const double width = hi.x() - lo.x();
-        auto picture = std::make_unique<Picture>(lo, Eigen::Vector2d(hi.x() + width, hi.y()), 1200);
+        auto picture =
+            std::make_unique<Picture>(lo, Eigen::Vector2d(hi.x() + width, hi.y()), 1200, mapFigureMargins());
         const double z = scene.dimension() == 3 ? goal[2] : 0.0;
         const Colour wall{0.18, 0.18, 0.2};
         auto panel = [&](const Eigen::Vector2d& p, auto&& left, auto&& right)
@@ -141,9 +144,17 @@ namespace ompl_hnt
                     });
             },
             30, {1.0, 1.0, 1.0});
-        picture->dot(goal.head<2>(), {0.9, 0.1, 0.1}, 6.0);
-        picture->dot(goal.head<2>() + Eigen::Vector2d(width, 0), {0.9, 0.1, 0.1}, 6.0);
-        picture->label("learned (" + field.model().mode + "): speed 1/|grad T| and T  |  FMM: S* and T");
+        for (const Eigen::Vector2d& at :
+             {Eigen::Vector2d(goal.head<2>()), Eigen::Vector2d(goal.head<2>() + Eigen::Vector2d(width, 0))})
+        {
+            picture->dot(at, {0.9, 0.1, 0.1}, 6.0);
+            picture->text(at, " goal", {1, 1, 1}, 14.0);
+        }
+        picture->title("left: learned field (" + field.model().mode +
+                       "), speed 1/|grad T| and T contours;  right: FMM, S* and T");
+        picture->legend("T contours (equal times)", {1, 1, 1}, 0);
+        picture->legend("goal", {0.9, 0.1, 0.1}, 1);
+        picture->colourBar("speed (share of the top speed)", 0.0, 1.0);
         return picture;
     }
 }  // namespace ompl_hnt

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "ompl_hnt/Error.h"
@@ -28,14 +29,32 @@ namespace ompl_hnt
         return c;
     }
 
+    Margins mapFigureMargins()
+    {
+        return {40, 190};
+    }
+
+    namespace
+    {
+        void setFont(cairo_t* cr, double size, bool bold)
+        {
+            cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+                                   bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+            cairo_set_font_size(cr, size);
+        }
+
+        constexpr double kLegendLine = 20;  // pixels per legend entry
+        constexpr int kLegendLines = 8;     // the colour bar starts below this many
+    }                                       // namespace
+
     struct Picture::Cairo
     {
         cairo_surface_t* surface = nullptr;
         cairo_t* context = nullptr;
     };
 
-    Picture::Picture(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int maxPixels)
-        : lo_(lo), cairo_(std::make_unique<Cairo>())
+    Picture::Picture(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int maxPixels, Margins margins)
+        : lo_(lo), margins_(margins), cairo_(std::make_unique<Cairo>())
     {
         const Eigen::Vector2d extent = hi - lo;
         if (!(extent.minCoeff() > 0) || maxPixels < 16 || maxPixels > 8192)
@@ -43,8 +62,13 @@ namespace ompl_hnt
         scale_ = maxPixels / extent.maxCoeff();
         width_ = std::max(1, static_cast<int>(std::lround(extent.x() * scale_)));
         height_ = std::max(1, static_cast<int>(std::lround(extent.y() * scale_)));
-        cairo_->surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_, height_);
+        if (margins.top < 0 || margins.right < 0 || margins.top > 1000 || margins.right > 1000)
+            throw ArgumentError("picture: margins outside [0, 1000] pixels");
+        cairo_->surface =
+            cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_ + margins.right, height_ + margins.top);
         cairo_->context = cairo_create(cairo_->surface);
+        cairo_set_source_rgb(cairo_->context, 1, 1, 1);
+        cairo_paint(cairo_->context);
     }
 
     Picture::~Picture()
@@ -55,7 +79,7 @@ namespace ompl_hnt
 
     Eigen::Vector2d Picture::toPixel(const Eigen::Vector2d& p) const
     {
-        return (p - lo_) * scale_;
+        return (p - lo_) * scale_ + Eigen::Vector2d(0, margins_.top);
     }
 
     void Picture::paint(const std::function<Colour(const Eigen::Vector2d&)>& colourAt)
@@ -66,7 +90,8 @@ namespace ompl_hnt
 #pragma omp parallel for schedule(dynamic, 8)
         for (int y = 0; y < height_; ++y)
         {
-            auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+            auto* row = reinterpret_cast<std::uint32_t*>(
+                data + static_cast<std::ptrdiff_t>(y + margins_.top) * stride);
             for (int x = 0; x < width_; ++x)
             {
                 const Colour c = colourAt(lo_ + Eigen::Vector2d(x + 0.5, y + 0.5) / scale_);
@@ -120,7 +145,7 @@ namespace ompl_hnt
                             continue;
                         const double f = (level - va) / (vb - va);
                         ends.emplace_back((a[0] + f * (b[0] - a[0])) * step,
-                                          (a[1] + f * (b[1] - a[1])) * step);
+                                          (a[1] + f * (b[1] - a[1])) * step + margins_.top);
                     }
                     for (std::size_t e = 0; e + 1 < ends.size(); e += 2)
                     {
@@ -189,8 +214,7 @@ namespace ompl_hnt
         const Eigen::Vector2d at = toPixel(p);
         cairo_save(cr);
         cairo_set_source_rgb(cr, colour[0], colour[1], colour[2]);
-        cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-        cairo_set_font_size(cr, sizePixels);
+        setFont(cr, sizePixels, false);
         cairo_move_to(cr, at.x(), at.y());
         if (vertical)
             cairo_rotate(cr, -M_PI / 2);
@@ -198,15 +222,65 @@ namespace ompl_hnt
         cairo_restore(cr);
     }
 
-    void Picture::label(const std::string& text, const Colour& colour, int line)
+    void Picture::title(const std::string& text)
     {
         cairo_t* cr = cairo_->context;
-        const double size = std::max(12.0, width_ / 40.0);
-        cairo_set_source_rgb(cr, colour[0], colour[1], colour[2]);
-        cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-        cairo_set_font_size(cr, size);
-        cairo_move_to(cr, 8, 8 + size * (1 + 1.25 * line));
+        const double size =
+            margins_.top > 0 ? std::min(18.0, 0.5 * margins_.top) : std::max(12.0, width_ / 40.0);
+        const double ink = margins_.top > 0 ? 0.0 : 1.0;  // black on the white band, white on a drawing
+        cairo_set_source_rgb(cr, ink, ink, ink);
+        setFont(cr, size, true);
+        cairo_move_to(cr, 8, margins_.top > 0 ? 0.5 * (margins_.top + size) - 2 : 8 + size);
         cairo_show_text(cr, text.c_str());
+    }
+
+    void Picture::legend(const std::string& text, const Colour& colour, int line)
+    {
+        cairo_t* cr = cairo_->context;
+        const double x = width_ + 10, y = margins_.top + 10 + kLegendLine * line;
+        cairo_set_source_rgb(cr, colour[0], colour[1], colour[2]);
+        cairo_rectangle(cr, x, y + 4, 22, 5);
+        cairo_fill_preserve(cr);
+        cairo_set_source_rgb(cr, 0.4, 0.4, 0.4);  // outlined, so a white swatch shows on the white band
+        cairo_set_line_width(cr, 0.8);
+        cairo_stroke(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        setFont(cr, 12, false);
+        cairo_move_to(cr, x + 28, y + 11);
+        cairo_show_text(cr, text.c_str());
+    }
+
+    void Picture::colourBar(const std::string& name, double low, double high)
+    {
+        cairo_t* cr = cairo_->context;
+        const double x = width_ + 14, top = margins_.top + 20 + kLegendLine * kLegendLines;
+        const double bottom = margins_.top + height_ - 20;
+        if (bottom - top < 40)
+            return;  // no room beside a very flat drawing
+        for (double y = top; y < bottom; y += 1)
+        {
+            const Colour c = viridis((bottom - y) / (bottom - top));
+            cairo_set_source_rgb(cr, c[0], c[1], c[2]);
+            cairo_rectangle(cr, x, y, 18, 1.5);
+            cairo_fill(cr);
+        }
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        setFont(cr, 12, false);
+        auto tick = [&](double value, double y)
+        {
+            char text[32];
+            std::snprintf(text, sizeof(text), "%.3g", value);
+            cairo_move_to(cr, x + 24, y + 4);
+            cairo_show_text(cr, text);
+        };
+        tick(high, top);
+        tick(0.5 * (low + high), 0.5 * (top + bottom));
+        tick(low, bottom);
+        cairo_save(cr);
+        cairo_move_to(cr, x + 80, bottom);
+        cairo_rotate(cr, -M_PI / 2);
+        cairo_show_text(cr, name.c_str());
+        cairo_restore(cr);
     }
 
     void Picture::save(const std::string& path) const

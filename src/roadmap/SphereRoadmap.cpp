@@ -532,7 +532,8 @@ namespace ompl_hnt
             {
                 const auto k = static_cast<Eigen::Index>(d);
                 return scene.bounds().firstDifferingAxis(Bounds(Eigen::Map<Eigen::VectorXd>(lo.data(), k),
-                                                                Eigen::Map<Eigen::VectorXd>(hi.data(), k))) < 0;
+                                                                Eigen::Map<Eigen::VectorXd>(hi.data(), k))) <
+                       0;
             }
             catch (const ArgumentError& e)
             {

@@ -8,13 +8,15 @@ namespace ompl_hnt
                              bool allowOtherScene)
     {
         if (model.bounds.dimension() != scene.dimension())
-            throw FileError(modelPath, "a " + std::to_string(model.bounds.dimension()) + "-D model, the scene '" +
-                                           scene.name() + "' is " + std::to_string(scene.dimension()) + "-D");
+            throw FileError(modelPath, "a " + std::to_string(model.bounds.dimension()) +
+                                           "-D model, the scene '" + scene.name() + "' is " +
+                                           std::to_string(scene.dimension()) + "-D");
         if (scene.bounds().firstDifferingAxis(model.bounds) >= 0)
             throw FileError(modelPath, "trained on scene '" + model.scene +
                                            "' whose bounds differ from those of '" + scene.name() + "'");
         if (!allowOtherScene && !model.fitsScene(scene))
-            throw FileError(modelPath, "trained on scene '" + model.scene + "', which is not '" + scene.name() +
+            throw FileError(modelPath, "trained on scene '" + model.scene + "', which is not '" +
+                                           scene.name() +
                                            "' (their obstacles, bounds or robot differ): train a model for "
                                            "this scene, or allow another scene's model explicitly");
     }

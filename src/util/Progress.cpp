@@ -75,7 +75,8 @@ namespace ompl_hnt
         {
             std::fprintf(stderr, "%s: %3.0f%% %zu/%zu %.1fs%s%s %s\n", label_.c_str(), 100.0 * fraction, done,
                          total_, elapsed, final ? "" : " eta ",
-                         final ? "" : std::to_string(static_cast<int>(eta)).append("s").c_str(), status_.c_str());
+                         final ? "" : std::to_string(static_cast<int>(eta)).append("s").c_str(),
+                         status_.c_str());
             std::fflush(stderr);
             return;
         }

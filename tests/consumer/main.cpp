@@ -68,7 +68,8 @@ namespace
     void planInSimpleSetup(const ompl_hnt::LoadedModel& model)
     {
         og::SimpleSetup ss(ompl_hnt::makeSpaceInformation(model.scene));
-        auto planner = std::make_shared<ompl_hnt::HNTFields>(ss.getSpaceInformation(), model.field, model.roadmap);
+        auto planner =
+            std::make_shared<ompl_hnt::HNTFields>(ss.getSpaceInformation(), model.field, model.roadmap);
         ss.setPlanner(planner);
         ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
         {
@@ -83,8 +84,9 @@ namespace
         ss.setStartAndGoalStates(start, goal);
         expect(ss.solve(10.0) == ob::PlannerStatus::EXACT_SOLUTION, "SimpleSetup plans with HNTFields");
 
-        std::vector<ompl_hnt::FieldInference::Query> queries = {{Eigen::Vector2d(2, 2), Eigen::Vector2d(17, 17)},
-                                                                {Eigen::Vector2d(17, 2), Eigen::Vector2d(2, 17)}};
+        std::vector<ompl_hnt::FieldInference::Query> queries = {
+            {Eigen::Vector2d(2, 2), Eigen::Vector2d(17, 17)},
+            {Eigen::Vector2d(17, 2), Eigen::Vector2d(2, 17)}};
         {
             const std::vector<ompl_hnt::InferenceResult> results =
                 planner->planBatch(queries, ob::timedPlannerTerminationCondition(10.0));

@@ -13,8 +13,9 @@ namespace ompl_hnt::nn
     void product(const MA& A, bool transposeA, const MB& B, bool transposeB, bool accumulate, MC&& C)
     {
         if constexpr (std::is_same_v<S, float>)
-            nativeProduct(transposeA, transposeB, C.rows(), C.cols(), transposeA ? A.rows() : A.cols(), A.data(),
-                          A.outerStride(), B.data(), B.outerStride(), accumulate, C.data(), C.outerStride());
+            nativeProduct(transposeA, transposeB, C.rows(), C.cols(), transposeA ? A.rows() : A.cols(),
+                          A.data(), A.outerStride(), B.data(), B.outerStride(), accumulate, C.data(),
+                          C.outerStride());
         else
         {
             auto assign = [&](const auto& ab)

@@ -11,8 +11,8 @@ namespace ompl_hnt::nn
         the rest of the library, and every Eigen object that crosses its API, keeps the compiler's default
         Eigen ABI (that of users' programs, OMPL and MoveIt). Plain pointers are its whole interface. */
     void nativeProduct(bool transposeA, bool transposeB, std::ptrdiff_t m, std::ptrdiff_t n, std::ptrdiff_t k,
-                       const float* A, std::ptrdiff_t lda, const float* B, std::ptrdiff_t ldb, bool accumulate,
-                       float* C, std::ptrdiff_t ldc);
+                       const float* A, std::ptrdiff_t lda, const float* B, std::ptrdiff_t ldb,
+                       bool accumulate, float* C, std::ptrdiff_t ldc);
 
     /** \brief The instruction sets the product kernel was compiled for, e.g. "AVX-512" or "SSE2". */
     const char* nativeProductInstructionSet();

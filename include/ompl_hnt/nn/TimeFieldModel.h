@@ -45,7 +45,8 @@ namespace ompl_hnt
         void save(const std::string& path) const;
         static TimeFieldModel load(const std::string& path);
 
-        /** \brief Where the roadmap of model file \e modelPath lives: x.hnt -> x.hntr, else path + ".hntr". */
+        /** \brief Where the roadmap of model file \e modelPath lives: x.hnt -> x.hntr, else path + ".hntr".
+         */
         static std::string roadmapPathFor(const std::string& modelPath);
     };
 }  // namespace ompl_hnt

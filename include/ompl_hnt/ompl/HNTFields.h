@@ -146,8 +146,8 @@ namespace ompl_hnt
         void checkModelMatchesSpace() const;
         const Scene* scene() const;
         bool motionValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
-        std::vector<FieldInference::Query> queriesOfProblem(const ompl::base::PlannerTerminationCondition& ptc,
-                                                            ompl::base::PlannerStatus* status);
+        std::vector<FieldInference::Query> queriesOfProblem(
+            const ompl::base::PlannerTerminationCondition& ptc, ompl::base::PlannerStatus* status);
         std::shared_ptr<ompl::geometric::PathGeometric> validPrefix(const std::vector<Eigen::VectorXd>& path,
                                                                     bool* complete) const;
 

@@ -15,17 +15,31 @@ namespace ompl_hnt
     /** \brief The viridis colour map at t in [0, 1] (clamped): dark blue = slow, yellow = fast. */
     Colour viridis(double t);
 
+    /** \brief Room around the drawing, in pixels: a band above (the title) and one at the right (legend and
+        colour bar), white. */
+    struct Margins
+    {
+        int top = 0, right = 0;
+    };
+
+    /** \brief The margins of a map figure: a title band above it, legend and colour bar at its right. */
+    Margins mapFigureMargins();
+
     /** \brief A PNG picture of a 2D window of a scene (cairo). World x runs right and world y down, as in
-        the map files. Draw in layers: paint() a raster, then contours, lines and dots. */
+        the map files. Draw in layers: paint() a raster, then contours, lines and dots; with margins, a title,
+        a legend and a colour bar outside the drawing. */
     class Picture
     {
       public:
-        /** \brief The window [lo, hi] scaled so that its longer side has \e maxPixels pixels. */
-        Picture(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int maxPixels = 800);
+        /** \brief The window [lo, hi] scaled so that its longer side has \e maxPixels pixels, with
+            \e margins around it. */
+        Picture(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int maxPixels = 800,
+                Margins margins = {});
         ~Picture();
         Picture(const Picture&) = delete;
         Picture& operator=(const Picture&) = delete;
 
+        /** \brief The drawing's size in pixels (the PNG adds the margins). */
         int width() const { return width_; }
         int height() const { return height_; }
 
@@ -49,8 +63,13 @@ namespace ompl_hnt
             quarter anticlockwise when \e vertical. */
         void text(const Eigen::Vector2d& p, const std::string& text, const Colour& colour, double sizePixels,
                   bool vertical = false);
-        /** \brief A caption in the top-left corner; \e line stacks several (a legend). */
-        void label(const std::string& text, const Colour& colour = {1, 1, 1}, int line = 0);
+        /** \brief The title, in the top margin (in the drawing's top-left corner without one). */
+        void title(const std::string& text);
+        /** \brief Legend entry \e line (0 first): a swatch of \e colour and \e text, in the right margin. */
+        void legend(const std::string& text, const Colour& colour, int line);
+        /** \brief A vertical viridis bar in the right margin, below the legend, from \e low (bottom) to
+            \e high (top) of the quantity \e name (with its unit). */
+        void colourBar(const std::string& name, double low, double high);
 
         /** \brief Writes the PNG atomically; throws FileError. */
         void save(const std::string& path) const;
@@ -60,8 +79,9 @@ namespace ompl_hnt
 
         struct Cairo;
         Eigen::Vector2d lo_;
-        double scale_;  // pixels per world unit
-        int width_, height_;
+        double scale_;        // pixels per world unit
+        int width_, height_;  // of the drawing, without the margins
+        Margins margins_;
         std::unique_ptr<Cairo> cairo_;
     };
 }  // namespace ompl_hnt

@@ -18,7 +18,8 @@ namespace ompl_hnt
         std::shared_ptr<const SpeedField> speed;
         std::shared_ptr<const TimeField> field;
         std::shared_ptr<const SphereRoadmap> roadmap;  ///< null when loaded without it
-        bool sceneMatches = true;  ///< false only when ModelLoadOptions::allowOtherScene let a mismatch through
+        bool sceneMatches =
+            true;  ///< false only when ModelLoadOptions::allowOtherScene let a mismatch through
     };
 
     /** \brief What loadModel() loads and checks. */

@@ -18,7 +18,8 @@ namespace ompl_hnt
         PairOptions pairs;
         nn::Architecture architecture;  ///< its dimension is taken from the scene
         TrainerOptions trainer;
-        bool progress = false;  ///< progress on stderr (roadmap, pairs, training): bars on a terminal, else lines
+        bool progress =
+            false;  ///< progress on stderr (roadmap, pairs, training): bars on a terminal, else lines
         std::size_t validateEvery = 0;      ///< check the field against FMM every K epochs (0: never)
         std::size_t validationPairs = 200;  ///< pairs per check (the same ones each time, 10 goals)
         /// If > 0, a residual field: first a field on the roadmap bounds alone for this many epochs (the

@@ -1,0 +1,46 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "TestUtil.h"
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/render/Picture.h"
+
+using namespace ompl_hnt;
+
+namespace
+{
+    /** Width and height from a PNG's IHDR chunk (big-endian, bytes 16 to 23). */
+    std::pair<int, int> pngSize(const std::string& path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        unsigned char header[24] = {};
+        in.read(reinterpret_cast<char*>(header), sizeof(header));
+        auto number = [&](int at)
+        { return (header[at] << 24) | (header[at + 1] << 16) | (header[at + 2] << 8) | header[at + 3]; };
+        return {number(16), number(20)};
+    }
+}  // namespace
+
+TEST(Picture, AMapFigureKeepsTitleLegendAndColourBarOutsideTheDrawing)
+{
+    test::TempDir dir;
+    const Margins margins = mapFigureMargins();
+    ASSERT_GT(margins.top, 0);
+    ASSERT_GT(margins.right, 0);
+    Picture picture(Eigen::Vector2d(0, 0), Eigen::Vector2d(20, 10), 400, margins);
+    EXPECT_EQ(picture.width(), 400);
+    EXPECT_EQ(picture.height(), 200);
+    picture.paint([](const Eigen::Vector2d&) { return Colour{1, 0, 0}; });
+    picture.title("a title");
+    picture.legend("a path", {0, 0, 1}, 0);
+    picture.colourBar("speed", 0.1, 1.0);
+    picture.save(dir.path("figure.png"));
+    EXPECT_EQ(pngSize(dir.path("figure.png")), std::make_pair(400 + margins.right, 200 + margins.top));
+
+    Picture plain(Eigen::Vector2d(0, 0), Eigen::Vector2d(20, 10), 400);
+    plain.save(dir.path("plain.png"));
+    EXPECT_EQ(pngSize(dir.path("plain.png")), std::make_pair(400, 200));
+    EXPECT_THROW(Picture(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), 100, Margins{-1, 0}), ArgumentError);
+    EXPECT_THROW(plain.save(dir.path("no/such/dir/x.png")), FileError);
+}
