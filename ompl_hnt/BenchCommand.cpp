@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "Cli.h"
+#include "UntrainedModel.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/field/FastMarching.h"
 #include "ompl_hnt/geometry/FreeStateSampler.h"
@@ -41,8 +42,10 @@ namespace ompl_hnt::cli
             std::string scene, model, roadmap, log, pathsPng;
             RobotArguments robot;
             std::vector<std::string> extraModels;  // LABEL=PATH, for planners named HNTFields...@LABEL
+            std::string untrainedModel;            // HNTFields...@untrained: the control made for this run
             std::vector<std::string> requests;     // motion-plan request files instead of random queries
-            std::string planners = "HNTFields,HNTFields-mpc,HNTFields-gradient,RRTConnect,LazyPRM,FMM";
+            std::string planners =
+                "HNTFields,HNTFields-field,HNTFields-mpc,HNTFields-gradient,RRTConnect,LazyPRM,FMM";
             int queries = 100;
             double timeLimit = 10.0;
             std::uint64_t seed = 1;
@@ -59,6 +62,7 @@ namespace ompl_hnt::cli
             double time = 0, length = 0;
             double cost = 0;            ///< the cost under the objective of the path the run ends with
             double firstSolution = -1;  ///< when an anytime planner reported its first solution (-1: never)
+            int rescues = -1;  ///< HNTFields: times the roadmap finished the field's plan (-1: not told)
         };
 
         /** The planner behind BITstar-learned and the like (the field in TravelTimeObjective's heuristics);
@@ -91,6 +95,8 @@ namespace ompl_hnt::cli
             const std::size_t at = name.find('@');
             if (at == std::string::npos)
                 return o.model;
+            if (name.substr(at + 1) == "untrained" && !o.untrainedModel.empty())
+                return o.untrainedModel;
             const std::string label = name.substr(at + 1) + "=";
             for (const auto& entry : o.extraModels)
                 if (entry.compare(0, label.size(), label) == 0)
@@ -117,7 +123,7 @@ namespace ompl_hnt::cli
             const std::string model = modelFor(name, o), roadmap = model == o.model ? o.roadmap : "";
             if (base == "HNTFields" || base == "HNTFields-guided")
                 return makeHNTFields(si, model, roadmap, "guided", o.settings, name);
-            if (base == "HNTFields-mpc" || base == "HNTFields-gradient")
+            if (base == "HNTFields-mpc" || base == "HNTFields-gradient" || base == "HNTFields-field")
                 return makeHNTFields(si, model, roadmap, base.substr(10), o.settings, name);
             if (name == "FMM")
                 return std::make_shared<FMMPlanner>(si, std::make_shared<const SpeedField>(scene),
@@ -149,7 +155,8 @@ namespace ompl_hnt::cli
             else
                 throw ArgumentError(
                     "unknown planner '" + name +
-                    "' (choose from HNTFields, HNTFields-mpc, HNTFields-gradient, RRTConnect, "
+                    "' (choose from HNTFields, HNTFields-field, HNTFields-mpc, HNTFields-gradient, "
+                    "RRTConnect, "
                     "LazyPRM, PRMstar, RRTstar, BITstar, AITstar (each of the last three also "
                     "with -learned), FMM)");
             if (informed != name)
@@ -185,6 +192,8 @@ namespace ompl_hnt::cli
             // An anytime optimiser succeeds by having a solution when the limit stops it.
             o.success =
                 yes("solved BOOLEAN") && valid && (o.time <= limit || optimisesUntilTheLimit(planner));
+            if (run.count("rescues INTEGER"))
+                o.rescues = std::stoi(run["rescues INTEGER"]);
             return o;
         }
 
@@ -202,11 +211,13 @@ namespace ompl_hnt::cli
                                  const std::vector<Outcome>* fmm)
         {
             std::vector<double> times, lengths, ratios, costs, costRatios, firsts;
-            std::size_t successes = 0;
+            std::size_t successes = 0, told = 0, rescued = 0;
             for (const std::size_t q : subset)
             {
                 const Outcome& o = outcomes[q];
                 times.push_back(o.time);
+                told += o.rescues >= 0;
+                rescued += o.rescues > 0;
                 if (!o.success)
                     continue;
                 ++successes;
@@ -241,6 +252,8 @@ namespace ompl_hnt::cli
             j["cost_mean"] = mean(costs);
             j["cost_ratio_fmm_mean"] = orNull(costRatios, mean(costRatios));
             j["first_solution_median_s"] = orNull(firsts, median(firsts));
+            if (told)
+                j["rescue_rate"] = double(rescued) / double(told);
             return j;
         }
 
@@ -339,9 +352,23 @@ namespace ompl_hnt::cli
                                                          TimeField::load(o.model), o.heuristicScale);
         }
 
-        void runBench(const BenchOptions& o)
+        bool namesUntrained(const std::string& planners)
+        {
+            for (const std::string& name : splitList(planners))
+                if (name.size() > 10 && name.compare(name.size() - 10, 10, "@untrained") == 0)
+                    return true;
+            return false;
+        }
+
+        void runBench(BenchOptions o)
         {
             const auto scene = loadCliScene(o.scene, o.robot);
+            std::unique_ptr<UntrainedModel> untrained;
+            if (namesUntrained(o.planners) && !o.model.empty())
+            {
+                untrained = std::make_unique<UntrainedModel>(scene, o.model);
+                o.untrainedModel = untrained->path();
+            }
             if (!o.pathsPng.empty() && scene->dimension() > 3)
                 throw ArgumentError("--paths-png draws 2D and 3D scenes only, not a " +
                                     std::to_string(scene->dimension()) + "-joint arm");
@@ -517,7 +544,10 @@ namespace ompl_hnt::cli
         cmd->add_option("--roadmap", o->roadmap, "Its roadmap (default: the model's path + r)");
         cmd->add_option(
             "--extra-model", o->extraModels,
-            "LABEL=PATH: another model, for planners named e.g. HNTFields-mpc@LABEL (repeatable)");
+            "LABEL=PATH: another model, for planners named e.g. HNTFields-mpc@LABEL (repeatable). The label "
+            "'untrained' needs none: HNTFields@untrained and the like plan on --model's roadmap with a field "
+            "of "
+            "its architecture trained for 100 steps (made for the run), the control for what training adds");
         auto* queries = cmd->add_option("--queries", o->queries, "Random start-goal queries")
                             ->capture_default_str()
                             ->check(CLI::Range(1, 100000));
@@ -526,11 +556,11 @@ namespace ompl_hnt::cli
                "MoveIt motion-plan request YAML as a query instead of random ones (repeatable; with --robot)")
             ->excludes(queries)
             ->needs(cmd->get_option("--robot"));
-        cmd->add_option(
-               "--planners", o->planners,
-               "Comma-separated: HNTFields (guided), HNTFields-mpc, HNTFields-gradient (each with an "
-               "optional "
-               "@LABEL of --extra-model), RRTConnect, LazyPRM, PRMstar, RRTstar, BITstar, AITstar, FMM")
+        cmd->add_option("--planners", o->planners,
+                        "Comma-separated: HNTFields (guided), HNTFields-field, HNTFields-mpc, "
+                        "HNTFields-gradient (each "
+                        "with an optional @LABEL of --extra-model), RRTConnect, LazyPRM, PRMstar, RRTstar, "
+                        "BITstar, AITstar, FMM")
             ->capture_default_str();
         cmd->add_option("--time-limit", o->timeLimit, "Seconds per query and planner")
             ->capture_default_str()

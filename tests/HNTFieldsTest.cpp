@@ -189,6 +189,72 @@ TEST(HNTFields, PureFieldModesReturnValidPathsOrHonestApproximations)
     }
 }
 
+TEST(HNTFields, FieldInferenceIsRescuedByTheRoadmapWhereTheFieldStalls)
+{
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    FreeStateSampler sampler(t.scene, 11, t.speed->dMin());
+    std::vector<FieldInference::Query> queries;
+    for (int i = 0; i < 20; ++i)
+        queries.push_back({sampler.sample(), sampler.sample()});
+    // Three MPC steps per end: too few for the field alone to cross rooms.
+    auto reachedWith = [&](const std::string& mode, std::size_t* rescues)
+    {
+        auto p = planner(si, mode);
+        p->setMaxSteps(3);
+        p->setRescuePatience(1);
+        p->setup();
+        const auto results = p->planBatch(queries, ob::timedPlannerTerminationCondition(30.0));
+        std::size_t reached = 0;
+        *rescues = 0;
+        for (std::size_t i = 0; i < results.size(); ++i)
+        {
+            reached += results[i].reached;
+            *rescues += results[i].rescues;
+            for (std::size_t k = 1; k < results[i].path.size(); ++k)
+                EXPECT_TRUE(t.scene->isSegmentValid(results[i].path[k - 1], results[i].path[k]))
+                    << mode << " " << i;
+            if (results[i].reached)
+            {
+                EXPECT_TRUE(results[i].path.front().isApprox(queries[i].start));
+                EXPECT_TRUE(results[i].path.back().isApprox(queries[i].goal));
+            }
+            EXPECT_EQ(results[i].rescues > 0, results[i].rescuedAt.size() > 0);
+        }
+        return reached;
+    };
+    std::size_t mpcRescues = 0, fieldRescues = 0;
+    const std::size_t mpc = reachedWith("mpc", &mpcRescues), field = reachedWith("field", &fieldRescues);
+    EXPECT_EQ(mpcRescues, 0u);
+    EXPECT_LT(mpc, queries.size());
+    EXPECT_EQ(field, queries.size());
+    EXPECT_GT(fieldRescues, 0u);
+}
+
+TEST(HNTFields, UnderTravelTimeItKeepsShortcutsThatDoNotSlowThePathDown)
+{
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    auto objective = std::make_shared<TravelTimeObjective>(si, t.speed);
+    FreeStateSampler sampler(t.scene, 5, t.speed->dMin());
+    double withObjective = 0, withoutObjective = 0;
+    for (int i = 0; i < 10; ++i)
+    {
+        const Eigen::VectorXd a = sampler.sample(), b = sampler.sample();
+        for (const bool aware : {true, false})
+        {
+            og::SimpleSetup ss(si);
+            ss.setPlanner(planner(si));
+            ss.setStartAndGoalStates(state(si, a[0], a[1]), state(si, b[0], b[1]));
+            if (aware)
+                ss.setOptimizationObjective(objective);
+            ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+            (aware ? withObjective : withoutObjective) += ss.getSolutionPath().cost(objective).value();
+        }
+    }
+    EXPECT_LT(withObjective, withoutObjective);
+}
+
 TEST(HNTFields, ParametersRoundTripAndRejectNonsense)
 {
     auto si = makeSpaceInformation(Trained::get().scene);

@@ -1,5 +1,6 @@
 #include "ompl_hnt/ompl/HNTFields.h"
 
+#include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/goals/GoalStates.h>
@@ -70,6 +71,8 @@ namespace ompl_hnt
                              "0.001:0.01:100.");
         declareParam<unsigned>("patience", this, &HNTFields::setPatience, &HNTFields::getPatience,
                                "1:1:1000");
+        declareParam<unsigned>("rescue_patience", this, &HNTFields::setRescuePatience,
+                               &HNTFields::getRescuePatience, "1:1:1000");
         declareParam<unsigned>("max_steps", this, &HNTFields::setMaxSteps, &HNTFields::getMaxSteps,
                                "1:1:100000");
         declareParam<bool>("shortcut", this, &HNTFields::setShortcut, &HNTFields::getShortcut, "0,1");
@@ -236,8 +239,31 @@ namespace ompl_hnt
         const FieldInference inference(
             field_, roadmap_,
             [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return motionValid(a, b); },
-            options_, clearance);
+            options_, clearance, motionCost());
         return inference.plan(queries, [&] { return ptc(); });
+    }
+
+    FieldInference::MotionCost HNTFields::motionCost() const
+    {
+        if (!pdef_ || !pdef_->hasOptimizationObjective())
+            return nullptr;
+        return [this, objective = pdef_->getOptimizationObjective()](const Eigen::VectorXd& a,
+                                                                     const Eigen::VectorXd& b)
+        {
+            const ob::StateSpace& space = *si_->getStateSpace();
+            vectorToState(space, a, from_);
+            vectorToState(space, b, to_);
+            return objective->motionCost(from_, to_).value();
+        };
+    }
+
+    double HNTFields::pathCost(const std::vector<Eigen::VectorXd>& path) const
+    {
+        const FieldInference::MotionCost cost = motionCost();
+        double total = 0;
+        for (std::size_t k = 1; k < path.size(); ++k)
+            total += cost ? cost(path[k - 1], path[k]) : (path[k] - path[k - 1]).norm();
+        return total;
     }
 
     std::shared_ptr<og::PathGeometric> HNTFields::validPrefix(const std::vector<Eigen::VectorXd>& path,
@@ -322,19 +348,14 @@ namespace ompl_hnt
             return status;
 
         const std::vector<InferenceResult> results = planBatch(queries, ptc);
-        // The shortest path that reached its goal, else the one that ends nearest its goal.
-        auto score = [&](std::size_t i)
-        {
-            const InferenceResult& r = results[i];
-            double length = 0;
-            for (std::size_t k = 1; k < r.path.size(); ++k)
-                length += (r.path[k] - r.path[k - 1]).norm();
-            return r.reached ? length : 1e300 + (r.path.back() - queries[i].goal).norm();
-        };
-        std::size_t best = 0;
-        for (std::size_t i = 1; i < results.size(); ++i)
-            if (score(i) < score(best))
-                best = i;
+        // The cheapest path (in the objective, else length) that reached its goal, else the one that ends
+        // nearest its goal.
+        std::vector<double> score(results.size());
+        for (std::size_t i = 0; i < results.size(); ++i)
+            score[i] = results[i].reached ? pathCost(results[i].path)
+                                          : 1e300 + (results[i].path.back() - queries[i].goal).norm();
+        const auto best =
+            static_cast<std::size_t>(std::min_element(score.begin(), score.end()) - score.begin());
         lastResult_ = results[best];
         bool complete = false;
         lastPath_ = validPrefix(lastResult_.path, &complete);
@@ -350,6 +371,7 @@ namespace ompl_hnt
         ob::Planner::getPlannerData(data);
         data.properties["mpc steps INTEGER"] = std::to_string(lastResult_.steps);
         data.properties["fallbacks INTEGER"] = std::to_string(lastResult_.fallbacks);
+        data.properties["rescues INTEGER"] = std::to_string(lastResult_.rescues);
         data.properties["rejected rollouts INTEGER"] = std::to_string(lastResult_.rejected);
         if (lastPath_)
             addPathToPlannerData(*lastPath_, data);

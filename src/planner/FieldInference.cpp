@@ -25,11 +25,13 @@ namespace ompl_hnt
     {
         if (name == "guided")
             return Inference::Guided;
+        if (name == "field")
+            return Inference::Field;
         if (name == "mpc")
             return Inference::Mpc;
         if (name == "gradient")
             return Inference::Gradient;
-        throw ArgumentError("inference must be guided, mpc or gradient, not '" + name + "'");
+        throw ArgumentError("inference must be guided, field, mpc or gradient, not '" + name + "'");
     }
 
     std::string inferenceName(Inference inference)
@@ -38,6 +40,8 @@ namespace ompl_hnt
         {
             case Inference::Guided:
                 return "guided";
+            case Inference::Field:
+                return "field";
             case Inference::Mpc:
                 return "mpc";
             case Inference::Gradient:
@@ -59,6 +63,7 @@ namespace ompl_hnt
         require(std::isfinite(noise) && noise > 0, "noise must be > 0");
         require(std::isfinite(temperature) && temperature > 0, "temperature must be > 0");
         require(patience >= 1, "patience must be >= 1");
+        require(rescuePatience >= 1, "rescue_patience must be >= 1");
         require(maxSteps >= 1, "max_steps must be >= 1");
     }
 
@@ -127,7 +132,8 @@ namespace ompl_hnt
     };
 
     /** One query: either a guided walk along roadmap subgoals (one front) or two fronts that grow toward
-        each other. Each iteration is request() (rollouts into the batch) then advance() (read it back). */
+        each other (mpc, gradient, and field, which turns into a guided walk between the fronts where they
+        stall). Each iteration is request() (rollouts into the batch) then advance() (read it back). */
     class FieldInference::Run
     {
       public:
@@ -141,6 +147,7 @@ namespace ompl_hnt
                 planRoute(query);
             if (mode_ != Inference::Guided)
                 fronts_.emplace_back(query.goal, h, SplitMix64(o_.seed, 2 * index + 1));
+            rescuable_ = mode_ == Inference::Field;
         }
 
         bool done() const { return done_; }
@@ -170,6 +177,46 @@ namespace ompl_hnt
             if (!result_.reached)
                 result_.path = fronts_.front().path;
             return std::move(result_);
+        }
+
+        /** Field: both ends stopped getting closer, or the steps ran out. */
+        bool fieldStalled() const
+        {
+            if (result_.steps >= 2 * o_.maxSteps || stalled_ >= o_.patience)
+                return true;
+            return std::all_of(fronts_.begin(), fronts_.end(),
+                               [&](const Front& f) { return f.sinceBetter >= o_.rescuePatience; });
+        }
+
+        /** Field: the roadmap's route from where the start's end stopped to where the goal's end stopped,
+            walked as a guided query; the goal's end's path is kept for after it. False without a route. */
+        bool rescue()
+        {
+            if (!owner_.roadmap_)
+                return false;
+            const Front &a = fronts_[0], &b = fronts_[1];
+            std::vector<std::uint32_t> nodes;
+            try
+            {
+                nodes = owner_.roadmap_->route(a.x, b.x);
+            }
+            catch (const ArgumentError&)
+            {
+                return false;
+            }
+            waypoints_ = {a.x};
+            for (const auto n : nodes)
+                waypoints_.push_back(owner_.roadmap_->centers().col(n));
+            waypoints_.push_back(b.x);
+            goal_ = b.x;
+            tail_.assign(b.path.rbegin() + 1, b.path.rend());
+            anchor_ = 0;
+            result_.rescues = 1;
+            result_.rescuedAt = a.x;
+            fronts_.pop_back();
+            fronts_.front().reset();
+            mode_ = Inference::Guided;
+            return true;
         }
 
       private:
@@ -269,6 +316,12 @@ namespace ompl_hnt
                 succeed(path);
                 return;
             }
+            if (rescuable_ && fieldStalled())
+            {
+                rescuable_ = false;
+                if (rescue())
+                    return requestGuided(batch);
+            }
             if (result_.steps >= 2 * o_.maxSteps || stalled_ >= o_.patience)
             {
                 done_ = true;
@@ -278,10 +331,10 @@ namespace ompl_hnt
             {
                 Front& f = fronts_[i];
                 const Eigen::VectorXd& target = fronts_[1 - i].x;
-                if (mode_ == Inference::Mpc)
-                    propose(f, target, batch);
-                else
+                if (mode_ == Inference::Gradient)
                     f.offset = batch.add(f.x, target);
+                else
+                    propose(f, target, batch);
             }
         }
 
@@ -292,10 +345,10 @@ namespace ompl_hnt
             {
                 ++result_.steps;
                 std::optional<Eigen::VectorXd> next;
-                if (mode_ == Inference::Mpc)
-                    next = choose(f, batch, [](const Eigen::VectorXd&) { return true; });
-                else
+                if (mode_ == Inference::Gradient)
                     next = descend(f, batch);
+                else
+                    next = choose(f, batch, [](const Eigen::VectorXd&) { return true; });
                 if (next)
                 {
                     f.moveTo(*next);
@@ -425,21 +478,31 @@ namespace ompl_hnt
 
         void succeed(std::vector<Eigen::VectorXd> path)
         {
+            path.insert(path.end(), tail_.begin(), tail_.end());
             result_.path = o_.shortcut ? shortcut(std::move(path)) : std::move(path);
             result_.reached = true;
             done_ = true;
         }
 
-        /** Greedy: from each kept state, the farthest of the next states in straight sight. */
+        /** Greedy: from each kept state, the farthest of the next states in straight sight whose straight
+            motion costs no more than the path between (always, when the cost is length). */
         std::vector<Eigen::VectorXd> shortcut(std::vector<Eigen::VectorXd> path) const
         {
             constexpr std::size_t kWindow = 48;
+            std::vector<double> along(path.size(), 0.0);  // the path's cost from its start
+            if (owner_.cost_)
+                for (std::size_t k = 1; k < path.size(); ++k)
+                    along[k] = along[k - 1] + owner_.cost_(path[k - 1], path[k]);
+            auto cheaper = [&](std::size_t i, std::size_t j) {
+                return !owner_.cost_ ||
+                       owner_.cost_(path[i], path[j]) <= along[j] - along[i] + 1e-12 * along[j];
+            };
             std::vector<Eigen::VectorXd> out{path.front()};
             std::size_t i = 0;
             while (i + 1 < path.size())
             {
                 std::size_t j = std::min(path.size() - 1, i + kWindow);
-                while (j > i + 1 && !valid(path[i], path[j]))
+                while (j > i + 1 && !(valid(path[i], path[j]) && cheaper(i, j)))
                     --j;
                 out.push_back(path[j]);
                 i = j;
@@ -453,6 +516,8 @@ namespace ompl_hnt
         Inference mode_;
         std::vector<Front> fronts_;
         std::vector<Eigen::VectorXd> waypoints_;  // guided: start, route centres, goal
+        std::vector<Eigen::VectorXd> tail_;       // field, rescued: the goal's end's path, after the walk
+        bool rescuable_ = false;
         std::size_t anchor_ = 0;
         std::size_t stalled_ = 0;
         bool done_ = false;
@@ -461,11 +526,12 @@ namespace ompl_hnt
 
     FieldInference::FieldInference(std::shared_ptr<const TimeField> field,
                                    std::shared_ptr<const SphereRoadmap> roadmap, MotionCheck motionValid,
-                                   InferenceOptions options, Clearance clearance)
+                                   InferenceOptions options, Clearance clearance, MotionCost cost)
         : field_(std::move(field)),
           roadmap_(std::move(roadmap)),
           motionValid_(std::move(motionValid)),
           clearance_(std::move(clearance)),
+          cost_(std::move(cost)),
           options_(options)
     {
         if (!field_)

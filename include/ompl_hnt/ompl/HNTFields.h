@@ -34,11 +34,14 @@ namespace ompl_hnt
         toward every goal state available (up to \c kMaxQueries pairs) in one batch and keeps the shortest
         path.
 
-        Parameters (declareParam, so Benchmark and setParams() see them): \c inference (guided, mpc,
+        With an optimization objective on the problem (TravelTimeObjective, for one), shortcuts are taken only
+        where they do not raise its cost, and the cheapest path in it is kept.
+
+        Parameters (declareParam, so Benchmark and setParams() see them): \c inference (guided, field, mpc,
         gradient), \c samples, \c horizon, \c step (0: 1.5% of the longest side), \c noise, \c temperature,
-        \c patience, \c max_steps, \c shortcut, \c seed, \c model_path and \c roadmap_path (files loaded in
-        setup(); the roadmap needs the space's validity checker to be a SceneValidityChecker), and
-        \c allow_other_scene. */
+        \c patience, \c rescue_patience, \c max_steps, \c shortcut, \c seed, \c model_path and \c roadmap_path
+       (files loaded in setup(); the roadmap needs the space's validity checker to be a SceneValidityChecker),
+       and \c allow_other_scene. */
     class HNTFields : public ompl::base::Planner
     {
       public:
@@ -61,7 +64,7 @@ namespace ompl_hnt
         void setup() override;
         void clear() override;
         /** \brief The last path's states and edges, with the MPC statistics as properties
-            ("mpc steps INTEGER", "fallbacks INTEGER", "rejected rollouts INTEGER"). */
+            ("mpc steps INTEGER", "fallbacks INTEGER", "rescues INTEGER", "rejected rollouts INTEGER"). */
         void getPlannerData(ompl::base::PlannerData& data) const override;
 
         /** \brief Why the last setup() failed, or empty when it succeeded. */
@@ -83,7 +86,8 @@ namespace ompl_hnt
         /** \brief All inference knobs at once. */
         const InferenceOptions& inferenceOptions() const { return options_; }
 
-        /** \brief Sets the inference mode: "guided", "mpc" or "gradient" (throws ArgumentError otherwise). */
+        /** \brief Sets the inference mode: "guided", "field", "mpc" or "gradient" (throws ArgumentError
+            otherwise). */
         void setInference(const std::string& name);
         /** \brief The inference mode's name. */
         std::string getInference() const { return inferenceName(options_.inference); }
@@ -111,6 +115,10 @@ namespace ompl_hnt
         void setPatience(unsigned patience) { options_.patience = patience; }
         /** \brief The MPC steps without a better T before guided inference falls back to its subgoal. */
         unsigned getPatience() const { return static_cast<unsigned>(options_.patience); }
+        /** \brief Sets the steps without a better T at both ends before field inference calls the roadmap. */
+        void setRescuePatience(unsigned steps) { options_.rescuePatience = steps; }
+        /** \brief The steps without a better T at both ends before field inference calls the roadmap. */
+        unsigned getRescuePatience() const { return static_cast<unsigned>(options_.rescuePatience); }
         /** \brief Sets the most MPC (or gradient) steps per query and front. */
         void setMaxSteps(unsigned steps) { options_.maxSteps = steps; }
         /** \brief The most MPC (or gradient) steps per query and front. */
@@ -146,6 +154,10 @@ namespace ompl_hnt
         void checkModelMatchesSpace() const;
         const Scene* scene() const;
         bool motionValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
+        /** The problem objective's cost of the motion a -> b (null without an objective). */
+        FieldInference::MotionCost motionCost() const;
+        double pathCost(const std::vector<Eigen::VectorXd>& path) const;
+
         std::vector<FieldInference::Query> queriesOfProblem(
             const ompl::base::PlannerTerminationCondition& ptc, ompl::base::PlannerStatus* status);
         std::shared_ptr<ompl::geometric::PathGeometric> validPrefix(const std::vector<Eigen::VectorXd>& path,

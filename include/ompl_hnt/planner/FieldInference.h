@@ -17,16 +17,20 @@ namespace ompl_hnt
           reach of it, then MPC on T steers toward the first subgoal not yet in sight while the one in
           sight stays visible; when T stops improving it falls back to that subgoal, so the route itself
           is the worst case.
+        - \c Field: the field carries the plan: MPC on T from both ends toward each other, as \c Mpc; where it
+          stalls (neither end's T to the other improved for \c rescuePatience steps, or the steps ran out)
+          the roadmap rescues it, its route joining the two ends where they stopped, walked as \c Guided.
         - \c Mpc: the paper's inference, MPC on T from both ends toward each other (no roadmap).
         - \c Gradient: bidirectional descent along -S^2 grad T, as in NTFields (no roadmap). */
     enum class Inference
     {
         Guided,
+        Field,
         Mpc,
         Gradient
     };
 
-    /** \brief "guided", "mpc" or "gradient"; throws ArgumentError otherwise. */
+    /** \brief "guided", "field", "mpc" or "gradient"; throws ArgumentError otherwise. */
     Inference parseInference(const std::string& name);
     std::string inferenceName(Inference inference);
 
@@ -34,12 +38,13 @@ namespace ompl_hnt
     struct InferenceOptions
     {
         Inference inference = Inference::Guided;
-        std::size_t samples = 8;   ///< K sampled action sequences per MPC step
-        std::size_t horizon = 3;   ///< H actions per sequence
-        double step = 0;           ///< longest action; 0: 1.5% of the scene's longest side
-        double noise = 0.6;        ///< std-dev of action noise, times step
-        double temperature = 0.3;  ///< softmax temperature, in units of step (T is in length units)
-        std::size_t patience = 2;  ///< MPC steps without a better T before falling back
+        std::size_t samples = 8;          ///< K sampled action sequences per MPC step
+        std::size_t horizon = 3;          ///< H actions per sequence
+        double step = 0;                  ///< longest action; 0: 1.5% of the scene's longest side
+        double noise = 0.6;               ///< std-dev of action noise, times step
+        double temperature = 0.3;         ///< softmax temperature, in units of step (T is in length units)
+        std::size_t patience = 2;         ///< MPC steps without a better T before falling back
+        std::size_t rescuePatience = 10;  ///< field: steps without a better T at both ends before the rescue
         /// MPC (or gradient) steps per query and front. 5000: on the big maps pure-field mpc ran out of
         /// 600 steps while its fronts still searched (64room_000 42 % solved, 80 % with 5000;
         /// benchmarks/results/mpc_steps.md); guided walks on the suite never used 600 (the same paths), and a
@@ -60,6 +65,8 @@ namespace ompl_hnt
         bool reached = false;
         std::size_t steps = 0;      ///< MPC or gradient steps taken (all fronts)
         std::size_t fallbacks = 0;  ///< guided: times a subgoal was taken straight instead of by MPC
+        std::size_t rescues = 0;    ///< field: 1 when the roadmap's route finished what the field began
+        Eigen::VectorXd rescuedAt;  ///< field: where the start's end stood when rescued (empty: never)
         std::size_t rejected = 0;   ///< rollouts (or gradient steps) that left free space
         std::string note;           ///< why a guided query ran without its roadmap, or empty
     };
@@ -74,14 +81,18 @@ namespace ompl_hnt
         using MotionCheck = std::function<bool(const Eigen::VectorXd&, const Eigen::VectorXd&)>;
         using Clearance = std::function<double(const Eigen::VectorXd&)>;
         using Stop = std::function<bool()>;
+        /// The cost of the straight motion a -> b in the problem's objective (length when not given).
+        using MotionCost = std::function<double(const Eigen::VectorXd&, const Eigen::VectorXd&)>;
 
-        /** \brief \e roadmap may be null except for Inference::Guided (ArgumentError). \e clearance, when
-            given, must be a lower bound of the distance to the nearest obstacle (0 in collision): a motion
-            shorter than the clearance at its start is then free without asking \e motionValid, and MPC
-            steps grow to half the clearance where that is more than the step (open space is crossed in a
-            few steps). */
+        /** \brief \e roadmap may be null except for Inference::Guided (ArgumentError); Inference::Field
+           without one never rescues. \e clearance, when given, must be a lower bound of the distance to the
+           nearest obstacle (0 in collision): a motion shorter than the clearance at its start is then free
+           without asking \e motionValid, and MPC steps grow to half the clearance where that is more than the
+           step (open space is crossed in a few steps). \e cost, when given, is what shortcuts must not
+           increase (a straight shortcut always shortens, but under travel time it may cross slow space). */
         FieldInference(std::shared_ptr<const TimeField> field, std::shared_ptr<const SphereRoadmap> roadmap,
-                       MotionCheck motionValid, InferenceOptions options, Clearance clearance = nullptr);
+                       MotionCheck motionValid, InferenceOptions options, Clearance clearance = nullptr,
+                       MotionCost cost = nullptr);
 
         struct Query
         {
@@ -101,6 +112,7 @@ namespace ompl_hnt
         std::shared_ptr<const SphereRoadmap> roadmap_;
         MotionCheck motionValid_;
         Clearance clearance_;
+        MotionCost cost_;
         InferenceOptions options_;
         double step_;
     };
