@@ -352,6 +352,40 @@ namespace ompl_hnt::cli
                                                          TimeField::load(o.model), o.heuristicScale);
         }
 
+        ModelLoadOptions roadmapOf(const BenchOptions& o)
+        {
+            ModelLoadOptions load;
+            load.roadmapPath = o.roadmap;
+            return load;
+        }
+
+        /** \e count random queries whose ends lie in one component of free space (as the model's roadmap
+            sees it: both join nodes of one component); pairs across components, which no planner can solve,
+            are drawn again and counted in \e dropped. */
+        std::vector<FieldInference::Query> feasibleQueries(FreeStateSampler& sampler,
+                                                           const std::shared_ptr<const SphereRoadmap>& roadmap,
+                                                           std::size_t count, std::size_t* dropped)
+        {
+            auto component = [&](const Eigen::VectorXd& q)
+            {
+                const auto node = roadmap->join(q);
+                return node ? roadmap->components()[*node] : -1;
+            };
+            std::vector<FieldInference::Query> queries;
+            while (queries.size() < count)
+            {
+                FieldInference::Query q{sampler.sample(), sampler.sample()};
+                const int c = component(q.start);
+                if (c >= 0 && c == component(q.goal))
+                    queries.push_back(std::move(q));
+                else if (++*dropped > 100 * count)
+                    throw ArgumentError("bench: in " + std::to_string(*dropped) +
+                                        " random start-goal pairs the roadmap joined few ends in one "
+                                        "component; is the model's roadmap for this scene?");
+            }
+            return queries;
+        }
+
         bool namesUntrained(const std::string& planners)
         {
             for (const std::string& name : splitList(planners))
@@ -390,8 +424,10 @@ namespace ompl_hnt::cli
                 scene->checkFreeState(queries.back().start, path + ": start");
                 scene->checkFreeState(queries.back().goal, path + ": goal");
             }
-            for (int i = 0; o.requests.empty() && i < o.queries; ++i)
-                queries.push_back({sampler.sample(), sampler.sample()});
+            std::size_t dropped = 0;
+            if (o.requests.empty())
+                queries = feasibleQueries(sampler, loadModel(scene, o.model, roadmapOf(o)).roadmap,
+                                          static_cast<std::size_t>(o.queries), &dropped);
 
             auto setQuery = [&](std::size_t q)
             {
@@ -495,6 +531,7 @@ namespace ompl_hnt::cli
                                      {"model", o.model},
                                      {"queries", n},
                                      {"hard_queries", hard.size()},
+                                     {"dropped_queries", dropped},
                                      {"time_limit_s", o.timeLimit},
                                      {"objective", o.objective},
                                      {"seed", o.seed},
@@ -586,6 +623,11 @@ namespace ompl_hnt::cli
                       "Print JSON (planners.NAME.success_rate, time_median_s, time_mean_s, time_sd_s, "
                       "length_mean, length_ratio_fmm_mean, cost_mean, cost_ratio_fmm_mean, "
                       "first_solution_median_s, hard, batched_time_per_query_s; queries)");
-        cmd->callback([o] { runBench(*o); });
+        cmd->callback(
+            [o, cmd]
+            {
+                refuseOutputsThatAreInputs(*cmd);
+                runBench(*o);
+            });
     }
 }  // namespace ompl_hnt::cli

@@ -133,6 +133,11 @@ namespace ompl_hnt::cli
             "Write a picture: speed field (colour), T contours and, with --query, its path to the "
             "goal (for 3D, the slice through the goal)");
         cmd->add_flag("--json", options->json, "Print JSON (keys: T, grid, time_s, ...)");
-        cmd->callback([options] { runFmm(*options); });
+        cmd->callback(
+            [options, cmd]
+            {
+                refuseOutputsThatAreInputs(*cmd);
+                runFmm(*options);
+            });
     }
 }  // namespace ompl_hnt::cli

@@ -80,6 +80,7 @@ namespace ompl_hnt::cli
                                {"inference", o.inference},
                                {"mpc_steps", std::stoul(data.properties["mpc steps INTEGER"])},
                                {"fallbacks", std::stoul(data.properties["fallbacks INTEGER"])},
+                               {"rescues", std::stoul(data.properties["rescues INTEGER"])},
                                {"path", nlohmann::json::array()}};
             for (const auto& q : path)
                 out["path"].push_back(toJson(q));
@@ -88,10 +89,10 @@ namespace ompl_hnt::cli
                 std::cout << out.dump(2) << "\n";
                 return;
             }
-            std::printf("%s in %.4f s: %zu states, length %.3f (%s MPC steps, %s fallbacks)\n",
+            std::printf("%s in %.4f s: %zu states, length %.3f (%s MPC steps, %s fallbacks, %s rescues)\n",
                         status.asString().c_str(), ss.getLastPlanComputationTime(), path.size(),
                         pathLength(path), data.properties["mpc steps INTEGER"].c_str(),
-                        data.properties["fallbacks INTEGER"].c_str());
+                        data.properties["fallbacks INTEGER"].c_str(), data.properties["rescues INTEGER"].c_str());
             if (!o.png.empty())
                 std::printf("picture: %s\n", o.png.c_str());
         }
@@ -114,7 +115,7 @@ namespace ompl_hnt::cli
             ->excludes(start)
             ->excludes(goal)
             ->needs(cmd->get_option("--robot"));
-        cmd->add_option("--inference", o->inference, "guided (roadmap + MPC), mpc or gradient")
+        cmd->add_option("--inference", o->inference, "guided (roadmap + MPC), field (MPC on T, the roadmap where it stalls), mpc or gradient")
             ->capture_default_str();
         cmd->add_option("--time-limit", o->timeLimit, "Seconds")
             ->capture_default_str()
@@ -123,6 +124,11 @@ namespace ompl_hnt::cli
         cmd->add_option("--set", o->settings,
                         "HNTFields parameter, PARAM=VALUE (repeatable), e.g. samples=32");
         cmd->add_flag("--json", o->json, "Print JSON (keys: solved, exact, time_s, length, path, ...)");
-        cmd->callback([o] { runPlan(*o); });
+        cmd->callback(
+            [o, cmd]
+            {
+                refuseOutputsThatAreInputs(*cmd);
+                runPlan(*o);
+            });
     }
 }  // namespace ompl_hnt::cli

@@ -46,6 +46,11 @@ namespace ompl_hnt::cli
         cmd->add_option("--resolution", o->resolution, "Grid of learned-field queries along the longest side")
             ->capture_default_str()
             ->check(CLI::Range(16, 2048));
-        cmd->callback([o] { runRender(*o); });
+        cmd->callback(
+            [o, cmd]
+            {
+                refuseOutputsThatAreInputs(*cmd);
+                runRender(*o);
+            });
     }
 }  // namespace ompl_hnt::cli

@@ -99,6 +99,11 @@ namespace ompl_hnt::cli
         cmd->add_option("--png", o->png, "Picture of spheres, edges and the speed field");
         cmd->add_flag("--json", o->json,
                       "Print JSON (keys: nodes, edges, components, coverage, build_time_s)");
-        cmd->callback([o] { runRoadmap(*o); });
+        cmd->callback(
+            [o, cmd]
+            {
+                refuseOutputsThatAreInputs(*cmd);
+                runRoadmap(*o);
+            });
     }
 }  // namespace ompl_hnt::cli

@@ -168,6 +168,11 @@ namespace ompl_hnt::cli
             ->capture_default_str();
         cmd->add_flag("--json", o->json,
                       "Print JSON (keys: mode, pairs, epochs, train_time_s, step_ms, final_loss)");
-        cmd->callback([o] { runTrain(*o); });
+        cmd->callback(
+            [o, cmd]
+            {
+                refuseOutputsThatAreInputs(*cmd);
+                runTrain(*o);
+            });
     }
 }  // namespace ompl_hnt::cli

@@ -210,3 +210,21 @@ set_tests_properties(cli_mistyped_set_name cli_plan_model_of_another_scene cli_e
 # stderr is not a terminal under ctest: progress comes as plain lines, the last at 100 %.
 add_test(NAME cli_train_progress_lines COMMAND ${CLI} train ${TRAIN_ARGS} --out ${CMAKE_CURRENT_BINARY_DIR}/progress.hnt)
 set_tests_properties(cli_train_progress_lines PROPERTIES PASS_REGULAR_EXPRESSION "train \\(full\\): 100% ")
+# Two rooms with no door: bench draws every query inside one of them (the others would fail every planner).
+add_test(NAME cli_train_split COMMAND ${CLI} train ${DATA}/split.map --pairs 2000 --nodes 500 --epochs 1 --batch 500
+         --width 8 --blocks 1 --out ${CMAKE_CURRENT_BINARY_DIR}/split.hnt)
+set_tests_properties(cli_train_split PROPERTIES FIXTURES_SETUP split_model)
+add_test(NAME cli_bench_draws_queries_within_one_component COMMAND ${CLI} bench ${DATA}/split.map
+         --model ${CMAKE_CURRENT_BINARY_DIR}/split.hnt --queries 10 --planners FMM --json)
+set_tests_properties(cli_bench_draws_queries_within_one_component PROPERTIES FIXTURES_REQUIRED split_model
+  PASS_REGULAR_EXPRESSION "\"dropped_queries\": [1-9].*\"success_rate\": 1\\.0")
+# An output never overwrites an input: the scene, the model, or the roadmap beside it.
+configure_file(${DATA}/empty10.json ${CMAKE_CURRENT_BINARY_DIR}/victim.json COPYONLY)
+add_refusal_test(cli_png_would_overwrite_the_scene "would overwrite the input scene" ${CLI} fmm
+                 ${CMAKE_CURRENT_BINARY_DIR}/victim.json --goal 1,1 --png ${CMAKE_CURRENT_BINARY_DIR}/victim.json)
+add_refusal_test(cli_png_would_overwrite_the_roadmap "would overwrite the input --model" ${CLI} plan ${SMALL_SCENE}
+                 --model ${SMALL_MODEL} --start 2,2 --goal 18,18 --png ${CMAKE_CURRENT_BINARY_DIR}/small.hntr)
+add_refusal_test(cli_log_would_overwrite_the_model "would overwrite the input --model" ${CLI} bench ${SMALL_SCENE}
+                 --model ${SMALL_MODEL} --queries 1 --planners FMM --log ${SMALL_MODEL})
+set_tests_properties(cli_png_would_overwrite_the_roadmap cli_log_would_overwrite_the_model PROPERTIES
+                     FIXTURES_REQUIRED small_model)

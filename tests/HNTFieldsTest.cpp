@@ -506,6 +506,15 @@ TEST(HNTFields, LoadsModelAndRoadmapFromFiles)
     setFarQuery(ss, *t.scene);
     EXPECT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_EQ(p->roadmap()->size(), t.roadmap->size());
+    // Field inference needs the roadmap too (its rescue), mpc does not.
+    for (const std::string mode : {"field", "mpc"})
+    {
+        auto q = std::make_shared<HNTFields>(si);
+        q->setModelPath(model);
+        q->setInference(mode);
+        q->setup();
+        EXPECT_EQ(q->roadmap() != nullptr, mode == "field") << mode;
+    }
 }
 
 TEST(ModelFiles, LoadModelLoadsFieldRoadmapAndSpeedAndChecksTheScene)

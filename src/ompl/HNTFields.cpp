@@ -128,7 +128,7 @@ namespace ompl_hnt
 
     void HNTFields::loadRoadmap()
     {
-        if (roadmap_ || options_.inference != Inference::Guided)
+        if (roadmap_ || (options_.inference != Inference::Guided && options_.inference != Inference::Field))
             return;
         std::string path = roadmapPath_;
         if (path.empty() && !modelPath_.empty())
@@ -136,7 +136,7 @@ namespace ompl_hnt
         if (path.empty())
             throw ArgumentError(
                 getName() +
-                ": guided inference needs a roadmap (set roadmap_path or pass one to the constructor)");
+                ": guided and field inference need a roadmap (set roadmap_path or pass one to the constructor)");
         if (!scene())
             throw ArgumentError(
                 getName() +

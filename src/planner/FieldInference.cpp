@@ -76,6 +76,8 @@ namespace ompl_hnt
         double step = 0;       // this iteration's action length
         double best = kInf;    // lowest T to the target seen since the last reset
         std::size_t sinceBetter = 0;
+        double progress = kInf;  // field: the lowest T that beat the one before by a quarter step
+        std::size_t sinceProgress = 0;
         SplitMix64 random;
         // This iteration's rollouts: action sequences, whether each stayed free, and where the batch
         // holds their end times.
@@ -179,13 +181,14 @@ namespace ompl_hnt
             return std::move(result_);
         }
 
-        /** Field: both ends stopped getting closer, or the steps ran out. */
+        /** Field: neither end's T to the other dropped by a quarter step for rescue_patience steps (MPC that
+            circles in a basin still finds tiny gains), or the steps ran out. */
         bool fieldStalled() const
         {
             if (result_.steps >= 2 * o_.maxSteps || stalled_ >= o_.patience)
                 return true;
             return std::all_of(fronts_.begin(), fronts_.end(),
-                               [&](const Front& f) { return f.sinceBetter >= o_.rescuePatience; });
+                               [&](const Front& f) { return f.sinceProgress >= o_.rescuePatience; });
         }
 
         /** Field: the roadmap's route from where the start's end stopped to where the goal's end stopped,
@@ -456,6 +459,13 @@ namespace ompl_hnt
             }
             else
                 ++f.sinceBetter;
+            if (lowest < f.progress - 0.25 * f.step)
+            {
+                f.progress = lowest;
+                f.sinceProgress = 0;
+            }
+            else
+                ++f.sinceProgress;
 
             std::optional<Eigen::VectorXd> next;
             const Eigen::VectorXd blended = f.x + clipped(plan.col(0), f.step);

@@ -44,7 +44,8 @@ namespace ompl_hnt
         double noise = 0.6;               ///< std-dev of action noise, times step
         double temperature = 0.3;         ///< softmax temperature, in units of step (T is in length units)
         std::size_t patience = 2;         ///< MPC steps without a better T before falling back
-        std::size_t rescuePatience = 10;  ///< field: steps without a better T at both ends before the rescue
+        /// field: steps in which neither end's T to the other dropped by a quarter step, before the rescue
+        std::size_t rescuePatience = 10;
         /// MPC (or gradient) steps per query and front. 5000: on the big maps pure-field mpc ran out of
         /// 600 steps while its fronts still searched (64room_000 42 % solved, 80 % with 5000;
         /// benchmarks/results/mpc_steps.md); guided walks on the suite never used 600 (the same paths), and a
