@@ -362,9 +362,9 @@ namespace ompl_hnt::cli
         /** \e count random queries whose ends lie in one component of free space (as the model's roadmap
             sees it: both join nodes of one component); pairs across components, which no planner can solve,
             are drawn again and counted in \e dropped. */
-        std::vector<FieldInference::Query> feasibleQueries(FreeStateSampler& sampler,
-                                                           const std::shared_ptr<const SphereRoadmap>& roadmap,
-                                                           std::size_t count, std::size_t* dropped)
+        std::vector<FieldInference::Query> feasibleQueries(
+            FreeStateSampler& sampler, const std::shared_ptr<const SphereRoadmap>& roadmap, std::size_t count,
+            std::size_t* dropped)
         {
             auto component = [&](const Eigen::VectorXd& q)
             {
@@ -601,7 +601,7 @@ namespace ompl_hnt::cli
             ->capture_default_str();
         cmd->add_option("--time-limit", o->timeLimit, "Seconds per query and planner")
             ->capture_default_str()
-            ->check(CLI::PositiveNumber);
+            ->check(seconds());
         cmd->add_option("--seed", o->seed, "Seed of the queries")->capture_default_str();
         cmd->add_option("--objective", o->objective,
                         "What the optimising planners minimise and cost_* reports: length, or time (the "

@@ -145,6 +145,19 @@ namespace ompl_hnt::cli
         }
     }  // namespace
 
+    CLI::Validator seconds()
+    {
+        return CLI::Validator(
+            [](std::string& text)
+            {
+                const std::optional<double> v = parseNumber(text);
+                return v && std::isfinite(*v) && *v > 0 && *v <= 3.2e7
+                           ? std::string()
+                           : "'" + text + "' is not a number of seconds in (0, 3.2e7] (a year)";
+            },
+            "SECONDS");
+    }
+
     void refuseOutputsThatAreInputs(const CLI::App& cmd)
     {
         const std::vector<std::string> outputs{"--out", "--png", "--log", "--paths-png"},
@@ -167,8 +180,8 @@ namespace ompl_hnt::cli
                 for (const std::string& out : written)
                     for (const auto& [option, in] : read)
                         if (sameFile(out, in))
-                            throw ArgumentError(opt->get_name() + " '" + value + "' would overwrite the input " +
-                                                option + " '" + in + "'");
+                            throw ArgumentError(opt->get_name() + " '" + value +
+                                                "' would overwrite the input " + option + " '" + in + "'");
             }
         }
     }

@@ -25,6 +25,10 @@ namespace ompl_hnt::cli
     /** \brief Seconds since \e start. */
     double secondsSince(std::chrono::steady_clock::time_point start);
 
+    /** \brief A validator for seconds of planning or training: finite, > 0 and at most a year (CLI11's
+        PositiveNumber and Range let NaN through, and OMPL's deadline overflows on 1e308 s). */
+    CLI::Validator seconds();
+
     /** \brief The positional SCENE argument every scene command takes. */
     void addSceneArgument(CLI::App& cmd, std::string& scene);
 

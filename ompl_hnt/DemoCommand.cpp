@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "Cli.h"
+#include "ompl_hnt/Error.h"
 #include "ompl_hnt/field/FastMarching.h"
 #include "ompl_hnt/geometry/FreeStateSampler.h"
 #include "ompl_hnt/geometry/SceneLoader.h"
@@ -159,6 +160,8 @@ namespace ompl_hnt::cli
             const auto scene = loadScene(o.scene);
             const SceneStatistics stats = computeSceneStatistics(*scene);
             auto speed = std::make_shared<const SpeedField>(scene);
+            if (std::filesystem::exists(o.out) && !std::filesystem::is_directory(o.out))
+                throw ArgumentError("--out '" + o.out + "' is a file, not a folder");
             std::filesystem::create_directories(o.out);
             if (!o.json)
                 std::printf("scene %s: %zuD, %zu obstacles, %.1f %% free, %d component(s)\n",
@@ -232,7 +235,7 @@ namespace ompl_hnt::cli
         cmd->add_option("--seed", options->seed, "Seed of the queries")->capture_default_str();
         cmd->add_option("--time-limit", options->timeLimit, "Seconds per query and planner")
             ->capture_default_str()
-            ->check(CLI::PositiveNumber);
+            ->check(seconds());
         cmd->add_option("--epochs", options->training.trainer.epochs, "Training epochs")
             ->capture_default_str()
             ->check(CLI::Range(1, 1000000));

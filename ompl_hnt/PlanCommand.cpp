@@ -92,7 +92,8 @@ namespace ompl_hnt::cli
             std::printf("%s in %.4f s: %zu states, length %.3f (%s MPC steps, %s fallbacks, %s rescues)\n",
                         status.asString().c_str(), ss.getLastPlanComputationTime(), path.size(),
                         pathLength(path), data.properties["mpc steps INTEGER"].c_str(),
-                        data.properties["fallbacks INTEGER"].c_str(), data.properties["rescues INTEGER"].c_str());
+                        data.properties["fallbacks INTEGER"].c_str(),
+                        data.properties["rescues INTEGER"].c_str());
             if (!o.png.empty())
                 std::printf("picture: %s\n", o.png.c_str());
         }
@@ -115,11 +116,11 @@ namespace ompl_hnt::cli
             ->excludes(start)
             ->excludes(goal)
             ->needs(cmd->get_option("--robot"));
-        cmd->add_option("--inference", o->inference, "guided (roadmap + MPC), field (MPC on T, the roadmap where it stalls), mpc or gradient")
+        cmd->add_option(
+               "--inference", o->inference,
+               "guided (roadmap + MPC), field (MPC on T, the roadmap where it stalls), mpc or gradient")
             ->capture_default_str();
-        cmd->add_option("--time-limit", o->timeLimit, "Seconds")
-            ->capture_default_str()
-            ->check(CLI::PositiveNumber);
+        cmd->add_option("--time-limit", o->timeLimit, "Seconds")->capture_default_str()->check(seconds());
         cmd->add_option("--png", o->png, "Draw the path over the speed field and roadmap");
         cmd->add_option("--set", o->settings,
                         "HNTFields parameter, PARAM=VALUE (repeatable), e.g. samples=32");

@@ -240,6 +240,26 @@ namespace ompl_hnt
                   std::string::npos);
     }
 
+    TEST(UrdfRobot, AChainOfThousandsOfLinksLoadsWithoutRecursion)
+    {
+        const test::TempDir dir;
+        constexpr int kLinks = 5000;
+        std::string urdf = "<?xml version=\"1.0\"?>\n<robot name=\"long\">\n";
+        for (int i = 0; i < kLinks; ++i)
+            urdf += "<link name=\"l" + std::to_string(i) + "\"/>\n";
+        for (int i = 1; i < kLinks; ++i)
+            urdf += "<joint name=\"j" + std::to_string(i) + "\" type=\"" + (i == 1 ? "revolute" : "fixed") +
+                    "\"><parent link=\"l" + std::to_string(i - 1) + "\"/><child link=\"l" +
+                    std::to_string(i) +
+                    "\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" "
+                    "velocity=\"1\"/></joint>\n";
+        urdf += "</robot>\n";
+        const UrdfRobot robot(options(dir.file("long.urdf", urdf)));
+        EXPECT_EQ(robot.dimension(), 1u);
+        EXPECT_EQ(robot.linkNames().size(), static_cast<std::size_t>(kLinks));
+        EXPECT_EQ(robot.linkNames().back(), "l" + std::to_string(kLinks - 1));
+    }
+
     TEST(UrdfRobot, ChainAndFixedPositions)
     {
         UrdfRobotOptions o = options(kPlanar);

@@ -228,3 +228,10 @@ add_refusal_test(cli_log_would_overwrite_the_model "would overwrite the input --
                  --model ${SMALL_MODEL} --queries 1 --planners FMM --log ${SMALL_MODEL})
 set_tests_properties(cli_png_would_overwrite_the_roadmap cli_log_would_overwrite_the_model PROPERTIES
                      FIXTURES_REQUIRED small_model)
+add_refusal_test(cli_model_is_a_directory "is not a regular file" ${CLI} eval ${SMALL_SCENE} --model ${CMAKE_CURRENT_BINARY_DIR})
+add_refusal_test(cli_time_limit_nan "not a number of seconds" ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL}
+                 --start 2,2 --goal 18,18 --time-limit nan)
+add_refusal_test(cli_time_limit_huge "not a number of seconds" ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL}
+                 --planners FMM --time-limit 1e308)
+add_refusal_test(cli_demo_out_is_a_file "is a file, not a folder" ${CLI} demo --out ${CMAKE_CURRENT_BINARY_DIR}/victim.json)
+set_tests_properties(cli_time_limit_nan cli_time_limit_huge PROPERTIES FIXTURES_REQUIRED small_model)

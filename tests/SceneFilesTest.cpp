@@ -184,3 +184,31 @@ TEST(Scene, FingerprintTellsObstaclesBoundsAndRobotsApartButNotNames)
     EXPECT_EQ(loadScene("gen:rooms2d?rows=2&cols=2&seed=3")->fingerprint(),
               loadScene("gen:rooms2d?rows=2&cols=2&seed=3")->fingerprint());
 }
+
+TEST(MovingAIMap, RefusesForeignTypesCellsAndHeadersThatClaimMoreThanTheFileHolds)
+{
+    TempDir dir;
+    expectFileError([&] { loadScene(dir.file("foo.map", "type foo\nheight 1\nwidth 2\nmap\n..\n")); },
+                    {"foo.map:1", "type octile"});
+    expectFileError([&] { loadScene(dir.file("tab.map", "type octile\nheight 1\nwidth 3\nmap\n.\t.\n")); },
+                    {"tab.map:5", "column 2", "not a map cell"});
+    expectFileError(
+        [&]
+        { loadScene(dir.file("nul.map", std::string("type octile\nheight 1\nwidth 2\nmap\n.\0\n", 36))); },
+        {"nul.map:5", "not a map cell"});
+    // 100,000 x 100,000 cells claimed, one row given: an error at the end of the file, no 10 GB allocation.
+    expectFileError(
+        [&] { loadScene(dir.file("huge.map", "type octile\nheight 100000\nwidth 100000\nmap\n..\n")); },
+        {"huge.map", "map row has 2 cells"});
+}
+
+TEST(SceneFile, RefusesDeepNestingAndNumbersOutOfRange)
+{
+    TempDir dir;
+    std::string deep = "{\"bounds\": [[0, 10], [0, 10]], \"obstacles\": [{\"type\": ";
+    deep += std::string(100000, '[') + std::string(100000, ']') + "}]}";
+    expectFileError([&] { loadScene(dir.file("deep.json", deep)); }, {"deep.json", "nested deeper"});
+    expectFileError(
+        [&] { loadScene(dir.file("big.json", "{\"bounds\": [[0, 1e400], [0, 10]], \"obstacles\": []}")); },
+        {"big.json", "malformed JSON"});
+}

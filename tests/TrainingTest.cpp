@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include <cmath>
 #include <fstream>
 
@@ -239,6 +241,16 @@ TEST(TimeFieldModel, SaveLoadGivesBitIdenticalOutputsAndBadFilesAreNamed)
     std::ofstream(dir.path("short.hnt"), std::ios::binary).write(bytes.data(), 30);
     EXPECT_THROW(TimeField::load(dir.path("short.hnt")), FileError);
     EXPECT_THROW(TimeField::load(dir.file("roadmap.hnt", "HNTRMAP1 not a model")), FileError);
+    // Not files at all: refused before a byte is read (a directory; /dev/zero would read forever).
+    EXPECT_THROW(TimeField::load(dir.root().string()), FileError);
+    EXPECT_THROW(TimeField::load("/dev/zero"), FileError);
+    // A header claiming a payload far beyond the file: refused by its size, not by reading.
+    std::vector<char> claims = bytes;
+    const std::uint64_t huge = std::uint64_t{1} << 40;
+    std::memcpy(claims.data() + 12, &huge, sizeof huge);
+    std::ofstream(dir.path("claims.hnt"), std::ios::binary)
+        .write(claims.data(), static_cast<std::streamsize>(claims.size()));
+    EXPECT_THROW(TimeField::load(dir.path("claims.hnt")), FileError);
     EXPECT_THROW(evaluateField(*loaded, SpeedField(loadScene("gen:rooms2d?rows=3&cols=2&seed=1")), 10, 2),
                  ArgumentError);
 }

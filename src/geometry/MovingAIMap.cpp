@@ -1,3 +1,5 @@
+#include <cctype>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -11,6 +13,23 @@ namespace ompl_hnt
         bool isFreeCell(char c)
         {
             return c == '.' || c == 'G' || c == 'S';
+        }
+
+        /** \e c for a message: 'c' when printable, else its byte value as 0xNN. */
+        std::string shown(char c)
+        {
+            const auto byte = static_cast<unsigned char>(c);
+            if (std::isprint(byte))
+                return std::string("'") + c + "'";
+            char hex[8];
+            std::snprintf(hex, sizeof(hex), "0x%02x", byte);
+            return hex;
+        }
+
+        /** The format's cells: passable . G S, blocked @ O T W. */
+        bool isCell(char c)
+        {
+            return isFreeCell(c) || c == '@' || c == 'O' || c == 'T' || c == 'W';
         }
 
         struct LineReader
@@ -58,13 +77,15 @@ namespace ompl_hnt
                 throw FileError(path, "cannot open map file");
             LineReader reader{in, path};
             const std::string type = reader.expect("'type octile'");
-            if (type.rfind("type", 0) != 0)
+            if (type != "type octile")
                 throw FileError(path, "not a Moving AI map: first line must be 'type octile'", 1);
             const int height = headerValue(reader, "height");
             const int width = headerValue(reader, "width");
             if (reader.expect("'map'") != "map")
                 throw FileError(path, "expected 'map'", reader.number);
-            std::vector<std::uint8_t> blocked(static_cast<std::size_t>(width) * height);
+            // Rows are read before they are stored: a header that claims more than the file holds stops at
+            // its end instead of allocating the claimed size.
+            std::vector<std::uint8_t> blocked;
             for (int row = 0; row < height; ++row)
             {
                 const std::string line = reader.expect(std::to_string(height) + " map rows");
@@ -74,7 +95,14 @@ namespace ompl_hnt
                                         std::to_string(width),
                                     reader.number);
                 for (int col = 0; col < width; ++col)
-                    blocked[static_cast<std::size_t>(row) * width + col] = !isFreeCell(line[col]);
+                {
+                    if (!isCell(line[col]))
+                        throw FileError(path,
+                                        "column " + std::to_string(col + 1) + ": " + shown(line[col]) +
+                                            " is not a map cell (. G S free, @ O T W blocked)",
+                                        reader.number);
+                    blocked.push_back(!isFreeCell(line[col]));
+                }
             }
             std::string rest;
             while (reader.next(rest))

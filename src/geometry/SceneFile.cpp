@@ -77,11 +77,21 @@ namespace ompl_hnt
             std::ifstream in(path);
             if (!in)
                 throw FileError(path, "cannot open scene file");
+            // Nesting deeper than any scene needs is refused while parsing (a hostile file could nest a
+            // million arrays, and the parsed value would be destroyed recursively).
+            constexpr int kMaxDepth = 32;
+            const json::parser_callback_t depthLimit = [&](int depth, json::parse_event_t, json&)
+            {
+                if (depth > kMaxDepth)
+                    throw FileError(
+                        path, "malformed JSON: nested deeper than " + std::to_string(kMaxDepth) + " levels");
+                return true;
+            };
             try
             {
-                return json::parse(in);
+                return json::parse(in, depthLimit);
             }
-            catch (const json::parse_error& e)
+            catch (const json::exception& e)  // syntax errors, and numbers out of range such as 1e400
             {
                 throw FileError(path, std::string("malformed JSON: ") + e.what());
             }

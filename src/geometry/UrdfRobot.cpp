@@ -320,8 +320,7 @@ namespace ompl_hnt
             throw ArgumentError(urdf + ": " + what);
         }
 
-        void addBody(const urdf::Link& link, int parent, GeometryBuilder& builder, std::vector<Body>& bodies,
-                     const std::string& path)
+        Body makeBody(const urdf::Link& link, int parent, GeometryBuilder& builder, const std::string& path)
         {
             Body b;
             b.name = link.name;
@@ -354,10 +353,31 @@ namespace ompl_hnt
             for (const auto& c : link.collision_array)
                 if (c && c->geometry)
                     b.geometry.push_back(builder.build(*c, link.name));
-            bodies.push_back(std::move(b));
-            const int self = static_cast<int>(bodies.size()) - 1;
-            for (const auto& child : link.child_links)
-                addBody(*child, self, builder, bodies, path);
+            return b;
+        }
+
+        /** Every link of the tree under \e root, parents before children (depth first, in file order),
+           without recursion (a chain of thousands of links must not exhaust the stack); a link met twice (a
+           joint that makes a link its own ancestor) is refused. */
+        void addBodies(const urdf::Link& root, GeometryBuilder& builder, std::vector<Body>& bodies,
+                       const std::string& path)
+        {
+            constexpr std::size_t kMaxLinks = 10000;
+            std::vector<std::pair<const urdf::Link*, int>> stack{{&root, -1}};
+            std::set<const urdf::Link*> seen;
+            while (!stack.empty())
+            {
+                const auto [link, parent] = stack.back();
+                stack.pop_back();
+                if (!seen.insert(link).second)
+                    fail(path, "link '" + link->name + "' is its own ancestor (the joints form a cycle)");
+                if (bodies.size() == kMaxLinks)
+                    fail(path, "more than " + std::to_string(kMaxLinks) + " links");
+                bodies.push_back(makeBody(*link, parent, builder, path));
+                const int self = static_cast<int>(bodies.size()) - 1;
+                for (auto child = link->child_links.rbegin(); child != link->child_links.rend(); ++child)
+                    stack.emplace_back(child->get(), self);
+            }
         }
 
         std::pair<double, double> jointLimits(const urdf::ModelInterface& urdf, const Body& b,
@@ -508,7 +528,7 @@ namespace ompl_hnt
         Model& m = *model_;
         m.name = urdf->getName();
         GeometryBuilder builder(o.urdf);
-        addBody(*urdf->getRoot(), -1, builder, m.bodies, o.urdf);
+        addBodies(*urdf->getRoot(), builder, m.bodies, o.urdf);
 
         const std::vector<int> active =
             pickActive(o, m.bodies, [&](const std::string& l) { return m.bodyIndex(l); });

@@ -1,5 +1,7 @@
 #include "ompl_hnt/util/BinaryFile.h"
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -45,10 +47,17 @@ namespace ompl_hnt
                                const std::string& kind, std::uint32_t oldest)
         : path_(path), kind_(kind)
     {
+        // Sizes are checked against the file before anything is read: a directory, a device such as
+        // /dev/zero or a header that claims more than the file holds is refused without reading it.
+        std::error_code ec;
+        if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+            throw FileError(path, "is not a regular file (a " + kind + " file is expected)");
         std::ifstream in(path, std::ios::binary);
         if (!in)
             throw FileError(path, "cannot open " + kind + " file");
-        const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::uint64_t fileSize = std::filesystem::file_size(path, ec);
+        std::vector<char> bytes(static_cast<std::size_t>(std::min<std::uint64_t>(fileSize, kHeader)));
+        in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
         if (bytes.size() < 8 || std::memcmp(bytes.data(), magic, 8) != 0)
             throw FileError(path, "not an ompl_hnt " + kind + " file (wrong magic)");
         if (bytes.size() < kHeader)
@@ -66,15 +75,20 @@ namespace ompl_hnt
                           (oldest == version ? std::to_string(version)
                                              : std::to_string(oldest) + " to " + std::to_string(version)));
         version_ = fileVersion;
-        if (bytes.size() < kHeader + size + sizeof(std::uint64_t))
-            throw FileError(path, kind + " file is truncated: " + std::to_string(bytes.size()) +
-                                      " bytes, expected " +
-                                      std::to_string(kHeader + size + sizeof(std::uint64_t)));
-        if (bytes.size() > kHeader + size + sizeof(std::uint64_t))
+        const std::uint64_t expected = kHeader + sizeof(std::uint64_t);
+        if (size > fileSize || fileSize - size < expected)
+            throw FileError(path, kind + " file is truncated: " + std::to_string(fileSize) +
+                                      " bytes, its header "
+                                      "claims a payload of " +
+                                      std::to_string(size));
+        if (fileSize - size > expected)
             throw FileError(path, kind + " file has trailing bytes after its checksum");
-        payload_.assign(bytes.begin() + kHeader, bytes.begin() + static_cast<std::ptrdiff_t>(kHeader + size));
-        std::uint64_t checksum;
-        std::memcpy(&checksum, bytes.data() + kHeader + size, sizeof checksum);
+        payload_.resize(static_cast<std::size_t>(size));
+        std::uint64_t checksum = 0;
+        in.read(payload_.data(), static_cast<std::streamsize>(size));
+        in.read(reinterpret_cast<char*>(&checksum), sizeof checksum);
+        if (!in)
+            throw FileError(path, kind + " file could not be read to its end");
         if (checksum != fnv1a(payload_))
             throw FileError(path, kind + " file is corrupt (checksum mismatch)");
     }
