@@ -113,7 +113,15 @@ namespace ompl_hnt::cli
                 throw ArgumentError("--set: " +
                                     unknownNameMessage("HNTFields parameter", setting.substr(0, eq), names));
             }
-            if (!planner->params().setParam(setting.substr(0, eq), setting.substr(eq + 1)))
+            bool set = false;
+            try
+            {
+                set = planner->params().setParam(setting.substr(0, eq), setting.substr(eq + 1));
+            }
+            catch (const std::exception&)  // OMPL's conversion refuses "nan" and the like by throwing
+            {
+            }
+            if (!set)
                 throw ArgumentError("--set '" + setting + "': value out of range or malformed");
         }
         planner->setModelPath(model);

@@ -307,6 +307,30 @@ goal_constraints:
         EXPECT_TRUE(q.goal.isApprox(Eigen::Vector3d(-1, -2, -3)));
     }
 
+    TEST(PlanningSceneFile, DocumentsOfTheWrongShapeAreFileErrors)
+    {
+        const test::TempDir dir;
+        for (const std::string& text :
+             {std::string(""), std::string("7"), std::string("[1, 2]"), std::string("world: 5"),
+              std::string("world: {collision_objects: {a: 1}}"), std::string("world: {collision_objects: 7}"),
+              std::string(
+                  "world: {collision_objects: [{id: b, primitives: [{type: box, dimensions: [1, 1, 1]}], "
+                  "primitive_poses: [{position: [.nan, 0, 0], orientation: [0, 0, 0, 1]}]}]}")})
+            EXPECT_NE(errorOf<FileError>([&] { loadPlanningScene(dir.file("scene.yaml", text)); })
+                          .find("scene.yaml"),
+                      std::string::npos)
+                << text;
+        const auto robot = planar();
+        for (const std::string& text :
+             {std::string(""), std::string("goal_constraints: []"), std::string("start_state: 3"),
+              std::string("start_state: {joint_state: {name: [j1], position: [0]}}\ngoal_constraints: [5]")})
+            EXPECT_NE(
+                errorOf<FileError>([&] { loadMotionPlanRequest(dir.file("request.yaml", text), *robot); })
+                    .find("request.yaml"),
+                std::string::npos)
+                << text;
+    }
+
     TEST(PlanningSceneFile, BadInputNamesTheProblem)
     {
         const test::TempDir dir;
@@ -323,7 +347,7 @@ goal_constraints:
                 .find("object 'thing': unknown shape type 'cone'"),
             std::string::npos);
         EXPECT_NE(errorOf<FileError>([&] { loadPlanningScene(sceneWith("{type: box, dimensions: [1, 1]}")); })
-                      .find("expected 3 numbers"),
+                      .find("expected 3 finite numbers"),
                   std::string::npos);
         EXPECT_NE(
             errorOf<FileError>([&] { loadPlanningScene(sceneWith("{type: box, dimensions: [1, -1, 1]}")); })

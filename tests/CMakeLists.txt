@@ -235,3 +235,6 @@ add_refusal_test(cli_time_limit_huge "not a number of seconds" ${CLI} bench ${SM
                  --planners FMM --time-limit 1e308)
 add_refusal_test(cli_demo_out_is_a_file "is a file, not a folder" ${CLI} demo --out ${CMAKE_CURRENT_BINARY_DIR}/victim.json)
 set_tests_properties(cli_time_limit_nan cli_time_limit_huge PROPERTIES FIXTURES_REQUIRED small_model)
+add_refusal_test(cli_set_nan "value out of range or malformed" ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL}
+                 --start 2,2 --goal 18,18 --set step=nan)
+set_tests_properties(cli_set_nan PROPERTIES FIXTURES_REQUIRED small_model)

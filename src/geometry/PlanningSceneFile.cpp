@@ -3,6 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "ompl_hnt/Error.h"
@@ -46,13 +48,14 @@ namespace ompl_hnt
                 try
                 {
                     auto values = node.as<std::vector<double>>();
-                    if (values.size() == count)
+                    if (values.size() == count &&
+                        std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); }))
                         return values;
                 }
                 catch (const YAML::Exception&)
                 {
                 }
-                throw FileError(path_, what + ": expected " + std::to_string(count) + " numbers",
+                throw FileError(path_, what + ": expected " + std::to_string(count) + " finite numbers",
                                 node.Mark().line + 1);
             }
 
@@ -61,12 +64,14 @@ namespace ompl_hnt
                 need(node, what);
                 try
                 {
-                    return node.as<double>();
+                    const double value = node.as<double>();
+                    if (std::isfinite(value))
+                        return value;
                 }
                 catch (const YAML::Exception&)
                 {
-                    throw FileError(path_, what + ": expected a number", node.Mark().line + 1);
                 }
+                throw FileError(path_, what + ": expected a finite number", node.Mark().line + 1);
             }
 
             std::string text(const YAML::Node& node, const std::string& what) const
@@ -145,51 +150,92 @@ namespace ompl_hnt
                 throw FileError(path, what + ": " + e.what());
             }
         }
+
+        /** Runs \e read, turning yaml-cpp's complaints about a document of the wrong shape (a scalar where a
+            map belongs, ...) into a FileError naming the file. */
+        template <typename Read>
+        auto readingYaml(const std::string& path, Read&& read)
+        {
+            try
+            {
+                return read();
+            }
+            catch (const YAML::Exception& e)
+            {
+                throw FileError(path, std::string("not the expected MoveIt YAML: ") + e.what());
+            }
+        }
+
+        std::vector<Obstacle> readPlanningScene(const std::string& path)
+        {
+            const YAML::Node root = loadYaml(path);
+            const Reader r(path);
+            if (!root.IsMap())
+                r.fail(root, "expected a planning scene: a map with 'world: {collision_objects: [...]}'");
+            std::vector<Obstacle> obstacles;
+            const YAML::Node world = root["world"];
+            if (!world)
+                return obstacles;
+            if (!world.IsMap())
+                r.fail(world, "world: expected a map with collision_objects");
+            const YAML::Node objects = world["collision_objects"];
+            if (!objects)
+                return obstacles;
+            if (!objects.IsSequence())
+                r.fail(objects, "world.collision_objects: expected a list of objects");
+            for (const auto& object : objects)
+            {
+                const std::string id = object["id"] ? r.text(object["id"], "object id") : "?";
+                if (object["meshes"] && object["meshes"].size() > 0)
+                    r.fail(object, "object '" + id + "': meshes are not supported (box, cylinder or sphere)");
+                const Eigen::Isometry3d base = object["pose"]
+                                                   ? r.pose(object["pose"], "object '" + id + "' pose")
+                                                   : Eigen::Isometry3d::Identity();
+                const YAML::Node shapes = r.need(object["primitives"], "object '" + id + "' primitives");
+                const YAML::Node poses =
+                    r.need(object["primitive_poses"], "object '" + id + "' primitive_poses");
+                if (shapes.size() != poses.size())
+                    r.fail(object, "object '" + id + "': " + std::to_string(shapes.size()) +
+                                       " primitives but " + std::to_string(poses.size()) +
+                                       " primitive_poses");
+                for (std::size_t i = 0; i < shapes.size(); ++i)
+                    obstacles.push_back(
+                        primitive(r, shapes[i], base * r.pose(poses[i], "object '" + id + "' pose"), id));
+            }
+            return obstacles;
+        }
+
+        JointQuery readMotionPlanRequest(const std::string& path, const UrdfRobot& robot)
+        {
+            const YAML::Node root = loadYaml(path);
+            const Reader r(path);
+            if (!root.IsMap())
+                r.fail(root, "expected a motion-plan request: a map with start_state and goal_constraints");
+            const YAML::Node state = r.need(root["start_state"]["joint_state"], "start_state.joint_state");
+            const auto names = r.need(state["name"], "start_state.joint_state.name");
+            const auto positions =
+                r.numbers(state["position"], names.size(), "start_state.joint_state.position");
+            std::vector<std::pair<std::string, double>> start, goal;
+            for (std::size_t i = 0; i < names.size(); ++i)
+                start.emplace_back(r.text(names[i], "joint name"), positions[i]);
+            const YAML::Node goals = r.need(root["goal_constraints"], "goal_constraints");
+            if (!goals.IsSequence() || goals.size() == 0)
+                r.fail(goals, "goal_constraints: expected at least one constraint set");
+            for (const auto& c :
+                 r.need(goals[0]["joint_constraints"], "goal_constraints[0].joint_constraints"))
+                goal.emplace_back(r.text(c["joint_name"], "joint_constraints joint_name"),
+                                  r.number(c["position"], "joint_constraints position"));
+            return {configuration(path, robot, start, "start"), configuration(path, robot, goal, "goal")};
+        }
     }  // namespace
 
     std::vector<Obstacle> loadPlanningScene(const std::string& path)
     {
-        const YAML::Node root = loadYaml(path);
-        const Reader r(path);
-        std::vector<Obstacle> obstacles;
-        const YAML::Node objects = root["world"]["collision_objects"];
-        if (!objects)
-            return obstacles;
-        for (const auto& object : objects)
-        {
-            const std::string id = object["id"] ? r.text(object["id"], "object id") : "?";
-            if (object["meshes"] && object["meshes"].size() > 0)
-                r.fail(object, "object '" + id + "': meshes are not supported (box, cylinder or sphere)");
-            const Eigen::Isometry3d base = object["pose"] ? r.pose(object["pose"], "object '" + id + "' pose")
-                                                          : Eigen::Isometry3d::Identity();
-            const YAML::Node shapes = r.need(object["primitives"], "object '" + id + "' primitives");
-            const YAML::Node poses = r.need(object["primitive_poses"], "object '" + id + "' primitive_poses");
-            if (shapes.size() != poses.size())
-                r.fail(object, "object '" + id + "': " + std::to_string(shapes.size()) + " primitives but " +
-                                   std::to_string(poses.size()) + " primitive_poses");
-            for (std::size_t i = 0; i < shapes.size(); ++i)
-                obstacles.push_back(
-                    primitive(r, shapes[i], base * r.pose(poses[i], "object '" + id + "' pose"), id));
-        }
-        return obstacles;
+        return readingYaml(path, [&] { return readPlanningScene(path); });
     }
 
     JointQuery loadMotionPlanRequest(const std::string& path, const UrdfRobot& robot)
     {
-        const YAML::Node root = loadYaml(path);
-        const Reader r(path);
-        const YAML::Node state = r.need(root["start_state"]["joint_state"], "start_state.joint_state");
-        const auto names = r.need(state["name"], "start_state.joint_state.name");
-        const auto positions = r.numbers(state["position"], names.size(), "start_state.joint_state.position");
-        std::vector<std::pair<std::string, double>> start, goal;
-        for (std::size_t i = 0; i < names.size(); ++i)
-            start.emplace_back(r.text(names[i], "joint name"), positions[i]);
-        const YAML::Node goals = r.need(root["goal_constraints"], "goal_constraints");
-        if (!goals.IsSequence() || goals.size() == 0)
-            r.fail(goals, "goal_constraints: expected at least one constraint set");
-        for (const auto& c : r.need(goals[0]["joint_constraints"], "goal_constraints[0].joint_constraints"))
-            goal.emplace_back(r.text(c["joint_name"], "joint_constraints joint_name"),
-                              r.number(c["position"], "joint_constraints position"));
-        return {configuration(path, robot, start, "start"), configuration(path, robot, goal, "goal")};
+        return readingYaml(path, [&] { return readMotionPlanRequest(path, robot); });
     }
 }  // namespace ompl_hnt
