@@ -238,3 +238,5 @@ set_tests_properties(cli_time_limit_nan cli_time_limit_huge PROPERTIES FIXTURES_
 add_refusal_test(cli_set_nan "value out of range or malformed" ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL}
                  --start 2,2 --goal 18,18 --set step=nan)
 set_tests_properties(cli_set_nan PROPERTIES FIXTURES_REQUIRED small_model)
+add_refusal_test(cli_train_width_too_big "exceed the limit" ${CLI} train ${SMALL_SCENE} --width 2048 --blocks 32
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)

@@ -62,6 +62,9 @@ namespace ompl_hnt
             const auto params = r.getArray<float>();
             if (fourier.size() != static_cast<std::size_t>(a.frequencies) * a.dimension)
                 r.fail("Fourier matrix has the wrong size");
+            if (params.size() != a.parameterCount())
+                r.fail(std::to_string(params.size()) + " weights, the architecture has " +
+                       std::to_string(a.parameterCount()));
             const nn::Matrix<float> f =
                 Eigen::Map<const nn::Matrix<float>>(fourier.data(), a.frequencies, a.dimension);
             const nn::Vector<float> p =

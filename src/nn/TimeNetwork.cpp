@@ -1,6 +1,7 @@
 #include "ompl_hnt/nn/TimeNetwork.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/nn/Layers.h"
@@ -8,13 +9,26 @@
 
 namespace ompl_hnt::nn
 {
+    std::uint64_t Architecture::parameterCount() const
+    {
+        const std::uint64_t W = width(), H = headWidth;
+        return (2 + blocks) * (W * W + W) + H * 2 * W + H + H + 1;  // U, V, the blocks, the two head layers
+    }
+
     void Architecture::check() const
     {
         if (dimension < 1 || dimension > 32)
             throw ArgumentError("network: dimension must be in [1, 32]");
-        if (frequencies < 1 || frequencies > 4096 || blocks < 1 || blocks > 64 || headWidth < 1 ||
-            headWidth > 8192)
-            throw ArgumentError("network: frequencies, blocks and head width must be positive and sensible");
+        if (frequencies < 1 || frequencies > 2048 || blocks < 1 || blocks > 32 || headWidth < 1 ||
+            headWidth > 4096)
+            throw ArgumentError(
+                "network: frequencies must be in [1, 2048], blocks in [1, 32] and the head width "
+                "in [1, 4096]");
+        if (parameterCount() > kMaxParameters)
+            throw ArgumentError("network: " + std::to_string(parameterCount()) + " parameters (width " +
+                                std::to_string(width()) + ", " + std::to_string(blocks) + " blocks, head " +
+                                std::to_string(headWidth) + ") exceed the limit of " +
+                                std::to_string(kMaxParameters));
         if (output != OutputForm::InverseSigmoid && output != OutputForm::Exponential)
             throw ArgumentError("network: unknown output form");
         if (!(fourierSigma > 0) || !std::isfinite(fourierSigma) || !(epsilon > 0) ||
@@ -98,6 +112,8 @@ namespace ompl_hnt::nn
         h1b_ = slot(H, 1, false);
         h2w_ = slot(1, H, true);
         h2b_ = slot(1, 1, false);
+        if (static_cast<std::uint64_t>(offset) != architecture_.parameterCount())
+            throw std::logic_error("network: the layout and Architecture::parameterCount() disagree");
         parameters_.setZero(offset);
     }
 

@@ -22,6 +22,7 @@ namespace ompl_hnt
                 "pipeline: the prior's Fourier sigma must be finite and >= 0 (0: the network's)");
         o.roadmap.seed = o.pairs.seed = o.architecture.seed = o.trainer.seed;
         o.architecture.dimension = static_cast<std::uint32_t>(scene->dimension());
+        o.architecture.check();  // before the roadmap and pairs are built for a network that cannot be
         TrainedField out;
         {
             Progress progress("roadmap", o.roadmap.maxNodes, o.progress);

@@ -39,6 +39,11 @@ namespace ompl_hnt::nn
         std::uint64_t seed = 1;  ///< initial weights and Fourier matrix
 
         std::uint32_t width() const { return 2 * frequencies; }
+        /** \brief Weights and biases of a network of this shape (the layout of TimeNetwork::parameters()). */
+        std::uint64_t parameterCount() const;
+        /** \brief The most parameters a network may have (128 MB of floats): far above any useful field, far
+            below what exhausts the memory. */
+        static constexpr std::uint64_t kMaxParameters = std::uint64_t{1} << 25;
         /** \brief Throws ArgumentError on a shape that cannot work. */
         void check() const;
     };
