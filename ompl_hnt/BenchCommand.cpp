@@ -396,6 +396,10 @@ namespace ompl_hnt::cli
 
         void runBench(BenchOptions o)
         {
+            for (const std::string& entry : o.extraModels)
+                if (const std::size_t eq = entry.find('=');
+                    eq == 0 || eq == std::string::npos || eq + 1 == entry.size())
+                    throw ArgumentError("--extra-model '" + entry + "': expected LABEL=PATH");
             const auto scene = loadCliScene(o.scene, o.robot);
             std::unique_ptr<UntrainedModel> untrained;
             if (namesUntrained(o.planners) && !o.model.empty())
@@ -539,7 +543,7 @@ namespace ompl_hnt::cli
                                      {"planners", results}};
             if (o.json)
             {
-                std::cout << out.dump(2) << "\n";
+                std::cout << jsonText(out) << "\n";
                 return;
             }
             std::printf(

@@ -30,6 +30,11 @@ namespace ompl_hnt::cli
         return Eigen::Map<Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
     }
 
+    std::string jsonText(const nlohmann::json& j)
+    {
+        return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+    }
+
     nlohmann::json toJson(const Eigen::VectorXd& q)
     {
         return std::vector<double>(q.data(), q.data() + q.size());

@@ -16,6 +16,10 @@ namespace ompl_hnt::cli
     /** \brief Parses "x,y[,z]"; throws ArgumentError naming \e what on anything else. */
     Eigen::VectorXd parsePoint(const std::string& text, const std::string& what);
 
+    /** \brief \e j as indented JSON text; bytes that are not UTF-8 (a path's, say) become U+FFFD instead of
+        an exception. */
+    std::string jsonText(const nlohmann::json& j);
+
     /** \brief A point as a JSON array. */
     nlohmann::json toJson(const Eigen::VectorXd& q);
 

@@ -200,10 +200,10 @@ namespace ompl_hnt::cli
                 {"time_limit_s", o.timeLimit}, {"training", trainingJson(trained, o.out + "/model.hnt")},
                 {"planners", results},         {"pictures", pictures}};
             writeStreamAtomically(o.out + "/summary.json",
-                                  [&](std::ostream& out) { out << summary.dump(2) << "\n"; });
+                                  [&](std::ostream& out) { out << jsonText(summary) << "\n"; });
             if (o.json)
             {
-                std::cout << summary.dump(2) << "\n";
+                std::cout << jsonText(summary) << "\n";
                 return;
             }
             std::printf("\n%-12s %8s %12s %12s\n", "planner", "success", "median [s]", "mean length");

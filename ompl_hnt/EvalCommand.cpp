@@ -42,7 +42,7 @@ namespace ompl_hnt::cli
                 out["near"] = toJson(e.near);
                 out["far"] = toJson(e.far);
                 out["mode"] = field->model().mode;
-                std::cout << out.dump(2) << "\n";
+                std::cout << jsonText(out) << "\n";
                 return;
             }
             std::printf("%-6s %6s %10s %10s %10s %10s %10s %10s\n", "pairs", "n", "median", "p90", "bias",

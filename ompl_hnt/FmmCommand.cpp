@@ -98,7 +98,7 @@ namespace ompl_hnt::cli
                 }
                 if (!o.png.empty())
                     out["png"] = o.png;
-                std::cout << out.dump(2) << "\n";
+                std::cout << jsonText(out) << "\n";
                 return;
             }
             std::printf("scene         %s\n", scene->name().c_str());

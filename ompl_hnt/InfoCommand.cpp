@@ -34,7 +34,7 @@ namespace ompl_hnt::cli
                                    {"statistics_resolution", stats.resolution},
                                    {"statistics_samples", stats.samples},
                                    {"time_s", secondsSince(start)}};
-                std::cout << out.dump(2) << "\n";
+                std::cout << jsonText(out) << "\n";
                 return;
             }
             std::printf("scene       %s\n", scene->name().c_str());

@@ -86,7 +86,7 @@ namespace ompl_hnt::cli
                 out["path"].push_back(toJson(q));
             if (o.json)
             {
-                std::cout << out.dump(2) << "\n";
+                std::cout << jsonText(out) << "\n";
                 return;
             }
             std::printf("%s in %.4f s: %zu states, length %.3f (%s MPC steps, %s fallbacks, %s rescues)\n",

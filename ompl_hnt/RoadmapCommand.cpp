@@ -53,7 +53,7 @@ namespace ompl_hnt::cli
                                    {"bridge_samples", s.bridgeSamples}};
                 if (!o.out.empty())
                     out["out"] = o.out;
-                std::cout << out.dump(2) << "\n";
+                std::cout << jsonText(out) << "\n";
                 return;
             }
             std::printf("scene       %s\n", scene->name().c_str());

@@ -47,7 +47,7 @@ namespace ompl_hnt::cli
                         r == &report ? "" : "the prior ", r->steps, o.out.c_str());
             if (o.json)
             {
-                std::cout << trainingJson(trained, o.out).dump(2) << "\n";
+                std::cout << jsonText(trainingJson(trained, o.out)) << "\n";
                 return;
             }
             for (const auto& v : trained.validation)

@@ -240,3 +240,10 @@ add_refusal_test(cli_set_nan "value out of range or malformed" ${CLI} plan ${SMA
 set_tests_properties(cli_set_nan PROPERTIES FIXTURES_REQUIRED small_model)
 add_refusal_test(cli_train_width_too_big "exceed the limit" ${CLI} train ${SMALL_SCENE} --width 2048 --blocks 32
                  --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_refusal_test(cli_extra_model_without_label "expected LABEL=PATH" ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL}
+                 --planners FMM --extra-model nolabel)
+set_tests_properties(cli_extra_model_without_label PROPERTIES FIXTURES_REQUIRED small_model)
+# A path that is not UTF-8 is printed with a replacement character, not refused as an internal error.
+add_test(NAME cli_json_non_utf8_path COMMAND sh -c "d=\"$1/bad$(printf '\\377')\"; mkdir -p \"$d\" && \"$0\" train \"$2\" --pairs 2000 --nodes 300 --epochs 1 --batch 500 --width 8 --out \"$d/m.hnt\" --json"
+         ${CLI} ${CMAKE_CURRENT_BINARY_DIR} ${SMALL_SCENE})
+set_tests_properties(cli_json_non_utf8_path PROPERTIES PASS_REGULAR_EXPRESSION "\"out\": \"[^\"]*bad")
