@@ -56,8 +56,8 @@ namespace ompl_hnt
     bool FMMPlanner::motionValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const
     {
         ob::ScopedState<> sa(si_), sb(si_);
-        vectorToState(a, sa.get());
-        vectorToState(b, sb.get());
+        vectorToState(*si_->getStateSpace(), a, sa.get());
+        vectorToState(*si_->getStateSpace(), b, sb.get());
         return si_->checkMotion(sa.get(), sb.get());
     }
 
@@ -126,11 +126,11 @@ namespace ompl_hnt
             return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::INVALID_GOAL;
         std::vector<Eigen::VectorXd> starts;
         while (const ob::State* s = pis_.nextStart())
-            starts.push_back(stateToVector(s, field_->scene().dimension()));
+            starts.push_back(stateToVector(*si_->getStateSpace(), s));
         if (starts.empty())
             return ob::PlannerStatus::INVALID_START;
 
-        const Eigen::VectorXd target = stateToVector(goalState, field_->scene().dimension());
+        const Eigen::VectorXd target = stateToVector(*si_->getStateSpace(), goalState);
         if (!times_ || !times_->source().isApprox(target, 0.0))
         {
             auto solved = marching_->solve(target, [&] { return ptc(); });
@@ -151,7 +151,7 @@ namespace ompl_hnt
         for (const auto& q : descend(starts.front(), target, ptc))
         {
             ob::ScopedState<> s(si_);
-            vectorToState(q, s.get());
+            vectorToState(*si_->getStateSpace(), q, s.get());
             path->append(s.get());
         }
         lastPath_ = path;
