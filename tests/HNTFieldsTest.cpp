@@ -85,6 +85,33 @@ namespace
                                  state(ss.getSpaceInformation(), hi[0] - 1.5, hi[1] - 1.5));
     }
 
+    /** The fixture's model and roadmap saved as \e dir/m.hnt (and m.hntr beside it); the model's path. */
+    std::string savedModel(const test::TempDir& dir)
+    {
+        const Trained& t = Trained::get();
+        TrainedField trained;
+        trained.model = t.field->model();
+        trained.roadmap = t.roadmap;
+        const std::string model = dir.path("m.hnt");
+        saveModel(trained, model);
+        return model;
+    }
+
+    /** The far query benchmarked with \e planners, \e runs runs each of at most \e seconds. */
+    ompl::tools::Benchmark::CompleteExperiment benchmarkFarQuery(const ob::SpaceInformationPtr& si,
+                                                                 const std::vector<ob::PlannerPtr>& planners,
+                                                                 unsigned runs, double seconds)
+    {
+        og::SimpleSetup ss(si);
+        setFarQuery(ss, *Trained::get().scene);
+        ompl::tools::Benchmark benchmark(ss, "far query");
+        for (const auto& p : planners)
+            benchmark.addPlanner(p);
+        benchmark.benchmark(
+            ompl::tools::Benchmark::Request(seconds, 4096.0, runs, 0.05, false, false, false));
+        return benchmark.getRecordedExperimentData();
+    }
+
     std::shared_ptr<HNTFields> planner(const ob::SpaceInformationPtr& si,
                                        const std::string& inference = "guided")
     {
@@ -372,15 +399,10 @@ TEST(HNTFields, ABrokenModelFailsItsRunsButNotTheBenchmark)
 {
     const Trained& t = Trained::get();
     auto si = makeSpaceInformation(t.scene);
-    og::SimpleSetup ss(si);
-    setFarQuery(ss, *t.scene);
-    ompl::tools::Benchmark benchmark(ss, "broken model");
     auto broken = std::make_shared<HNTFields>(si);
     broken->setModelPath("/nonexistent/model.hnt");
-    benchmark.addPlanner(broken);
-    benchmark.addPlanner(std::make_shared<og::RRTConnect>(si));
-    benchmark.benchmark(ompl::tools::Benchmark::Request(2.0, 4096.0, 2, 0.05, false, false, false));
-    const auto& planners = benchmark.getRecordedExperimentData().planners;
+    const auto experiment = benchmarkFarQuery(si, {broken, std::make_shared<og::RRTConnect>(si)}, 2, 2.0);
+    const auto& planners = experiment.planners;
     ASSERT_EQ(planners.size(), 2u);
     ASSERT_EQ(planners[0].runs.size(), 2u);
     ASSERT_EQ(planners[1].runs.size(), 2u);
@@ -495,9 +517,7 @@ TEST(HNTFields, LoadsModelAndRoadmapFromFiles)
 {
     const Trained& t = Trained::get();
     test::TempDir dir;
-    const std::string model = dir.path("m.hnt");
-    t.field->model().save(model);
-    t.roadmap->save(TimeFieldModel::roadmapPathFor(model));
+    const std::string model = savedModel(dir);
     auto si = makeSpaceInformation(t.scene);
     og::SimpleSetup ss(si);
     auto p = std::make_shared<HNTFields>(si);
@@ -521,11 +541,7 @@ TEST(ModelFiles, LoadModelLoadsFieldRoadmapAndSpeedAndChecksTheScene)
 {
     const Trained& t = Trained::get();
     test::TempDir dir;
-    const std::string model = dir.path("m.hnt");
-    TrainedField trained;
-    trained.model = t.field->model();
-    trained.roadmap = t.roadmap;
-    saveModel(trained, model);
+    const std::string model = savedModel(dir);
     EXPECT_TRUE(std::filesystem::exists(dir.path("m.hntr")));
     const LoadedModel loaded = loadModel(t.scene, model);
     ASSERT_TRUE(loaded.field && loaded.roadmap && loaded.speed);
@@ -545,9 +561,7 @@ TEST(HNTFields, AnAllocatorMakesAPlannerFromTheModelFile)
 {
     const Trained& t = Trained::get();
     test::TempDir dir;
-    const std::string model = dir.path("m.hnt");
-    t.field->model().save(model);
-    t.roadmap->save(TimeFieldModel::roadmapPathFor(model));
+    const std::string model = savedModel(dir);
     og::SimpleSetup ss(makeSpaceInformation(t.scene));
     ss.setPlannerAllocator(hntFieldsAllocator(model));
     setFarQuery(ss, *t.scene);
@@ -557,14 +571,9 @@ TEST(HNTFields, AnAllocatorMakesAPlannerFromTheModelFile)
 
 TEST(HNTFields, BenchmarkRunsItThreeTimes)
 {
-    const Trained& t = Trained::get();
-    auto si = makeSpaceInformation(t.scene);
-    og::SimpleSetup ss(si);
-    setFarQuery(ss, *t.scene);
-    ompl::tools::Benchmark benchmark(ss, "test");
-    benchmark.addPlanner(planner(si));
-    benchmark.benchmark(ompl::tools::Benchmark::Request(5.0, 4096.0, 3, 0.05, false, false, false));
-    const auto& runs = benchmark.getRecordedExperimentData().planners.at(0).runs;
+    auto si = makeSpaceInformation(Trained::get().scene);
+    const auto experiment = benchmarkFarQuery(si, {planner(si)}, 3, 5.0);
+    const auto& runs = experiment.planners.at(0).runs;
     ASSERT_EQ(runs.size(), 3u);
     for (const auto& run : runs)
     {

@@ -134,9 +134,9 @@ namespace ompl_hnt
         if (path.empty() && !modelPath_.empty())
             path = TimeFieldModel::roadmapPathFor(modelPath_);
         if (path.empty())
-            throw ArgumentError(
-                getName() +
-                ": guided and field inference need a roadmap (set roadmap_path or pass one to the constructor)");
+            throw ArgumentError(getName() +
+                                ": guided and field inference need a roadmap (set roadmap_path or pass one "
+                                "to the constructor)");
         if (!scene())
             throw ArgumentError(
                 getName() +

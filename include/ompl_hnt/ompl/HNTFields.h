@@ -31,7 +31,7 @@ namespace ompl_hnt
         validated again segment by segment, so EXACT_SOLUTION always means a valid path that satisfies the
         goal; an unfinished query gives the valid prefix that ends nearest the goal as an approximate
         solution. Goals must be sampleable regions (GoalState, GoalStates, ...): it plans from every start
-        toward every goal state available (up to \c kMaxQueries pairs) in one batch and keeps the shortest
+        toward every goal state available (up to \c kMaxQueries pairs) in one batch and keeps the cheapest
         path.
 
         With an optimization objective on the problem (TravelTimeObjective, for one), shortcuts are taken only

@@ -38,12 +38,12 @@ namespace ompl_hnt
     struct InferenceOptions
     {
         Inference inference = Inference::Guided;
-        std::size_t samples = 8;          ///< K sampled action sequences per MPC step
-        std::size_t horizon = 3;          ///< H actions per sequence
-        double step = 0;                  ///< longest action; 0: 1.5% of the scene's longest side
-        double noise = 0.6;               ///< std-dev of action noise, times step
-        double temperature = 0.3;         ///< softmax temperature, in units of step (T is in length units)
-        std::size_t patience = 2;         ///< MPC steps without a better T before falling back
+        std::size_t samples = 8;   ///< K sampled action sequences per MPC step
+        std::size_t horizon = 3;   ///< H actions per sequence
+        double step = 0;           ///< longest action; 0: 1.5% of the scene's longest side
+        double noise = 0.6;        ///< std-dev of action noise, times step
+        double temperature = 0.3;  ///< softmax temperature, in units of step (T is in length units)
+        std::size_t patience = 2;  ///< MPC steps without a better T before falling back
         /// field: steps in which neither end's T to the other dropped by a quarter step, before the rescue
         std::size_t rescuePatience = 10;
         /// MPC (or gradient) steps per query and front. 5000: on the big maps pure-field mpc ran out of
