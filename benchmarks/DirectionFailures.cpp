@@ -160,7 +160,7 @@ namespace
 
 int main(int argc, char** argv)
 {
-    std::string out = "benchmarks/results/direction_failures", command = "ompl_hnt_direction_failures";
+    std::string out = "benchmarks/results/field_accuracy/direction_failures", command = "ompl_hnt_direction_failures";
     int first = 1;
     if (argc > 2 && std::string(argv[1]) == "--out")
     {

@@ -57,7 +57,7 @@ namespace
 
 int main(int argc, char** argv)
 {
-    std::string out = "benchmarks/results/fmm_agreement", data = "../shared/data/movingai_hog2",
+    std::string out = "benchmarks/results/field_accuracy/fmm_agreement", data = "../shared/data/movingai_hog2",
                 command = "ompl_hnt_fmm_agreement";
     for (int i = 1; i < argc; i += 2)
     {

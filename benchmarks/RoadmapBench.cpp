@@ -31,7 +31,7 @@ namespace
 {
     struct Settings
     {
-        std::string data = "../shared/data", out = "benchmarks/results/roadmap";
+        std::string data = "../shared/data", out = "benchmarks/results/roadmap/roadmap";
         int queries = 50, checks = 200;
         std::vector<double> timeLimits{1.0, 0.01};
     };

@@ -1,4 +1,4 @@
-// Times the foundation stages on real maps and generated scenes, side by side in one process:
+// Times the pipeline stages on real maps and generated scenes, side by side in one process:
 // scene loading, clearance queries (1 vs all threads), speed-grid sampling, fast marching, FMM planning.
 // Usage: ompl_hnt_stage_costs [--data DIR] [--out PREFIX]   (writes PREFIX.json and PREFIX.md)
 #include <omp.h>
@@ -114,7 +114,7 @@ namespace
 int main(int argc, char** argv)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    std::string data = "../shared/data", out = "benchmarks/results/foundation";
+    std::string data = "../shared/data", out = "benchmarks/results/stage_costs/stage_costs";
     std::string command = "ompl_hnt_stage_costs";
     for (int i = 1; i + 1 < argc; i += 2)
     {

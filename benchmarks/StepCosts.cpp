@@ -109,7 +109,7 @@ namespace
 
 int main(int argc, char** argv)
 {
-    std::string out = "benchmarks/results/step_costs", command = "ompl_hnt_step_costs";
+    std::string out = "benchmarks/results/step_costs/step_costs", command = "ompl_hnt_step_costs";
     for (int i = 1; i < argc; i += 2)
     {
         if (std::string(argv[i]) != "--out" || i + 1 == argc)

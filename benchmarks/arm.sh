@@ -3,7 +3,7 @@
 # problem it trains a field on that scene (sphere roadmap, pairs, network; cached in build/arm-models/),
 # then runs HNTFields, RRTConnect and LazyPRM on the problem's request in one `ompl-hnt bench` process
 # (OMPL Benchmark log kept). Writes benchmarks/results/arm/ (per problem .json, .log, .train.json) and
-# benchmarks/results/arm.{json,md}. A problem whose result exists is skipped, so a run resumes.
+# benchmarks/results/arm/arm.{json,md}. A problem whose result exists is skipped, so a run resumes.
 # Usage: benchmarks/arm.sh [PROBLEMS (30)] [EPOCHS (20)]   (from the repository root, after scripts/setup)
 set -euo pipefail
 count=${1:-30} epochs=${2:-20}
@@ -61,8 +61,8 @@ for name, runs in planners.items():
     lengths = [r["length"] for r in runs if r["problem"] in both]
     summary["planners"][name]["length_mean_all_solved"] = statistics.mean(lengths) if lengths else None
 summary["problems_solved_by_all"] = len(both)
-json.dump(summary, open(os.path.join(out, "..", "arm.json.tmp"), "w"), indent=2)
-os.replace(os.path.join(out, "..", "arm.json.tmp"), os.path.join(out, "..", "arm.json"))
+json.dump(summary, open(os.path.join(out, "arm.json.tmp"), "w"), indent=2)
+os.replace(os.path.join(out, "arm.json.tmp"), os.path.join(out, "arm.json"))
 lines = ["# UR5 box problems (MotionBenchMaker)", "",
          f"Command: `benchmarks/arm.sh {count} {epochs}`. UR5 + Robotiq gripper, sphere collision model "
          "(`ur5_spherized.urdf`), 6 joints in [-pi, pi]; each problem's own scene; one field per problem "
@@ -77,7 +77,7 @@ for name, p in summary["planners"].items():
     length = p["length_mean_all_solved"]
     lines.append(f"| {name} | {100 * p['success_rate']:.0f}% | {p['time_median_s']:.3f} | {p['time_mean_s']:.3f} | "
                  + (f"{length:.2f}" if length is not None else "-") + " |")
-open(os.path.join(out, "..", "arm.md.tmp"), "w").write("\n".join(lines) + "\n")
-os.replace(os.path.join(out, "..", "arm.md.tmp"), os.path.join(out, "..", "arm.md"))
+open(os.path.join(out, "arm.md.tmp"), "w").write("\n".join(lines) + "\n")
+os.replace(os.path.join(out, "arm.md.tmp"), os.path.join(out, "arm.md"))
 print("\n".join(lines))
 PY

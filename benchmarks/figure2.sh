@@ -3,7 +3,7 @@
 # 1/|grad T| and T contours of `full`, `pde` and `roadmap` beside FMM's, for one goal per scene.
 # Usage (after benchmarks/suite.sh trained them): benchmarks/figure2.sh [TRAIN_ARGS]
 #   TRAIN_ARGS: the suite's training arguments ("--epochs 10" for `suite.sh --epochs 10`; "" for the defaults)
-# Writes benchmarks/results/figure2_SCENE_MODE.png. OMPL_HNT_BUILD as for suite.sh.
+# Writes benchmarks/results/figures/figure2_SCENE_MODE.png. OMPL_HNT_BUILD as for suite.sh.
 set -euo pipefail
 train_args=${1-}
 bin=${OMPL_HNT_BUILD:-build}
@@ -17,6 +17,6 @@ for entry in "${suite_scenes[@]}"; do
     model=$bin/suite-models/$(suite_model_key "$scene" "$mode" "$train_args").hnt
     [ -f "$model" ] || { echo "$label $mode: no cached model $model (run benchmarks/suite.sh first)" >&2; exit 1; }
     "$bin/ompl-hnt" render "$scene" --model "$model" --goal "${goals[$label]}" \
-      --png "benchmarks/results/figure2_${label}_${mode}.png"
+      --png "benchmarks/results/figures/figure2_${label}_${mode}.png"
   done
 done

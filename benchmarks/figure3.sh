@@ -3,7 +3,7 @@
 # (guided HNTFields, pure-field mpc on `full`, `pde`, `roadmap` and `eikonal`, RRTConnect, LazyPRM, FMM) for
 # the first hard query of ten (seed 2), over FMM's speed field.
 # Usage (after benchmarks/suite.sh trained them): benchmarks/figure3.sh [TRAIN_ARGS]   (as for figure2.sh)
-# Writes benchmarks/results/figure3_SCENE.png. OMPL_HNT_BUILD as for suite.sh.
+# Writes benchmarks/results/figures/figure3_SCENE.png. OMPL_HNT_BUILD as for suite.sh.
 set -euo pipefail
 train_args=${1-}
 bin=${OMPL_HNT_BUILD:-build}
@@ -21,5 +21,5 @@ for entry in "${suite_scenes[@]}"; do
     if [ "$mode" = full ]; then extra+=(--model "$model"); else extra+=(--extra-model "$mode=$model"); fi
   done
   "$bin/ompl-hnt" bench "$scene" "${extra[@]}" --queries 10 --seed 2 \
-    --planners "$planners" --paths-png "benchmarks/results/figure3_$label.png" > /dev/null
+    --planners "$planners" --paths-png "benchmarks/results/figures/figure3_$label.png" > /dev/null
 done

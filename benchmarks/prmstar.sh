@@ -3,7 +3,7 @@
 # one bench process per scene: PRM* optimises for the whole 10 s limit on every query, so the suite itself
 # leaves it out unless run at full size. Needs the suite's cached `full` models (benchmarks/suite.sh with the
 # same --epochs). Usage: benchmarks/prmstar.sh [QUERIES] [EPOCHS]  (defaults 10, 40)
-# Writes benchmarks/results/prmstar/SCENE.json and benchmarks/results/prmstar.md.
+# Writes benchmarks/results/prmstar/SCENE.json and benchmarks/results/prmstar/prmstar.md.
 set -euo pipefail
 queries=${1:-10}
 epochs=${2:-40}
@@ -21,7 +21,7 @@ for entry in "${suite_scenes[@]}"; do
     --planners HNTFields,PRMstar,RRTConnect,FMM --json > "$out/$label.json.tmp"
   mv "$out/$label.json.tmp" "$out/$label.json"
 done
-python3 - "$out" "$queries" > benchmarks/results/prmstar.md.tmp <<'PY'
+python3 - "$out" "$queries" > benchmarks/results/prmstar/prmstar.md.tmp <<'PY'
 import glob, json, os, sys
 print(f"# PRM* on the suite's scenes\n\nCommand: `benchmarks/prmstar.sh {sys.argv[2]}` (the first {sys.argv[2]} of the "
       "suite's queries, one bench process per scene, 10 s limit; PRM* optimises for the whole limit, so its time "
@@ -39,5 +39,5 @@ for f in sorted(glob.glob(sys.argv[1] + "/*.json")):
         print(f"| {os.path.basename(f)[:-5]} | {name} | {100 * p['success_rate']:.0f}% | {hs} | "
               f"{'–' if median is None else f'{1000 * median:.1f}'} | {'–' if ratio is None else f'{ratio:.3f}'} |")
 PY
-mv benchmarks/results/prmstar.md.tmp benchmarks/results/prmstar.md
-cat benchmarks/results/prmstar.md
+mv benchmarks/results/prmstar/prmstar.md.tmp benchmarks/results/prmstar/prmstar.md
+cat benchmarks/results/prmstar/prmstar.md

@@ -3,7 +3,7 @@
 # number of optimiser steps (the epochs follow from the pair count, so only the data changes), then the
 # pure-field planner (HNTFields-mpc) on every model, side by side in one `ompl-hnt bench` process per scene.
 # Models are cached in build/sample-models/.
-# Writes benchmarks/results/sample_efficiency/ (per scene .json) and benchmarks/results/sample_efficiency.{json,md}.
+# Writes benchmarks/results/sample_efficiency/ (per scene .json) and benchmarks/results/sample_efficiency/sample_efficiency.{json,md}.
 # Usage: benchmarks/sample_efficiency.sh [STEPS (10000: the default training's)] [QUERIES (50)]
 #   (from the repository root)
 set -euo pipefail
@@ -60,8 +60,8 @@ for label in labels:
                      "roadmap_time_s": t.get("roadmap_time_s"), "pairs_time_s": t.get("pairs_time_s"),
                      "train_time_s": t["train_time_s"]})
 rows.sort(key=lambda r: (labels.index(r["scene"]), r["mode"], r["pairs"]))
-json.dump({"steps": int(steps), "queries": int(queries), "rows": rows}, open(out + ".json.tmp", "w"), indent=2)
-os.replace(out + ".json.tmp", out + ".json")
+json.dump({"steps": int(steps), "queries": int(queries), "rows": rows}, open(os.path.join(out, "sample_efficiency.json.tmp"), "w"), indent=2)
+os.replace(os.path.join(out, "sample_efficiency.json.tmp"), os.path.join(out, "sample_efficiency.json"))
 lines = ["# Sample efficiency (the paper's Table II)", "",
          f"Command: `benchmarks/sample_efficiency.sh {steps} {queries}`. Pure-field planner (HNTFields-mpc) on "
          f"{queries} random queries per scene, every model in one bench process; {steps} steps of batch 2000 "
@@ -78,7 +78,7 @@ for r in rows:
     lines.append(f"| {r['scene']} | {r['mode']} | {r['pairs']} | {r['epochs']} | "
                  f"{100 * r['success_rate']:.0f}% | {hard} | {r['roadmap_time_s']:.1f} | "
                  f"{r['pairs_time_s']:.1f} | {r['train_time_s']:.0f} |")
-open(out + ".md.tmp", "w").write("\n".join(lines) + "\n")
-os.replace(out + ".md.tmp", out + ".md")
+open(os.path.join(out, "sample_efficiency.md.tmp"), "w").write("\n".join(lines) + "\n")
+os.replace(os.path.join(out, "sample_efficiency.md.tmp"), os.path.join(out, "sample_efficiency.md"))
 print("\n".join(lines))
 PY

@@ -7,7 +7,7 @@
 # (SCENE.log, SCENE.json), results.json and suite.md.
 # Usage: benchmarks/suite.sh [--quick] [--fresh] [--queries N] [--epochs E] [--no-prmstar] [--report]
 #                             [--scenes LABEL,...] [--modes MODE,...] [--planners P,...] [--out DIR]   (from the repository root, after scripts/setup)
-#   --quick: 2 scenes, 20 queries, 5 epochs (500 steps), no PRM* (about 5 minutes on 2 cores); default: all scenes,
+#   --quick: 2 scenes, 20 queries, 5 epochs (500 steps), no PRM*, into build/suite-quick/ (a check, not committed; about 5 minutes on 2 cores); default: all scenes,
 #            100 queries, the default training, PRM* too (hours). --queries, --epochs and --no-prmstar shrink
 #            the full run (the settings are written into suite.md). --report only rewrites results.json and
 #            suite.md from the scenes done so far. --scenes runs only those scenes (labels of
@@ -42,7 +42,7 @@ while [ $# -gt 0 ]; do
 done
 bin=${OMPL_HNT_BUILD:-build}
 data=${OMPL_HNT_DATA:-../shared/data/movingai_hog2}
-[ -n "$out" ] || out=benchmarks/results/suite$([ $quick -eq 1 ] && echo -quick || true)
+[ -n "$out" ] || out=$([ $quick -eq 1 ] && echo build/suite-quick || echo benchmarks/results/suite)
 cache=$bin/suite-models
 mkdir -p "$out" "$cache"
 source "$(dirname "$0")/suite_scenes.sh"

@@ -11,7 +11,7 @@ namespace ompl_hnt
     {
         constexpr char kMagic[9] = "HNTMODL1";
         constexpr std::uint32_t kVersion =
-            3;  // 2: the prior section (before the weights); 3: the scene's fingerprint
+            3;  // 2 adds the prior section (before the weights), 3 the scene's fingerprint
 
         void putArchitecture(BinaryWriter& w, const nn::Architecture& a)
         {

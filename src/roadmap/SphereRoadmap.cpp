@@ -51,7 +51,7 @@ namespace ompl_hnt
             return s;
         }
 
-        // Format 1 stored the statistics as the raw struct of the time, before the bridge phase.
+        // Format 1 stored the statistics as a raw struct without the bridge phase's counts.
         SphereRoadmap::BuildStats readFormat1Stats(BinaryReader& r)
         {
             struct Format1

@@ -16,9 +16,8 @@ namespace ompl_hnt
     namespace
     {
         // Each thread's share of a batch goes through the network in pieces of this many pairs: a piece's
-        // layer arrays (under a megabyte) stay in the core's cache, where a thousand pairs' did not, and a
-        // step is about a fifth faster (benchmarks/results/field.md, "Pieces of 100 pairs"). The gradient
-        // is the same sum, only added in another order.
+        // layer arrays (under a megabyte) stay in the core's cache, where a thousand pairs' do not. The
+        // gradient is the same sum, added in another order.
         constexpr std::size_t kPiece = 100;
 
         void addScaled(LossTerms& to, const LossTerms& from, double share)

@@ -41,8 +41,7 @@ namespace ompl_hnt::nn
         the network's flat parameter vector; gradients accumulate (+=) into views of the same layout.
         Element-wise factors such as tanh' are recomputed inside each expression rather than kept in
         temporaries, and outputs are written where their sums go: each pass over these multi-megabyte arrays
-        costs memory traffic (with the network's other saved passes, 6 % of a training step;
-        benchmarks/results/field.md). */
+        costs memory traffic. */
 
     /** \brief out = W in + b; tangents W in'. */
     template <typename S, typename MW, typename VB>

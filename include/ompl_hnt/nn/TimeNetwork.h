@@ -22,15 +22,12 @@ namespace ompl_hnt::nn
         OutputForm output = OutputForm::InverseSigmoid;
         std::uint32_t dimension = 2;     ///< configuration-space dimension d
         std::uint32_t frequencies = 64;  ///< random Fourier features per endpoint (width = 2 x this)
-        /// Gated residual blocks of the encoder. 1: each block adds 7-11 ms to a step
-        /// (benchmarks/results/step_costs.md), so one trains twice the steps of three in the same time, and
-        /// 10,000 steps of one beat 5,000 of three on all three measured scenes (direction agreement +5 to
-        /// +9 points; benchmarks/results/field_blocks*.md)
+        /// Gated residual blocks of the encoder. Each costs about a third of a step, and more steps of one
+        /// block beat fewer of three in the same time (docs/RESULTS.md, experiments/: field_blocks)
         std::uint32_t blocks = 1;
         std::uint32_t headWidth = 64;  ///< hidden width of the head
-        /// Std-dev of the Fourier frequencies (normalised coordinates). 1: at 5,000 steps the better
-        /// direction agreement of 1 and 1.5 on all three measured scenes (+2.5 to +15 points), median errors
-        /// within 1.1 points either way (benchmarks/results/field_steps*.md)
+        /// Std-dev of the Fourier frequencies in normalised coordinates: larger resolves finer detail and
+        /// ripples more between pairs (experiments/: field_steps)
         double fourierSigma = 1.0;
         /// If > 0, every second frequency is drawn with this std-dev instead (multi-scale features). Used
         /// only to draw the Fourier matrix, which the model file stores; not itself saved.

@@ -25,11 +25,8 @@ namespace ompl_hnt
     class TravelTimeObjective : public ompl::base::StateCostIntegralObjective
     {
       public:
-        /// The default field's times run 6 % long at the median and up to 12 % off at the 90th percentile on
-        /// the 3x3 rooms, more on real maps (benchmarks/results/field.md). Before the cap on the motion's own
-        /// cost, AIT* of OMPL 1.5.2 stopped on an assertion of its search at 0.8 there, and at 0.6 on real
-        /// maps (an overestimate breaks the consistency it assumes); with the cap, once in ten scenes
-        /// (benchmarks/README.md).
+        /// The field's times run several percent long at the median and more on real maps (docs/RESULTS.md,
+        /// "The field"), so the heuristic uses 0.6 T to stay below the true time.
         static constexpr double kDefaultFieldScale = 0.6;
 
         /** \brief Without a field only the Euclidean heuristic is available. Throws ArgumentError when

@@ -46,10 +46,8 @@ namespace ompl_hnt
         std::size_t patience = 2;  ///< MPC steps without a better T before falling back
         /// field: steps in which neither end's T to the other dropped by a quarter step, before the rescue
         std::size_t rescuePatience = 10;
-        /// MPC (or gradient) steps per query and front. 5000: on the big maps pure-field mpc ran out of
-        /// 600 steps while its fronts still searched (64room_000 42 % solved, 80 % with 5000;
-        /// benchmarks/results/mpc_steps.md); guided walks on the suite never used 600 (the same paths), and a
-        /// failed mpc query costs more time
+        /// MPC (or gradient) steps per query and front before the query fails; fronts on big maps need
+        /// thousands (experiments/: mpc_steps)
         std::size_t maxSteps = 5000;
         bool shortcut = true;  ///< greedy straight-line shortcutting of the final path
         std::uint64_t seed = 1;

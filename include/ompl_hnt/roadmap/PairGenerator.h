@@ -21,25 +21,21 @@ namespace ompl_hnt
 
     struct PairOptions
     {
-        /// 200,000, not 50,000, at a quarter of the epochs (the same steps): T is a function of 2d
-        /// coordinates, and between sparse pairs it rippled (benchmarks/results/field_dense.md)
+        /// T is a function of 2d coordinates: between sparse pairs it ripples (experiments/: field_dense)
         std::size_t pairs = 200000;
         double nearShare = 0.3;      ///< share of pairs whose goal node is among the start node's nearest
         std::size_t nearNodes = 32;  ///< "nearest" = this many closest nodes in graph time
         std::size_t sources = 512;   ///< start nodes (one Dijkstra each); pairs cycle over them
-        /// Mixed: against uniform at the default training it raised direction agreement on the 3x3 rooms,
-        /// room-64-64-16 and den312d (73.5 / 47.8 / 76.5 -> 80.8 / 49.5 / 82.2 %) and cut room-64-64-16's
-        /// near pairs' error (18.0 -> 7.1 %); volume alone lost room-64-64-16
-        /// (benchmarks/results/field_updates*.md)
+        /// How pairs' nodes are drawn: mixed (half uniform, half by sphere volume) covers the open rooms
+        /// without leaving the walls (experiments/: field_updates)
         NodeWeighting weighting = NodeWeighting::Mixed;
         /// Share of pairs whose two ends are uniform free states (as `eval` and the planners draw them)
         /// joined to the roadmap for their bounds: node-drawn ends crowd the many small spheres along walls
         /// and leave the open rooms, where few big spheres lie, almost unconstrained.
         double freeShare = 0.2;
         double lowerSlack = 1.0;  ///< T_lb = max(|q_s - q_g|, d_G / stretch - slack (t_s + t_g))
-        /// Graph routes run longer than geodesics: with d_G undivided (1, the paper's bound) it held against
-        /// FMM for 28-37 % of the 2D scenes' training pairs, with 1.2 for 97-99 % (in 3D 8-34 % and 70 %;
-        /// benchmarks/results/roadmap.md).
+        /// Graph routes run longer than geodesics, so d_G is divided by this for the lower bound to hold
+        /// (1: the paper's bound; docs/RESULTS.md, "Costs", roadmap)
         double lowerStretch = 1.2;
         std::uint64_t seed = 1;
     };

@@ -30,10 +30,8 @@ namespace ompl_hnt
         double eikonal = 1.0;
         double td = 1.0;
         double normal = 0.1;
-        /// 10: with the lower bounds divided by the roadmap's stretch, 1 left room-64-64-16's far pairs 47 %
-        /// too short (3: 14 %; benchmarks/results/field_bounds*.md); with the denser pairs and the free
-        /// share, 10 beat 3 on the 3x3 rooms (6.3 vs 8.0 %), room-64-64-16 (16.5 vs 23.1 %) and den312d
-        /// (8.7 vs 15.6 %; field_dense*.md)
+        /// Weight of the roadmap's travel-time bounds: they carry the field's long-range structure
+        /// (experiments/: field_bounds, field_dense)
         double roadmap = 10.0;
         double causality = 1.0;  ///< L_C = exp(-causality T)
         double tdStep = 0.02;    ///< TD step, capped at half the pair's distance

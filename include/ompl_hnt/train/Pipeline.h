@@ -23,8 +23,8 @@ namespace ompl_hnt
         std::size_t validateEvery = 0;      ///< check the field against FMM every K epochs (0: never)
         std::size_t validationPairs = 200;  ///< pairs per check (the same ones each time, 10 goals)
         /// If > 0, a residual field: first a field on the roadmap bounds alone for this many epochs (the
-        /// prior), then the chosen losses train a network that corrects it, T = T_prior e^y (issue 4's
-        /// "roadmap estimate as a prior"); the model file keeps both.
+        /// prior), then the chosen losses train a network that corrects it, T = T_prior e^y; the model file
+        /// keeps both.
         std::size_t priorEpochs = 0;
         double priorSigma = 0;  ///< Fourier std-dev of the prior (0: the architecture's): smoother priors
     };

@@ -27,9 +27,8 @@ namespace ompl_hnt
         TrainingMode mode = TrainingMode::Full;
         LossWeights weights;
         std::size_t batch = 2000;
-        /// Passes over the dataset: 100 = 10,000 steps of the default 200,000 pairs, under 5 minutes on 2
-        /// cores with the default single block; more steps have helped at every count measured
-        /// (benchmarks/results/field_steps*.md, field_long.md, field_blocks*.md)
+        /// Passes over the dataset: 100 = 10,000 steps of the default 200,000 pairs, about 4 minutes on 2
+        /// cores (docs/RESULTS.md, "Costs"); more steps keep helping, slowly
         std::size_t epochs = 100;
         double learningRate = 1e-3;   ///< AdamW, cosine-decayed to learningRate * finalRateShare over the run
         double finalRateShare = 0.1;  ///< in (0, 1]: where the cosine schedule ends
