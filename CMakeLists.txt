@@ -49,57 +49,61 @@ include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native OMPL_HNT_HAS_MARCH_NATIVE)
 
 # ---- the library ------------------------------------------------------------------------------
-add_library(ompl_hnt SHARED
-  src/geometry/Bounds.cpp
-  src/geometry/Obstacle.cpp
-  src/geometry/CollisionWorld.cpp
-  src/geometry/PointRobot.cpp
-  src/geometry/Components.cpp
-  src/geometry/OccupancyGrid.cpp
-  src/geometry/RegularGrid.cpp
-  src/geometry/Scene.cpp
-  src/geometry/SceneLoader.cpp
-  src/geometry/MovingAIMap.cpp
-  src/geometry/SceneFile.cpp
-  src/geometry/MeshLoader.cpp
-  src/geometry/FclGeometry.cpp
-  src/geometry/UrdfRobot.cpp
-  src/geometry/PlanningSceneFile.cpp
-  src/render/Charts.cpp
-  src/geometry/Generators.cpp
-  src/geometry/SceneStatistics.cpp
-  src/geometry/FreeStateSampler.cpp
-  src/field/SpeedField.cpp
-  src/field/FastMarching.cpp
-  src/roadmap/SphereIndex.cpp
-  src/roadmap/SphereRoadmap.cpp
-  src/roadmap/PairDataset.cpp
-  src/roadmap/PairGenerator.cpp
-  src/nn/NativeProducts.cpp
-  src/nn/TimeNetwork.cpp
-  src/nn/TimeFieldModel.cpp
-  src/nn/TimeField.cpp
-  src/train/Loss.cpp
-  src/train/Trainer.cpp
-  src/train/Pipeline.cpp
-  src/train/ModelFiles.cpp
-  src/train/Evaluation.cpp
-  src/ompl/SceneValidityChecker.cpp
-  src/ompl/ClearanceMotionValidator.cpp
-  src/ompl/SceneSpace.cpp
-  src/ompl/FMMPlanner.cpp
-  src/ompl/HNTFields.cpp
-  src/ompl/TimeFieldObjective.cpp
-  src/ompl/TravelTimeObjective.cpp
-  src/planner/FieldInference.cpp
-  src/ompl/RoadmapSphereSampler.cpp
-  src/render/Picture.cpp
-  src/render/FieldPictures.cpp
-  src/util/AtomicFile.cpp
-  src/util/Progress.cpp
-  src/util/Parse.cpp
-  src/util/BinaryFile.cpp
-)
+# One object library per layer (docs/ARCHITECTURE.md), in layer order. Each compiles against an include root
+# that holds only its own headers and those of the layers below it, so including a higher layer fails to build.
+set(OMPL_HNT_PRIVATE_DEPENDENCIES fcl assimp::assimp nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
+    PkgConfig::CAIRO PkgConfig::URDFDOM yaml-cpp)
+set(OMPL_HNT_LAYER_OBJECTS "")
+function(ompl_hnt_layer layer)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "BELOW;SOURCES")
+  set(root ${CMAKE_CURRENT_BINARY_DIR}/layers/${layer})
+  file(MAKE_DIRECTORY ${root}/ompl_hnt)
+  foreach(visible Error.h ${layer} ${ARG_BELOW})
+    if(NOT IS_SYMLINK ${root}/ompl_hnt/${visible})
+      file(CREATE_LINK ${PROJECT_SOURCE_DIR}/include/ompl_hnt/${visible} ${root}/ompl_hnt/${visible} SYMBOLIC)
+    endif()
+  endforeach()
+  add_library(ompl_hnt_layer_${layer} OBJECT ${ARG_SOURCES})
+  target_include_directories(ompl_hnt_layer_${layer} PRIVATE ${root} ${PROJECT_SOURCE_DIR}/src)
+  target_compile_options(ompl_hnt_layer_${layer} PRIVATE ${OMPL_HNT_WARNINGS})
+  target_link_libraries(ompl_hnt_layer_${layer} PRIVATE Eigen3::Eigen ompl_hnt_ompl ${OMPL_HNT_PRIVATE_DEPENDENCIES})
+  set(OMPL_HNT_LAYER_OBJECTS ${OMPL_HNT_LAYER_OBJECTS} $<TARGET_OBJECTS:ompl_hnt_layer_${layer}> PARENT_SCOPE)
+endfunction()
+
+ompl_hnt_layer(util SOURCES
+  src/util/AtomicFile.cpp src/util/BinaryFile.cpp src/util/Parse.cpp src/util/Progress.cpp src/util/UnionFind.cpp)
+ompl_hnt_layer(geometry BELOW util SOURCES
+  src/geometry/Bounds.cpp src/geometry/Obstacle.cpp src/geometry/CollisionWorld.cpp src/geometry/FclGeometry.cpp
+  src/geometry/MeshLoader.cpp src/geometry/OccupancyGrid.cpp src/geometry/RegularGrid.cpp
+  src/geometry/Components.cpp)
+ompl_hnt_layer(robot BELOW util geometry SOURCES
+  src/robot/PointRobot.cpp src/robot/UrdfLinks.cpp src/robot/UrdfKinematics.cpp
+  src/robot/UrdfSelfCollision.cpp src/robot/UrdfMotionBound.cpp src/robot/SrdfFile.cpp src/robot/UrdfRobot.cpp)
+ompl_hnt_layer(scene BELOW util geometry robot SOURCES
+  src/scene/Scene.cpp src/scene/SceneLoader.cpp src/scene/MovingAIMap.cpp src/scene/SceneFile.cpp
+  src/scene/PlanningSceneFile.cpp src/scene/Generators.cpp src/scene/SceneStatistics.cpp
+  src/scene/FreeStateSampler.cpp)
+ompl_hnt_layer(field BELOW util geometry robot scene SOURCES
+  src/field/SpeedField.cpp src/field/FastMarching.cpp)
+ompl_hnt_layer(roadmap BELOW util geometry robot scene field SOURCES
+  src/roadmap/SphereIndex.cpp src/roadmap/SphereRoadmapBuilder.cpp src/roadmap/SphereRoadmap.cpp
+  src/roadmap/SphereRoadmapFile.cpp src/roadmap/PairDataset.cpp
+  src/roadmap/PairGenerator.cpp)
+ompl_hnt_layer(nn BELOW util geometry robot scene SOURCES
+  src/nn/NativeProducts.cpp src/nn/TimeNetwork.cpp src/nn/TimeFieldModel.cpp src/nn/TimeField.cpp)
+ompl_hnt_layer(train BELOW util geometry robot scene field roadmap nn SOURCES
+  src/train/Loss.cpp src/train/Trainer.cpp src/train/Pipeline.cpp src/train/ModelFiles.cpp
+  src/train/Evaluation.cpp)
+ompl_hnt_layer(inference BELOW util geometry robot scene field roadmap nn SOURCES
+  src/inference/FieldInference.cpp)
+ompl_hnt_layer(ompl BELOW util geometry robot scene field roadmap nn train inference SOURCES
+  src/ompl/SceneValidityChecker.cpp src/ompl/ClearanceMotionValidator.cpp src/ompl/SceneSpace.cpp
+  src/ompl/FMMPlanner.cpp src/ompl/HNTFields.cpp src/ompl/TimeFieldObjective.cpp
+  src/ompl/TravelTimeObjective.cpp src/ompl/RoadmapSphereSampler.cpp)
+ompl_hnt_layer(render BELOW util geometry robot scene field roadmap nn SOURCES
+  src/render/Picture.cpp src/render/FieldPictures.cpp src/render/Charts.cpp)
+
+add_library(ompl_hnt SHARED ${OMPL_HNT_LAYER_OBJECTS})
 add_library(ompl_hnt::ompl_hnt ALIAS ompl_hnt)
 # Eigen's and std's templates are instantiated both here and in libompl; exported, the dynamic linker could let
 # our copies serve libompl's calls. The library exports only its own symbols.
@@ -115,11 +119,9 @@ set_target_properties(ompl_hnt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION $
 target_include_directories(ompl_hnt PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_options(ompl_hnt PRIVATE ${OMPL_HNT_WARNINGS})
 target_link_libraries(ompl_hnt
   PUBLIC Eigen3::Eigen $<BUILD_INTERFACE:ompl_hnt_ompl> $<INSTALL_INTERFACE:ompl_hnt::ompl>
-  PRIVATE fcl assimp::assimp nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX PkgConfig::CAIRO PkgConfig::URDFDOM
-          yaml-cpp)
+  PRIVATE ${OMPL_HNT_PRIVATE_DEPENDENCIES})
 
 # ---- the ompl-hnt program ---------------------------------------------------------------------
 find_package(CLI11 REQUIRED)

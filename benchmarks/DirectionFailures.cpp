@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "ompl_hnt/field/FastMarching.h"
-#include "ompl_hnt/geometry/SceneLoader.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/train/Evaluation.h"
 #include "ompl_hnt/util/AtomicFile.h"
 
@@ -160,7 +160,8 @@ namespace
 
 int main(int argc, char** argv)
 {
-    std::string out = "benchmarks/results/field_accuracy/direction_failures", command = "ompl_hnt_direction_failures";
+    std::string out = "benchmarks/results/field_accuracy/direction_failures",
+                command = "ompl_hnt_direction_failures";
     int first = 1;
     if (argc > 2 && std::string(argv[1]) == "--out")
     {

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "ompl_hnt/field/FastMarching.h"
-#include "ompl_hnt/geometry/SceneLoader.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/train/Evaluation.h"
 #include "ompl_hnt/util/AtomicFile.h"
 
@@ -57,8 +57,8 @@ namespace
 
 int main(int argc, char** argv)
 {
-    std::string out = "benchmarks/results/field_accuracy/fmm_agreement", data = "../shared/data/movingai_hog2",
-                command = "ompl_hnt_fmm_agreement";
+    std::string out = "benchmarks/results/field_accuracy/fmm_agreement",
+                data = "../shared/data/movingai_hog2", command = "ompl_hnt_fmm_agreement";
     for (int i = 1; i < argc; i += 2)
     {
         const std::string flag = argv[i];

@@ -15,11 +15,11 @@
 #include <sstream>
 
 #include "ompl_hnt/field/FastMarching.h"
-#include "ompl_hnt/geometry/FreeStateSampler.h"
-#include "ompl_hnt/geometry/SceneLoader.h"
 #include "ompl_hnt/ompl/RoadmapSphereSampler.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
 #include "ompl_hnt/roadmap/PairGenerator.h"
+#include "ompl_hnt/scene/FreeStateSampler.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/util/AtomicFile.h"
 #include "ompl_hnt/util/Parse.h"
 

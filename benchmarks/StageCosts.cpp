@@ -12,10 +12,10 @@
 #include <sstream>
 
 #include "ompl_hnt/field/FastMarching.h"
-#include "ompl_hnt/geometry/FreeStateSampler.h"
-#include "ompl_hnt/geometry/SceneLoader.h"
 #include "ompl_hnt/ompl/FMMPlanner.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
+#include "ompl_hnt/scene/FreeStateSampler.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/util/AtomicFile.h"
 
 using namespace ompl_hnt;

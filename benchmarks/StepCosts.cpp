@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "ompl_hnt/geometry/SceneLoader.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/train/Pipeline.h"
 #include "ompl_hnt/util/AtomicFile.h"
 

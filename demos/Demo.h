@@ -7,10 +7,10 @@
 
 #include <string>
 
-#include "ompl_hnt/geometry/SceneLoader.h"
 #include "ompl_hnt/nn/TimeField.h"
 #include "ompl_hnt/ompl/HNTFields.h"
 #include "ompl_hnt/roadmap/PairGenerator.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/train/ModelFiles.h"
 #include "ompl_hnt/train/Trainer.h"
 

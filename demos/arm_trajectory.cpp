@@ -13,11 +13,11 @@
 #include <iomanip>
 #include <iostream>
 
-#include "ompl_hnt/geometry/PlanningSceneFile.h"
-#include "ompl_hnt/geometry/SceneLoader.h"
-#include "ompl_hnt/geometry/UrdfRobot.h"
 #include "ompl_hnt/ompl/HNTFields.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
+#include "ompl_hnt/robot/UrdfRobot.h"
+#include "ompl_hnt/scene/PlanningSceneFile.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/train/Pipeline.h"
 #include "ompl_hnt/util/AtomicFile.h"
 

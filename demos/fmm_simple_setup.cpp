@@ -4,9 +4,9 @@
 #include <iostream>
 
 #include "Demo.h"
-#include "ompl_hnt/geometry/SceneLoader.h"
 #include "ompl_hnt/ompl/FMMPlanner.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 
 int main(int argc, char** argv)
 {

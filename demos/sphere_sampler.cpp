@@ -7,9 +7,9 @@
 #include <iostream>
 
 #include "Demo.h"
-#include "ompl_hnt/geometry/SceneLoader.h"
 #include "ompl_hnt/ompl/RoadmapSphereSampler.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 
 int main(int argc, char** argv)
 {

@@ -6,9 +6,9 @@
 
 #include "Suggestions.h"
 #include "ompl_hnt/Error.h"
-#include "ompl_hnt/geometry/PlanningSceneFile.h"
-#include "ompl_hnt/geometry/SceneLoader.h"
-#include "ompl_hnt/geometry/UrdfRobot.h"
+#include "ompl_hnt/robot/UrdfRobot.h"
+#include "ompl_hnt/scene/PlanningSceneFile.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/util/Parse.h"
 
 namespace ompl_hnt::cli

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "ompl_hnt/geometry/Scene.h"
 #include "ompl_hnt/ompl/HNTFields.h"
+#include "ompl_hnt/scene/Scene.h"
 #include "ompl_hnt/train/ModelFiles.h"
 #include "ompl_hnt/train/Pipeline.h"
 

@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "Cli.h"
-#include "ompl_hnt/geometry/SceneLoader.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/train/Evaluation.h"
 
 namespace ompl_hnt::cli

@@ -4,10 +4,10 @@
 #include "Cli.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/field/FastMarching.h"
-#include "ompl_hnt/geometry/SceneLoader.h"
 #include "ompl_hnt/ompl/FMMPlanner.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
 #include "ompl_hnt/render/FieldPictures.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 
 namespace ompl_hnt::cli
 {

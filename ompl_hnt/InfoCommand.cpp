@@ -2,8 +2,8 @@
 #include <iostream>
 
 #include "Cli.h"
-#include "ompl_hnt/geometry/SceneLoader.h"
-#include "ompl_hnt/geometry/SceneStatistics.h"
+#include "ompl_hnt/scene/SceneLoader.h"
+#include "ompl_hnt/scene/SceneStatistics.h"
 
 namespace ompl_hnt::cli
 {

@@ -5,9 +5,9 @@
 
 #include "Cli.h"
 #include "ompl_hnt/Error.h"
-#include "ompl_hnt/geometry/SceneLoader.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
 #include "ompl_hnt/render/FieldPictures.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 
 namespace ompl_hnt::cli
 {

@@ -2,9 +2,9 @@
 #include <iostream>
 
 #include "Cli.h"
-#include "ompl_hnt/geometry/SceneLoader.h"
 #include "ompl_hnt/render/FieldPictures.h"
 #include "ompl_hnt/roadmap/SphereRoadmap.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/util/Progress.h"
 
 namespace ompl_hnt::cli

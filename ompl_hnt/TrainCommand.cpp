@@ -5,8 +5,8 @@
 #include "Cli.h"
 
 #include "ompl_hnt/Error.h"
-#include "ompl_hnt/geometry/SceneLoader.h"
 #include "ompl_hnt/ompl/HNTFields.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/train/Pipeline.h"
 
 namespace ompl_hnt::cli

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <string>
 
-#include "ompl_hnt/geometry/Scene.h"
+#include "ompl_hnt/scene/Scene.h"
 
 namespace ompl_hnt::cli
 {

@@ -11,9 +11,9 @@
 
 #include "TestUtil.h"
 #include "ompl_hnt/Error.h"
-#include "ompl_hnt/geometry/PlanningSceneFile.h"
-#include "ompl_hnt/geometry/SceneLoader.h"
-#include "ompl_hnt/geometry/UrdfRobot.h"
+#include "ompl_hnt/robot/UrdfRobot.h"
+#include "ompl_hnt/scene/PlanningSceneFile.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 
 namespace ompl_hnt
 {

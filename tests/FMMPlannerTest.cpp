@@ -8,10 +8,10 @@
 #include "TestUtil.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/field/FastMarching.h"
-#include "ompl_hnt/geometry/FreeStateSampler.h"
 #include "ompl_hnt/ompl/ClearanceMotionValidator.h"
 #include "ompl_hnt/ompl/FMMPlanner.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
+#include "ompl_hnt/scene/FreeStateSampler.h"
 
 using namespace ompl_hnt;
 namespace ob = ompl::base;

@@ -6,7 +6,7 @@
 #include "TestUtil.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/field/FastMarching.h"
-#include "ompl_hnt/geometry/FreeStateSampler.h"
+#include "ompl_hnt/scene/FreeStateSampler.h"
 
 using namespace ompl_hnt;
 

@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
 #include "ompl_hnt/Error.h"
-#include "ompl_hnt/geometry/Generators.h"
-#include "ompl_hnt/geometry/SceneLoader.h"
-#include "ompl_hnt/geometry/SceneStatistics.h"
+#include "ompl_hnt/scene/Generators.h"
+#include "ompl_hnt/scene/SceneLoader.h"
+#include "ompl_hnt/scene/SceneStatistics.h"
 
 using namespace ompl_hnt;
 

@@ -11,8 +11,6 @@
 
 #include "TestUtil.h"
 #include "ompl_hnt/Error.h"
-#include "ompl_hnt/geometry/FreeStateSampler.h"
-#include "ompl_hnt/geometry/SceneLoader.h"
 #include "ompl_hnt/ompl/ClearanceMotionValidator.h"
 #include "ompl_hnt/ompl/HNTFields.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
@@ -20,6 +18,8 @@
 #include "ompl_hnt/ompl/TimeFieldObjective.h"
 #include "ompl_hnt/ompl/TravelTimeObjective.h"
 #include "ompl_hnt/roadmap/PairGenerator.h"
+#include "ompl_hnt/scene/FreeStateSampler.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/train/ModelFiles.h"
 #include "ompl_hnt/train/Trainer.h"
 

@@ -9,8 +9,8 @@
 #include "TestUtil.h"
 
 #include "ompl_hnt/Error.h"
-#include "ompl_hnt/geometry/SceneStatistics.h"
 #include "ompl_hnt/roadmap/SphereRoadmap.h"
+#include "ompl_hnt/scene/SceneStatistics.h"
 
 using namespace ompl_hnt;
 

@@ -2,7 +2,8 @@
 
 #include "TestUtil.h"
 #include "ompl_hnt/Error.h"
-#include "ompl_hnt/geometry/SceneStatistics.h"
+#include "ompl_hnt/geometry/MeshLoader.h"
+#include "ompl_hnt/scene/SceneStatistics.h"
 
 using namespace ompl_hnt;
 using ompl_hnt::test::TempDir;

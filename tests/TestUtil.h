@@ -5,7 +5,7 @@
 #include <random>
 #include <string>
 
-#include "ompl_hnt/geometry/SceneLoader.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 
 namespace ompl_hnt::test
 {

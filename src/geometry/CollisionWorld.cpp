@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "FclGeometry.h"
+#include "geometry/FclGeometry.h"
 #include "ompl_hnt/Error.h"
 
 namespace ompl_hnt

@@ -1,21 +1,9 @@
 #include "ompl_hnt/geometry/Components.h"
 
-#include <numeric>
+#include "ompl_hnt/util/UnionFind.h"
 
 namespace ompl_hnt
 {
-    UnionFind::UnionFind(std::size_t n) : parent_(n)
-    {
-        std::iota(parent_.begin(), parent_.end(), std::size_t{0});
-    }
-
-    std::size_t UnionFind::find(std::size_t i)
-    {
-        while (parent_[i] != i)
-            i = parent_[i] = parent_[parent_[i]];
-        return i;
-    }
-
     int countConnectedComponents(const std::vector<int>& counts, const std::vector<std::uint8_t>& free)
     {
         UnionFind sets(free.size());

@@ -1,4 +1,4 @@
-#include "FclGeometry.h"
+#include "geometry/FclGeometry.h"
 
 #include "ompl_hnt/Error.h"
 

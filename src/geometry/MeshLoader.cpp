@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "ompl_hnt/Error.h"
-#include "ompl_hnt/geometry/SceneLoader.h"
+#include "ompl_hnt/geometry/MeshLoader.h"
 
 namespace ompl_hnt
 {
@@ -43,6 +43,8 @@ namespace ompl_hnt
     {
         if (!std::filesystem::is_regular_file(path))
             throw FileError(path, "mesh file not found");
+        if (!scale.allFinite() || (scale.array() == 0).any())
+            throw FileError(path, "mesh scale must be finite and non-zero on every axis");
         Assimp::Importer importer;
         const aiScene* scene =
             importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);

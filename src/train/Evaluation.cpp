@@ -5,7 +5,7 @@
 
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/field/FastMarching.h"
-#include "ompl_hnt/geometry/FreeStateSampler.h"
+#include "ompl_hnt/scene/FreeStateSampler.h"
 
 namespace ompl_hnt
 {

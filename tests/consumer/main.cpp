@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <iostream>
 
-#include <ompl_hnt/geometry/SceneLoader.h>
 #include <ompl_hnt/ompl/HNTFields.h>
 #include <ompl_hnt/ompl/SceneSpace.h>
+#include <ompl_hnt/scene/SceneLoader.h>
 #include <ompl_hnt/train/ModelFiles.h>
 
 namespace ob = ompl::base;

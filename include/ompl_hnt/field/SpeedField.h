@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "ompl_hnt/geometry/RegularGrid.h"
-#include "ompl_hnt/geometry/Scene.h"
+#include "ompl_hnt/scene/Scene.h"
 
 namespace ompl_hnt
 {

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "ompl_hnt/geometry/Bounds.h"
-#include "ompl_hnt/geometry/Scene.h"
 #include "ompl_hnt/nn/TimeNetwork.h"
+#include "ompl_hnt/scene/Scene.h"
 
 namespace ompl_hnt
 {

@@ -3,7 +3,7 @@
 #include <ompl/base/MotionValidator.h>
 #include <memory>
 
-#include "ompl_hnt/geometry/Scene.h"
+#include "ompl_hnt/scene/Scene.h"
 
 namespace ompl_hnt
 {

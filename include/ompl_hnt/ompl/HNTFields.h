@@ -5,8 +5,8 @@
 #include <memory>
 #include <string>
 
+#include "ompl_hnt/inference/FieldInference.h"
 #include "ompl_hnt/nn/TimeField.h"
-#include "ompl_hnt/planner/FieldInference.h"
 #include "ompl_hnt/roadmap/SphereRoadmap.h"
 
 namespace ompl_hnt

@@ -8,7 +8,7 @@
 #include <memory>
 #include <vector>
 
-#include "ompl_hnt/geometry/Scene.h"
+#include "ompl_hnt/scene/Scene.h"
 
 namespace ompl_hnt
 {

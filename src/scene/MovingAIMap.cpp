@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "ompl_hnt/Error.h"
-#include "ompl_hnt/geometry/SceneLoader.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 
 namespace ompl_hnt
 {

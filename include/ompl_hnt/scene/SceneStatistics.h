@@ -1,6 +1,6 @@
 #pragma once
 
-#include "ompl_hnt/geometry/Scene.h"
+#include "ompl_hnt/scene/Scene.h"
 
 namespace ompl_hnt
 {

@@ -3,7 +3,7 @@
 #include <memory>
 #include <string>
 
-#include "ompl_hnt/geometry/Scene.h"
+#include "ompl_hnt/scene/Scene.h"
 
 namespace ompl_hnt
 {
@@ -29,9 +29,4 @@ namespace ompl_hnt
         The scene is named "<obstacles> + <robot name>". */
     std::shared_ptr<const Scene> loadArmScene(std::shared_ptr<const UrdfRobot> robot,
                                               const std::string& obstacles);
-
-    /** \brief Reads an STL, OBJ or DAE (anything assimp reads) as one triangle surface, node transforms
-        applied, then scaled by \e scale and moved by \e position. */
-    TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale,
-                          const Eigen::Vector3d& position);
 }  // namespace ompl_hnt

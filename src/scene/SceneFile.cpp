@@ -4,7 +4,8 @@
 #include <set>
 
 #include "ompl_hnt/Error.h"
-#include "ompl_hnt/geometry/SceneLoader.h"
+#include "ompl_hnt/geometry/MeshLoader.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 
 namespace ompl_hnt
 {

@@ -3,7 +3,7 @@
 
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/geometry/CollisionWorld.h"
-#include "ompl_hnt/geometry/Robot.h"
+#include "ompl_hnt/robot/Robot.h"
 #include "ompl_hnt/util/Fingerprint.h"
 
 namespace ompl_hnt

@@ -1,4 +1,4 @@
-#include "ompl_hnt/geometry/Scene.h"
+#include "ompl_hnt/scene/Scene.h"
 
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/util/Fingerprint.h"

@@ -1,4 +1,4 @@
-#include "ompl_hnt/geometry/PlanningSceneFile.h"
+#include "ompl_hnt/scene/PlanningSceneFile.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -8,7 +8,7 @@
 #include <filesystem>
 
 #include "ompl_hnt/Error.h"
-#include "ompl_hnt/geometry/UrdfRobot.h"
+#include "ompl_hnt/robot/UrdfRobot.h"
 
 namespace ompl_hnt
 {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "ompl_hnt/geometry/Bounds.h"
-#include "ompl_hnt/geometry/Robot.h"
+#include "ompl_hnt/robot/Robot.h"
 
 namespace ompl_hnt
 {

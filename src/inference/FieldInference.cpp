@@ -1,4 +1,4 @@
-#include "ompl_hnt/planner/FieldInference.h"
+#include "ompl_hnt/inference/FieldInference.h"
 
 #include <algorithm>
 #include <cmath>

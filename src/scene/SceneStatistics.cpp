@@ -1,4 +1,4 @@
-#include "ompl_hnt/geometry/SceneStatistics.h"
+#include "ompl_hnt/scene/SceneStatistics.h"
 
 #include <algorithm>
 

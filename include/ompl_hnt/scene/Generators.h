@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "ompl_hnt/geometry/Scene.h"
+#include "ompl_hnt/scene/Scene.h"
 
 namespace ompl_hnt
 {

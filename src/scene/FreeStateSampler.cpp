@@ -1,4 +1,4 @@
-#include "ompl_hnt/geometry/FreeStateSampler.h"
+#include "ompl_hnt/scene/FreeStateSampler.h"
 
 #include "ompl_hnt/Error.h"
 

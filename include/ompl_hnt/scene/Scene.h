@@ -8,7 +8,7 @@
 #include "ompl_hnt/geometry/Bounds.h"
 #include "ompl_hnt/geometry/CollisionWorld.h"
 #include "ompl_hnt/geometry/OccupancyGrid.h"
-#include "ompl_hnt/geometry/Robot.h"
+#include "ompl_hnt/robot/Robot.h"
 
 namespace ompl_hnt
 {

@@ -1,4 +1,4 @@
-#include "ompl_hnt/geometry/Generators.h"
+#include "ompl_hnt/scene/Generators.h"
 
 #include <algorithm>
 #include <cmath>

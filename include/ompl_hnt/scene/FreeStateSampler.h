@@ -5,7 +5,7 @@
 #include <memory>
 #include <random>
 
-#include "ompl_hnt/geometry/Scene.h"
+#include "ompl_hnt/scene/Scene.h"
 
 namespace ompl_hnt
 {

@@ -1,0 +1,330 @@
+#include "ompl_hnt/roadmap/SphereRoadmap.h"
+
+// OMPL 1.5's GNAT header uses std::cout without including <iostream>.
+#include <iostream>
+
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <unordered_map>
+
+#include "SphereRoadmapGraph.h"
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/scene/FreeStateSampler.h"
+#include "ompl_hnt/util/Progress.h"
+#include "ompl_hnt/util/UnionFind.h"
+
+// How a SphereRoadmap is built: sphere packing, connection, the bridge phase, the graph.
+namespace ompl_hnt
+{
+    namespace
+    {
+        constexpr double kInf = std::numeric_limits<double>::infinity();
+
+        // Free draws are scored in parallel batches, then accepted in draw order, so the roadmap depends
+        // only on the seed, never on the thread count.
+        constexpr std::size_t kBatch = 1024;
+
+        using Adjacency = std::vector<std::vector<std::pair<std::uint32_t, double>>>;
+
+        // Graph travel time from a to b when at most \e bound (Dijkstra cut off there), else +inf.
+        double boundedTime(const Adjacency& adjacency, std::uint32_t a, std::uint32_t b, double bound)
+        {
+            std::unordered_map<std::uint32_t, double> best{{a, 0.0}};
+            using Item = std::pair<double, std::uint32_t>;
+            std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+            open.push({0.0, a});
+            while (!open.empty())
+            {
+                const auto [time, u] = open.top();
+                open.pop();
+                if (u == b)
+                    return time;
+                if (time > best[u])
+                    continue;
+                for (const auto& [v, t] : adjacency[u])
+                {
+                    const auto it = best.find(v);
+                    if (time + t <= bound && (it == best.end() || time + t < it->second))
+                    {
+                        best[v] = time + t;
+                        open.push({time + t, v});
+                    }
+                }
+            }
+            return kInf;
+        }
+    }  // namespace
+
+    std::shared_ptr<const SphereRoadmap> SphereRoadmap::build(std::shared_ptr<const SpeedField> field,
+                                                              const SphereRoadmapOptions& options,
+                                                              Progress* progress)
+    {
+        if (!field)
+            throw ArgumentError("roadmap: no speed field");
+        if (options.maxNodes == 0)
+            throw ArgumentError("roadmap: the node budget must be at least 1");
+        if (!(options.bridgeSampleFactor >= 0) || !std::isfinite(options.bridgeSampleFactor))
+            throw ArgumentError("roadmap: the bridge sample factor must be finite and >= 0");
+        if (!(options.bridgeDetour >= 1) || !std::isfinite(options.bridgeDetour))
+            throw ArgumentError("roadmap: the bridge detour factor must be finite and >= 1");
+        const auto start = std::chrono::steady_clock::now();
+        const Scene& scene = field->scene();
+        const double minRadius = options.minRadiusRelative * scene.bounds().maxExtent();
+        FreeStateSampler draws(field->scenePtr(), options.seed);
+        SphereIndex index(scene.bounds(), sphereIndexCells(scene.dimension()));
+        std::vector<Eigen::VectorXd> centers;
+        std::vector<double> radii;
+        BuildStats stats;
+        std::size_t run = 0, free = 0;
+        const std::size_t maxSamples = std::max<std::size_t>(2000000, 400 * options.maxNodes);
+        std::vector<Eigen::VectorXd> batch(kBatch);
+        std::vector<double> clearance(kBatch);
+        bool done = false;
+        while (!done && stats.samples < maxSamples)
+        {
+            for (auto& q : batch)
+                q = draws.uniform();
+#pragma omp parallel for schedule(static)
+            for (std::size_t i = 0; i < kBatch; ++i)
+                clearance[i] = scene.clearance(batch[i]);
+            for (std::size_t i = 0; i < kBatch && !done; ++i)
+            {
+                ++stats.samples;
+                if (!(clearance[i] > 0))
+                    continue;
+                ++free;
+                const double r = scene.robot().freeRadius(clearance[i]);
+                if (index.contains(batch[i]))
+                    ++stats.covered, ++run;
+                else if (r < minRadius)
+                    ++stats.tooClose, ++run;
+                else
+                {
+                    index.insert(static_cast<std::uint32_t>(radii.size()), batch[i], r);
+                    centers.push_back(batch[i]);
+                    radii.push_back(r);
+                    run = 0;
+                    if (progress)
+                        progress->add();
+                }
+                stats.budgetReached = radii.size() >= options.maxNodes;
+                done = stats.budgetReached || run >= options.rejectionRun;
+            }
+            if (free == 0 && stats.samples >= 100000)
+                break;
+        }
+        if (radii.empty())
+            throw ArgumentError("roadmap: scene '" + scene.name() +
+                                "' has no free space with clearance above " + std::to_string(minRadius) +
+                                " (" + std::to_string(stats.samples) + " samples)");
+        Eigen::MatrixXd c(static_cast<Eigen::Index>(scene.dimension()),
+                          static_cast<Eigen::Index>(centers.size()));
+        for (std::size_t i = 0; i < centers.size(); ++i)
+            c.col(static_cast<Eigen::Index>(i)) = centers[i];
+        std::shared_ptr<SphereRoadmap> roadmap(new SphereRoadmap(
+            field, std::move(c),
+            Eigen::Map<Eigen::VectorXd>(radii.data(), static_cast<Eigen::Index>(radii.size()))));
+        roadmap->connect(options.neighbours);
+        roadmap->bridge(draws, options, minRadius, stats);
+        roadmap->finish();
+        stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        roadmap->stats_ = stats;
+        return roadmap;
+    }
+
+    void SphereRoadmap::connect(std::size_t neighbours)
+    {
+        const std::size_t n = size();
+        std::vector<std::uint32_t> ids(n);
+        std::iota(ids.begin(), ids.end(), 0u);
+        std::vector<std::vector<std::uint32_t>> candidates(n);
+#pragma omp parallel
+        {
+            // GNAT queries mutate scratch queues, so every thread gets its own tree.
+            ompl::NearestNeighborsGNATNoThreadSafety<std::uint32_t> nn;
+            nn.setDistanceFunction([this](std::uint32_t a, std::uint32_t b)
+                                   { return (centers_.col(a) - centers_.col(b)).norm(); });
+            nn.add(ids);
+            std::vector<std::uint32_t> found;
+#pragma omp for schedule(dynamic, 64)
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const auto self = static_cast<std::uint32_t>(i);
+                auto& mine = candidates[i];
+                nn.nearestK(self, neighbours + 1, found);
+                for (std::uint32_t j : found)
+                    if (j != self)
+                        mine.push_back(j);
+                // Overlaps, found from the larger sphere: r_j <= r_i and |c_i - c_j| < r_i + r_j <= 2 r_i.
+                nn.nearestR(self, 2.0 * radii_[self], found);
+                for (std::uint32_t j : found)
+                    if (j != self && radii_[j] <= radii_[self] &&
+                        (centers_.col(self) - centers_.col(j)).norm() < radii_[self] + radii_[j])
+                        mine.push_back(j);
+            }
+        }
+        // An edge is tried when either end has the other among its nearest; each pair once.
+        std::vector<Edge> pairs;
+        for (std::size_t i = 0; i < candidates.size(); ++i)
+            for (std::uint32_t j : candidates[i])
+                pairs.push_back({std::min(static_cast<std::uint32_t>(i), j),
+                                 std::max(static_cast<std::uint32_t>(i), j), kInf});
+        std::sort(pairs.begin(), pairs.end(),
+                  [](const Edge& x, const Edge& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
+        pairs.erase(std::unique(pairs.begin(), pairs.end(),
+                                [](const Edge& x, const Edge& y) { return x.a == y.a && x.b == y.b; }),
+                    pairs.end());
+        const auto m = static_cast<std::ptrdiff_t>(pairs.size());
+#pragma omp parallel for schedule(dynamic, 32)
+        for (std::ptrdiff_t e = 0; e < m; ++e)
+        {
+            Edge& edge = pairs[static_cast<std::size_t>(e)];
+            const auto a = centers_.col(edge.a), b = centers_.col(edge.b);
+            // The segment between the centres of overlapping balls lies in their union.
+            const bool overlap = (a - b).norm() < radii_[edge.a] + radii_[edge.b];
+            edge.time = overlap ? field_->segmentTime(a, b) : field_->freeSegmentTime(a, b);
+        }
+        for (const Edge& edge : pairs)
+            if (std::isfinite(edge.time))
+                edges_.push_back(edge);
+    }
+
+    void SphereRoadmap::addNode(const Eigen::VectorXd& center, double radius)
+    {
+        const Eigen::Index n = centers_.cols();
+        centers_.conservativeResize(Eigen::NoChange, n + 1);
+        centers_.col(n) = center;
+        radii_.conservativeResize(n + 1);
+        radii_[n] = radius;
+        index_.insert(static_cast<std::uint32_t>(n), center, radius);
+    }
+
+    void SphereRoadmap::bridge(FreeStateSampler& draws, const SphereRoadmapOptions& options, double minRadius,
+                               BuildStats& stats)
+    {
+        // Only where the main phase left several components: then the scene has passages narrower than
+        // the minimum radius, and every one of them matters (a route through the one door found so far may
+        // be a long detour). Scenes the main phase connected keep their roadmap as it is.
+        constexpr std::size_t kMaxBridges = 100000;
+        UnionFind sets(size() + kMaxBridges);
+        for (const Edge& e : edges_)
+            sets.join(e.a, e.b);
+        std::size_t components = 0;
+        for (std::size_t i = 0; i < size(); ++i)
+            components += sets.find(i) == i;
+        if (components <= 1)
+            return;
+        Adjacency adjacency(size());
+        for (const Edge& e : edges_)
+        {
+            adjacency[e.a].emplace_back(e.b, e.time);
+            adjacency[e.b].emplace_back(e.a, e.time);
+        }
+        const Scene& scene = field_->scene();
+        const auto budget =
+            static_cast<std::size_t>(options.bridgeSampleFactor * static_cast<double>(stats.samples));
+        // A draw in a door sees each room only within a cone, past the small nodes that hug the wall
+        // beside it: with 2 x neighbours nearest some doors were never bridged.
+        const std::size_t k = std::min<std::size_t>(4 * options.neighbours, size());
+        std::vector<Eigen::VectorXd> batch(kBatch);
+        std::vector<double> clearance(kBatch);
+        std::vector<std::uint32_t> near;
+        auto visible = [&](const Eigen::VectorXd& q, const std::function<bool(std::uint32_t)>& wanted)
+        {
+            for (const std::uint32_t j : near)
+            {
+                const double t = wanted(j) ? field_->freeSegmentTime(q, centers_.col(j)) : kInf;
+                if (std::isfinite(t))
+                    return std::optional<std::pair<std::uint32_t, double>>({j, t});
+            }
+            return std::optional<std::pair<std::uint32_t, double>>();
+        };
+        while (stats.bridgeSamples < budget && stats.bridges < kMaxBridges)
+        {
+            for (auto& q : batch)
+                q = draws.uniform();
+#pragma omp parallel for schedule(static)
+            for (std::size_t i = 0; i < kBatch; ++i)
+                clearance[i] = scene.clearance(batch[i]);
+            for (std::size_t i = 0; i < kBatch; ++i)
+            {
+                ++stats.bridgeSamples;
+                const Eigen::VectorXd& q = batch[i];
+                // Wide free draws were the main phase's business; narrow ones inside a sphere are joined.
+                if (!(clearance[i] > 0) || scene.robot().freeRadius(clearance[i]) >= minRadius ||
+                    index_.contains(q))
+                    continue;
+                near = nearest(q, k);
+                // The nearest node in sight, then the nearest in sight of another component or else on q's
+                // other side: q may be a passage between them.
+                const auto a = visible(q, [](std::uint32_t) { return true; });
+                if (!a)
+                    continue;
+                const Eigen::VectorXd toA = centers_.col(a->first) - q;
+                auto b = visible(q, [&](std::uint32_t j) { return sets.find(j) != sets.find(a->first); });
+                if (!b)
+                    b = visible(q, [&](std::uint32_t j) { return (centers_.col(j) - q).dot(toA) < 0; });
+                if (!b)
+                    continue;
+                // Keep it when it joins components, or when the graph's way between them is a detour.
+                const bool joins = sets.find(a->first) != sets.find(b->first);
+                if (!joins && std::isfinite(boundedTime(adjacency, a->first, b->first,
+                                                        options.bridgeDetour * (a->second + b->second))))
+                    continue;
+                const auto node = static_cast<std::uint32_t>(size());
+                addNode(q, scene.robot().freeRadius(clearance[i]));
+                adjacency.emplace_back();
+                for (const auto& [j, t] : {*a, *b})
+                {
+                    edges_.push_back({j, node, t});
+                    adjacency[j].emplace_back(node, t);
+                    adjacency[node].emplace_back(j, t);
+                    sets.join(j, node);
+                }
+                components -= joins;
+                ++stats.bridges;
+            }
+        }
+    }
+
+    void SphereRoadmap::finish()
+    {
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs;
+        std::vector<Graph::Weight> weights;
+        for (const Edge& e : edges_)
+        {
+            arcs.emplace_back(e.a, e.b);
+            arcs.emplace_back(e.b, e.a);
+            weights.push_back({e.time});
+            weights.push_back({e.time});
+        }
+        auto graph = std::make_shared<Graph>();
+        graph->csr = Graph::Csr(boost::edges_are_unsorted_multi_pass, arcs.begin(), arcs.end(),
+                                weights.begin(), size());
+        graph_ = graph;
+        adjacency_.assign(size(), {});
+        UnionFind sets(size());
+        for (const Edge& e : edges_)
+        {
+            adjacency_[e.a].emplace_back(e.b, e.time);
+            adjacency_[e.b].emplace_back(e.a, e.time);
+            sets.join(e.a, e.b);
+        }
+        components_.assign(size(), -1);
+        std::vector<int> label(size(), -1);
+        componentCount_ = 0;
+        for (std::size_t i = 0; i < size(); ++i)
+        {
+            const std::size_t root = sets.find(i);
+            if (label[root] < 0)
+                label[root] = componentCount_++;
+            components_[i] = label[root];
+        }
+    }
+}  // namespace ompl_hnt

@@ -1,0 +1,124 @@
+#pragma once
+
+// The parsed robot behind UrdfRobot: its links as bodies of a kinematic tree, with their collision geometry.
+// Shared by the files that build and query it; library-internal.
+
+#include <Eigen/Geometry>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "geometry/FclGeometry.h"
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/robot/UrdfRobot.h"
+
+namespace urdf
+{
+    class Link;
+    class ModelInterface;
+}  // namespace urdf
+
+namespace ompl_hnt
+{
+    namespace urdf_model
+    {
+        struct Geometry
+        {
+            std::shared_ptr<fcl::CollisionGeometryd> shape;
+            Eigen::Isometry3d local;  // in the link frame
+            double reach;             // farthest point from the link frame's origin
+        };
+
+        enum class JointKind
+        {
+            Fixed,
+            Revolute,
+            Prismatic
+        };
+
+        // A link and the joint that carries it (the root's is fixed).
+        struct Body
+        {
+            std::string name, joint;
+            int parent = -1;
+            Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // parent frame -> joint frame
+            JointKind kind = JointKind::Fixed;
+            Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+            int active = -1;           // index in q, or -1
+            double value = 0.0;        // position of a movable joint that is not active
+            double travel = 0.0;       // largest |position| of a prismatic joint
+            std::vector<int> movedBy;  // active joints between the root and this link
+            std::vector<Geometry> geometry;
+        };
+
+        // The nearest points of the closest pair found so far, for the gradient.
+        struct Closest
+        {
+            double distance = std::numeric_limits<double>::infinity();
+            int bodyA = -1, bodyB = -1;  // bodyB = -1: an obstacle
+            Eigen::Vector3d pointA, pointB;
+        };
+
+        [[noreturn]] inline void fail(const std::string& urdf, const std::string& what)
+        {
+            throw ArgumentError(urdf + ": " + what);
+        }
+
+        /** Every link of the tree under \e root as a body, parents before children (depth first, in file
+            order), with its collision geometry; each mesh file is loaded once. Throws FileError or
+            ArgumentError naming \e path. */
+        std::vector<Body> readBodies(const urdf::Link& root, const std::string& path);
+
+        /** The joint's limits; a continuous joint gets [-pi, pi]. */
+        std::pair<double, double> jointLimits(const urdf::ModelInterface& urdf, const Body& b,
+                                              const std::string& path);
+
+        /** The bodies whose joints are planned for: the options' joints, else the movable joints of the
+            base-to-tip chain, else every movable joint. */
+        std::vector<int> pickActive(const UrdfRobotOptions& o, const std::vector<Body>& bodies,
+                                    const std::function<int(const std::string&)>& bodyIndex);
+
+        /** Pairs of links with geometry that can move relative to each other, are not parent and child,
+            and are not disabled (by the SRDF). */
+        std::vector<std::pair<int, int>> selfPairs(
+            const std::vector<Body>& bodies,
+            const std::vector<std::pair<std::string, std::string>>& disabled);
+
+        /** A Lipschitz bound L of link motion: no link point moves farther than L |dq| (see lipschitzBound's
+            definition). */
+        double lipschitzBound(const std::vector<Body>& bodies, std::size_t joints);
+    }  // namespace urdf_model
+
+    struct UrdfRobot::Model
+    {
+        std::string name;
+        std::vector<urdf_model::Body> bodies;  // parents before children
+        std::vector<std::string> joints;
+        std::vector<int> carriers;  // the body each active joint moves
+        Bounds bounds;
+        std::vector<std::pair<int, int>> selfPairs;
+
+        int bodyIndex(const std::string& link) const;
+        /** Every body's world pose at \e q. */
+        std::vector<Eigen::Isometry3d> forward(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+        /** Adds weight * direction . d p / d q for a world point p fixed to \e body. */
+        void addJacobianTranspose(const std::vector<Eigen::Isometry3d>& poses, int body,
+                                  const Eigen::Vector3d& p, const Eigen::Vector3d& direction, double weight,
+                                  Eigen::VectorXd& gradient) const;
+        /** d clearance / d q of the closest pair \e c. */
+        void gradientAt(const urdf_model::Closest& c, const std::vector<Eigen::Isometry3d>& poses,
+                        Eigen::VectorXd& g) const;
+        /** One FCL object per link geometry, placed at the given link poses. */
+        std::vector<std::vector<fcl::CollisionObjectd>> place(
+            const std::vector<Eigen::Isometry3d>& poses) const;
+        /** Half the distance between two links: both move, so half keeps freeRadius() a guarantee. */
+        static urdf_model::Closest pairDistance(std::vector<std::vector<fcl::CollisionObjectd>>& objects,
+                                                int a, int b, const fcl::DistanceRequestd& request);
+        /** Leaves out the self-collision pairs that touch at the default configuration or never change
+            distance. */
+        void dropStaticPairs();
+    };
+}  // namespace ompl_hnt

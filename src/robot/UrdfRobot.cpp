@@ -1,0 +1,208 @@
+#include "ompl_hnt/robot/UrdfRobot.h"
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "UrdfModel.h"
+#include "ompl_hnt/util/Fingerprint.h"
+
+namespace ompl_hnt
+{
+    using namespace urdf_model;
+
+    namespace
+    {
+        void addFileBytes(Fingerprint& f, const std::string& path)
+        {
+            std::ifstream in(path, std::ios::binary);
+            f.add(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+        }
+
+        /** \brief The robot's files and the options that pick its joints and self-collision pairs. */
+        std::uint64_t robotFingerprint(const UrdfRobotOptions& o)
+        {
+            Fingerprint f;
+            f.add(std::string("URDF robot"));
+            addFileBytes(f, o.urdf);
+            if (!o.srdf.empty())
+                addFileBytes(f, o.srdf);
+            for (const std::string& j : o.activeJoints)
+                f.add(j);
+            f.add(o.baseLink).add(o.tipLink);
+            for (const auto& [joint, position] : o.fixedPositions)
+                f.add(joint).add(position);
+            return f.add(o.selfCollision).add(o.disableDefaultCollisions).value();
+        }
+    }  // namespace
+
+    UrdfRobot::UrdfRobot(const UrdfRobotOptions& o) : model_(std::make_unique<Model>())
+    {
+        if (!std::filesystem::is_regular_file(o.urdf))
+            throw FileError(o.urdf, "URDF file not found");
+        // urdfdom warns on stderr about visual-only details (undefined materials); errors still show.
+        const auto level = console_bridge::getLogLevel();
+        console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_ERROR);
+        const auto urdf = urdf::parseURDFFile(o.urdf);
+        console_bridge::setLogLevel(level);
+        if (!urdf || !urdf->getRoot())
+            throw FileError(o.urdf, "not a valid URDF (urdfdom could not parse it)");
+        Model& m = *model_;
+        m.name = urdf->getName();
+        m.bodies = readBodies(*urdf->getRoot(), o.urdf);
+
+        const std::vector<int> active =
+            pickActive(o, m.bodies, [&](const std::string& l) { return m.bodyIndex(l); });
+        Eigen::VectorXd lo(active.size()), hi(active.size());
+        for (std::size_t i = 0; i < active.size(); ++i)
+        {
+            Body& b = m.bodies[active[i]];
+            b.active = static_cast<int>(i);
+            m.joints.push_back(b.joint);
+            m.carriers.push_back(active[i]);
+            std::tie(lo[i], hi[i]) = jointLimits(*urdf, b, o.urdf);
+        }
+        m.bounds = Bounds(lo, hi);
+        for (const auto& [name, value] : o.fixedPositions)
+        {
+            auto it = std::find_if(m.bodies.begin(), m.bodies.end(),
+                                   [&](const Body& b) { return b.joint == name; });
+            if (it == m.bodies.end() || it->kind == JointKind::Fixed)
+                fail(o.urdf, "fixed position for unknown or fixed joint '" + name + "'");
+            it->value = value;
+        }
+        for (Body& b : m.bodies)
+        {
+            if (b.parent >= 0)
+                b.movedBy = m.bodies[b.parent].movedBy;
+            if (b.active >= 0)
+                b.movedBy.push_back(b.active);
+            if (b.kind == JointKind::Prismatic)
+            {
+                const auto [l, h] =
+                    b.active >= 0 ? std::pair(lo[b.active], hi[b.active]) : std::pair(b.value, b.value);
+                b.travel = std::max(std::abs(l), std::abs(h));
+            }
+        }
+        if (o.selfCollision)
+            m.selfPairs =
+                selfPairs(m.bodies, o.srdf.empty() ? std::vector<std::pair<std::string, std::string>>{}
+                                                   : loadDisabledCollisions(o.srdf));
+        if (o.disableDefaultCollisions)
+            m.dropStaticPairs();
+        lipschitz_ = lipschitzBound(m.bodies, active.size());
+        fingerprint_ = robotFingerprint(o);
+    }
+
+    UrdfRobot::~UrdfRobot() = default;
+
+    std::size_t UrdfRobot::dimension() const
+    {
+        return model_->joints.size();
+    }
+    const std::string& UrdfRobot::name() const
+    {
+        return model_->name;
+    }
+    const std::vector<std::string>& UrdfRobot::jointNames() const
+    {
+        return model_->joints;
+    }
+    const Bounds& UrdfRobot::jointBounds() const
+    {
+        return model_->bounds;
+    }
+
+    std::string UrdfRobot::description() const
+    {
+        return "URDF robot '" + model_->name + "', " + std::to_string(dimension()) + " joints, " +
+               std::to_string(model_->selfPairs.size()) + " self-collision pairs";
+    }
+
+    std::vector<std::string> UrdfRobot::linkNames() const
+    {
+        std::vector<std::string> names;
+        for (const Body& b : model_->bodies)
+            names.push_back(b.name);
+        return names;
+    }
+
+    std::vector<std::pair<std::string, std::string>> UrdfRobot::selfCollisionPairs() const
+    {
+        std::vector<std::pair<std::string, std::string>> names;
+        for (const auto& [a, b] : model_->selfPairs)
+            names.emplace_back(model_->bodies[a].name, model_->bodies[b].name);
+        return names;
+    }
+
+    Eigen::Isometry3d UrdfRobot::linkPose(const std::string& link,
+                                          const Eigen::Ref<const Eigen::VectorXd>& q) const
+    {
+        checkConfiguration(q);
+        const int i = model_->bodyIndex(link);
+        if (i < 0)
+            throw ArgumentError("robot '" + model_->name + "' has no link '" + link + "'");
+        return model_->forward(q)[i];
+    }
+
+    Eigen::VectorXd UrdfRobot::configuration(
+        const std::vector<std::pair<std::string, double>>& positions) const
+    {
+        Eigen::VectorXd q(dimension());
+        for (std::size_t i = 0; i < model_->joints.size(); ++i)
+        {
+            auto it = std::find_if(positions.begin(), positions.end(),
+                                   [&](const auto& p) { return p.first == model_->joints[i]; });
+            if (it == positions.end())
+                throw ArgumentError("no position for joint '" + model_->joints[i] + "'");
+            q[static_cast<Eigen::Index>(i)] = it->second;
+        }
+        return q;
+    }
+
+    void UrdfRobot::checkConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) const
+    {
+        if (static_cast<std::size_t>(q.size()) != dimension())
+            throw ArgumentError("robot '" + model_->name + "': configuration has " +
+                                std::to_string(q.size()) + " values, not " + std::to_string(dimension()));
+    }
+
+    double UrdfRobot::clearance(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                Eigen::VectorXd* gradient) const
+    {
+        checkConfiguration(q);
+        const Model& m = *model_;
+        const auto poses = m.forward(q);
+        auto objects = m.place(poses);
+        const fcl::DistanceRequestd request(gradient != nullptr);
+        Closest closest;
+        auto consider = [&](const Closest& c)
+        {
+            if (c.distance < closest.distance)
+                closest = c;
+        };
+        if (!world.fcl().objects.empty())
+            for (std::size_t i = 0; i < m.bodies.size(); ++i)
+                for (auto& object : objects[i])
+                {
+                    fcl::DefaultDistanceData<double> data;
+                    data.request = request;
+                    world.fcl().manager.distance(&object, &data, fcl::DefaultDistanceFunction);
+                    const auto& r = data.result;
+                    const bool robotFirst = r.o1 == object.collisionGeometry().get();
+                    consider({r.min_distance, static_cast<int>(i), -1, r.nearest_points[robotFirst ? 0 : 1],
+                              r.nearest_points[robotFirst ? 1 : 0]});
+                }
+        for (const auto& [a, b] : m.selfPairs)
+            consider(m.pairDistance(objects, a, b, request));
+        if (gradient)
+            m.gradientAt(closest, poses, *gradient);
+        return closest.distance;
+    }
+
+}  // namespace ompl_hnt
