@@ -12,6 +12,7 @@ target_compile_definitions(arm_trajectory PRIVATE OMPL_HNT_ROBOTS_DIR="${PROJECT
 
 if(OMPL_HNT_BUILD_TESTS)
   set_tests_properties(demo_benchmark PROPERTIES FIXTURES_SETUP benchmark_log)
+  set_tests_properties(demo_arm_trajectory demo_informed_heuristic PROPERTIES LABELS slow)
   # OMPL's own tool (Debian's ompl-demos) must read the log the benchmark demo wrote.
   find_program(OMPL_BENCHMARK_STATISTICS ompl_benchmark_statistics)
   if(OMPL_BENCHMARK_STATISTICS)

@@ -29,6 +29,7 @@
 #include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/util/AtomicFile.h"
 #include "ompl_hnt/util/Progress.h"
+#include "ompl_hnt/util/Statistics.h"
 
 namespace ompl_hnt::cli
 {
@@ -195,15 +196,6 @@ namespace ompl_hnt::cli
             if (run.count("rescues INTEGER"))
                 o.rescues = std::stoi(run["rescues INTEGER"]);
             return o;
-        }
-
-        double median(std::vector<double> v)
-        {
-            if (v.empty())
-                return 0;
-            std::sort(v.begin(), v.end());
-            const std::size_t n = v.size();
-            return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
         }
 
         /** Success rate and times over the queries in \e subset; lengths over the successes. */

@@ -19,6 +19,7 @@
 #include "ompl_hnt/train/Pipeline.h"
 #include "ompl_hnt/util/AtomicFile.h"
 #include "ompl_hnt/util/Progress.h"
+#include "ompl_hnt/util/Statistics.h"
 
 namespace ompl_hnt::cli
 {
@@ -100,10 +101,9 @@ namespace ompl_hnt::cli
                     length += o.length;
                 }
             }
-            std::sort(times.begin(), times.end());
             return {
                 {"success_rate", outcomes.empty() ? 0.0 : static_cast<double>(successes) / outcomes.size()},
-                {"time_median_s", times.empty() ? 0.0 : times[times.size() / 2]},
+                {"time_median_s", median(times)},
                 {"length_mean", successes ? length / successes : 0.0}};
         }
 

@@ -47,6 +47,17 @@ namespace ompl_hnt::test
         return text;
     }
 
+    /** Width and height from a PNG's IHDR chunk (big-endian, bytes 16 to 23). */
+    inline std::pair<int, int> pngSize(const std::string& path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        unsigned char header[24] = {};
+        in.read(reinterpret_cast<char*>(header), sizeof(header));
+        auto number = [&](int at)
+        { return (header[at] << 24) | (header[at + 1] << 16) | (header[at + 2] << 8) | header[at + 3]; };
+        return {number(16), number(20)};
+    }
+
     /** A scene from JSON text, written to \e dir. */
     inline std::shared_ptr<const Scene> jsonScene(const TempDir& dir, const std::string& json)
     {

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "ompl_hnt/Error.h"
+#include "ompl_hnt/util/Statistics.h"
 
 namespace ompl_hnt
 {
@@ -54,14 +55,6 @@ namespace ompl_hnt
             return s.str();
         }
 
-        double quantile(std::vector<double> v, double q)
-        {
-            std::sort(v.begin(), v.end());
-            const double at = q * static_cast<double>(v.size() - 1);
-            const auto i = static_cast<std::size_t>(std::floor(at));
-            const double t = at - static_cast<double>(i);
-            return i + 1 < v.size() ? (1 - t) * v[i] + t * v[i + 1] : v[i];
-        }
     }  // namespace
 
     Colour categoricalColour(std::size_t i)

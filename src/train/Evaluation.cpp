@@ -6,6 +6,7 @@
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/field/FastMarching.h"
 #include "ompl_hnt/scene/FreeStateSampler.h"
+#include "ompl_hnt/util/Statistics.h"
 
 namespace ompl_hnt
 {
@@ -16,15 +17,6 @@ namespace ompl_hnt
             double relative, signedError, gradientRatio;
             bool agrees, lineAgrees, far;
         };
-
-        double quantile(std::vector<double> v, double q)
-        {
-            if (v.empty())
-                return 0.0;
-            const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
-            std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-            return v[k];
-        }
 
         FieldAccuracy summarise(const std::vector<Sample>& samples, int which)
         {

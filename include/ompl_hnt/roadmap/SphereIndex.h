@@ -19,7 +19,8 @@ namespace ompl_hnt
 
         void insert(std::uint32_t id, const Eigen::Ref<const Eigen::VectorXd>& center, double radius);
 
-        /** \brief Calls f(id) for every inserted ball that contains \e q. */
+        /** \brief Calls f(id) for every inserted ball that contains \e q (none when q is outside the bounds).
+         */
         template <typename F>
         void forEachContaining(const Eigen::Ref<const Eigen::VectorXd>& q, F&& f) const
         {

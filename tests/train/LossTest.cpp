@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "NetworkTestUtil.h"
+#include "nn/NetworkTestUtil.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/train/Loss.h"
 

@@ -160,6 +160,13 @@ endsolid plate
                      Eigen::Vector3d::Zero());
         },
         {"junk.stl"});
+    expectFileError(
+        [&]
+        {
+            test::jsonScene(dir, R"({"dimension": 3, "bounds": [[0,10],[0,10],[0,10]],
+                "obstacles": [{"type": "mesh", "path": "plate.stl", "scale": 0, "position": [0,0,5]}]})");
+        },
+        {"scene.json", "obstacles[0].scale"});
 }
 
 TEST(SceneLoader, RejectsUnknownSpecs)

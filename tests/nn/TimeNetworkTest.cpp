@@ -3,7 +3,7 @@
 #include <functional>
 #include <random>
 
-#include "NetworkTestUtil.h"
+#include "nn/NetworkTestUtil.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/nn/Layers.h"
 #include "ompl_hnt/nn/TimeNetwork.h"

@@ -8,20 +8,6 @@
 
 using namespace ompl_hnt;
 
-namespace
-{
-    /** Width and height from a PNG's IHDR chunk (big-endian, bytes 16 to 23). */
-    std::pair<int, int> pngSize(const std::string& path)
-    {
-        std::ifstream in(path, std::ios::binary);
-        unsigned char header[24] = {};
-        in.read(reinterpret_cast<char*>(header), sizeof(header));
-        auto number = [&](int at)
-        { return (header[at] << 24) | (header[at + 1] << 16) | (header[at + 2] << 8) | header[at + 3]; };
-        return {number(16), number(20)};
-    }
-}  // namespace
-
 TEST(Picture, AMapFigureKeepsTitleLegendAndColourBarOutsideTheDrawing)
 {
     test::TempDir dir;
@@ -36,11 +22,11 @@ TEST(Picture, AMapFigureKeepsTitleLegendAndColourBarOutsideTheDrawing)
     picture.legend("a path", {0, 0, 1}, 0);
     picture.colourBar("speed", 0.1, 1.0);
     picture.save(dir.path("figure.png"));
-    EXPECT_EQ(pngSize(dir.path("figure.png")), std::make_pair(400 + margins.right, 200 + margins.top));
+    EXPECT_EQ(test::pngSize(dir.path("figure.png")), std::make_pair(400 + margins.right, 200 + margins.top));
 
     Picture plain(Eigen::Vector2d(0, 0), Eigen::Vector2d(20, 10), 400);
     plain.save(dir.path("plain.png"));
-    EXPECT_EQ(pngSize(dir.path("plain.png")), std::make_pair(400, 200));
+    EXPECT_EQ(test::pngSize(dir.path("plain.png")), std::make_pair(400, 200));
     EXPECT_THROW(Picture(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), 100, Margins{-1, 0}), ArgumentError);
     EXPECT_THROW(plain.save(dir.path("no/such/dir/x.png")), FileError);
 }

@@ -1,0 +1,221 @@
+# The ompl-hnt program: smoke tests of every subcommand, bad input (exit 2 naming the problem), arms.
+
+# ---- command-line smoke tests --------------------------------------------------------------------
+set(CLI $<TARGET_FILE:ompl-hnt>)
+set(DATA ${PROJECT_SOURCE_DIR}/tests/data)
+set(SHARED ${PROJECT_SOURCE_DIR}/../shared/data/movingai_hog2)
+
+# Runs a command and passes only when it exits with the given code.
+function(add_exit_test name code)
+  add_test(NAME ${name} COMMAND sh -c "\"$0\" \"$@\" >/dev/null 2>&1; test $? -eq ${code}" ${ARGN})
+endfunction()
+
+add_test(NAME cli_help COMMAND ${CLI} --help)
+foreach(cmd info fmm demo plan bench)
+  add_test(NAME cli_help_${cmd} COMMAND ${CLI} ${cmd} --help)
+endforeach()
+add_test(NAME cli_info_generated COMMAND ${CLI} info "gen:rooms2d?rows=2&cols=2&seed=1" --json)
+set_tests_properties(cli_info_generated PROPERTIES PASS_REGULAR_EXPRESSION "\"components\": 1")
+add_test(NAME cli_fmm_empty COMMAND ${CLI} fmm ${DATA}/empty10.json --goal 1,1 --query 9,8 --json)
+set_tests_properties(cli_fmm_empty PROPERTIES PASS_REGULAR_EXPRESSION "\"T\": 10\\.6[0-5]")
+add_test(NAME cli_fmm_png COMMAND ${CLI} fmm "gen:rooms2d?rows=2&cols=2&seed=1" --goal 2,2 --png ${CMAKE_CURRENT_BINARY_DIR}/fmm.png)
+add_test(NAME cli_fmm_png_query_path COMMAND ${CLI} fmm "gen:rooms2d?rows=2&cols=2&seed=1" --goal 2,2 --query 17,17
+         --png ${CMAKE_CURRENT_BINARY_DIR}/fmm_query.png)
+add_exit_test(cli_bad_map 2 ${CLI} info ${DATA}/bad_width.map)
+add_exit_test(cli_missing_scene 2 ${CLI} info ${DATA}/does_not_exist.map)
+add_exit_test(cli_unknown_generator_parameter 2 ${CLI} info "gen:rooms2d?rooms=3")
+add_exit_test(cli_goal_in_collision 2 ${CLI} fmm "gen:rooms2d?rows=2&cols=2&seed=1" --goal 0.1,0.1)
+add_exit_test(cli_goal_out_of_bounds 2 ${CLI} fmm ${DATA}/empty10.json --goal 11,5)
+add_exit_test(cli_goal_wrong_dimension 2 ${CLI} fmm ${DATA}/empty10.json --goal 1,1,1)
+add_exit_test(cli_goal_malformed 2 ${CLI} fmm ${DATA}/empty10.json --goal 1,x)
+add_exit_test(cli_unknown_option 2 ${CLI} info ${DATA}/empty10.json --colour)
+add_exit_test(cli_bad_png_folder 2 ${CLI} fmm ${DATA}/empty10.json --goal 1,1 --png /nonexistent/dir/x.png)
+add_test(NAME cli_demo_smoke COMMAND ${CLI} demo --queries 3 --epochs 1 --pairs 2000 --json --out ${CMAKE_CURRENT_BINARY_DIR}/demo-smoke)
+set_tests_properties(cli_demo_smoke PROPERTIES PASS_REGULAR_EXPRESSION "field.png.*paths.png.*\"HNTFields\".*\"RRTConnect\"")
+if(EXISTS ${SHARED}/mapf/room-64-64-16.map)
+  add_test(NAME cli_info_room64 COMMAND ${CLI} info ${SHARED}/mapf/room-64-64-16.map --json)
+  set_tests_properties(cli_info_room64 PROPERTIES PASS_REGULAR_EXPRESSION "\"free_fraction\": 0\\.89013671875")
+endif()
+
+add_exit_test(cli_malformed_json 2 ${CLI} info ${DATA}/malformed.json)
+add_test(NAME cli_roadmap_json COMMAND ${CLI} roadmap "gen:rooms2d?rows=2&cols=2&seed=1" --json
+         --out ${CMAKE_CURRENT_BINARY_DIR}/rooms.hntr --png ${CMAKE_CURRENT_BINARY_DIR}/roadmap.png)
+set_tests_properties(cli_roadmap_json PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"build_time_s\".*\"components\": 1,.*\"coverage\": 0\\.9[7-9].*\"edges\".*\"nodes\"")
+add_test(NAME cli_help_roadmap COMMAND ${CLI} roadmap --help)
+add_exit_test(cli_roadmap_zero_nodes 2 ${CLI} roadmap ${DATA}/empty10.json --nodes 0)
+add_exit_test(cli_roadmap_no_free_space 2 ${CLI} roadmap ${DATA}/solid.json)
+add_exit_test(cli_roadmap_bad_bridge_detour 2 ${CLI} roadmap ${DATA}/empty10.json --bridge-detour 0.5)
+set(TRAIN_ARGS "gen:rooms2d?rows=2&cols=2&seed=1" --pairs 2000 --nodes 2000 --epochs 2 --batch 500 --width 8 --blocks 1)
+add_test(NAME cli_train_json COMMAND ${CLI} train ${TRAIN_ARGS} --out ${CMAKE_CURRENT_BINARY_DIR}/small.hnt --json)
+set_tests_properties(cli_train_json PROPERTIES FIXTURES_SETUP small_model
+  PASS_REGULAR_EXPRESSION "\"epochs\": 2,.*\"final_loss\".*\"mode\": \"full\".*\"pairs\": 2000.*\"step_ms\".*\"train_time_s\"")
+add_test(NAME cli_eval_json COMMAND ${CLI} eval "gen:rooms2d?rows=2&cols=2&seed=1" --model ${CMAKE_CURRENT_BINARY_DIR}/small.hnt
+         --pairs 40 --goals 4 --json)
+set_tests_properties(cli_eval_json PROPERTIES FIXTURES_REQUIRED small_model
+  PASS_REGULAR_EXPRESSION "\"direction_agreement\".*\"median_rel_error\".*\"p90_rel_error\".*\"pairs\": 40")
+add_exit_test(cli_eval_other_scene 2 ${CLI} eval "gen:rooms2d?rows=3&cols=3&seed=1" --model ${CMAKE_CURRENT_BINARY_DIR}/small.hnt)
+set_tests_properties(cli_eval_other_scene PROPERTIES FIXTURES_REQUIRED small_model)
+add_exit_test(cli_eval_not_a_model 2 ${CLI} eval ${DATA}/empty10.json --model ${DATA}/empty10.json)
+add_exit_test(cli_train_bad_mode 2 ${CLI} train ${TRAIN_ARGS} --mode physics --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_exit_test(cli_train_bad_prior_sigma 2 ${CLI} train ${TRAIN_ARGS} --prior-epochs 1 --prior-sigma -1 --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_exit_test(cli_train_bad_lr 2 ${CLI} train ${TRAIN_ARGS} --lr 0 --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_exit_test(cli_train_bad_lambda 2 ${CLI} train ${TRAIN_ARGS} --lambda-td -1 --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_exit_test(cli_train_nan_lambda 2 ${CLI} train ${TRAIN_ARGS} --lambda-causality nan --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_exit_test(cli_train_bad_lower_stretch 2 ${CLI} train ${TRAIN_ARGS} --lower-stretch 0.5 --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_exit_test(cli_train_bad_eikonal 2 ${CLI} train ${TRAIN_ARGS} --eikonal squared --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_exit_test(cli_train_bad_weighting 2 ${CLI} train ${TRAIN_ARGS} --weighting area --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_exit_test(cli_train_bad_output 2 ${CLI} train ${TRAIN_ARGS} --output linear --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_exit_test(cli_train_bad_free_share 2 ${CLI} train ${TRAIN_ARGS} --free-share 1.5 --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_exit_test(cli_train_nan_free_share 2 ${CLI} train ${TRAIN_ARGS} --free-share nan --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+foreach(cmd train eval)
+  add_test(NAME cli_help_${cmd} COMMAND ${CLI} ${cmd} --help)
+endforeach()
+add_test(NAME cli_render_png COMMAND ${CLI} render "gen:rooms2d?rows=2&cols=2&seed=1" --model ${CMAKE_CURRENT_BINARY_DIR}/small.hnt
+         --goal 3,3 --png ${CMAKE_CURRENT_BINARY_DIR}/render.png --resolution 64)
+set_tests_properties(cli_render_png PROPERTIES FIXTURES_REQUIRED small_model)
+add_exit_test(cli_render_goal_in_wall 2 ${CLI} render "gen:rooms2d?rows=2&cols=2&seed=1" --model ${CMAKE_CURRENT_BINARY_DIR}/small.hnt
+              --goal 0.1,0.1 --png ${CMAKE_CURRENT_BINARY_DIR}/bad.png)
+set_tests_properties(cli_render_goal_in_wall PROPERTIES FIXTURES_REQUIRED small_model)
+add_test(NAME cli_help_render COMMAND ${CLI} render --help)
+
+set(SMALL_SCENE "gen:rooms2d?rows=2&cols=2&seed=1")
+set(SMALL_MODEL ${CMAKE_CURRENT_BINARY_DIR}/small.hnt)
+add_test(NAME cli_plan_json COMMAND ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL} --start 2,2 --goal 18,18 --json
+         --png ${CMAKE_CURRENT_BINARY_DIR}/plan.png)
+set_tests_properties(cli_plan_json PROPERTIES FIXTURES_REQUIRED small_model
+  PASS_REGULAR_EXPRESSION "\"exact\": true.*\"length\".*\"path\".*\"solved\": true.*\"time_s\"")
+add_exit_test(cli_plan_start_in_collision 2 ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL} --start 0.05,0.05 --goal 18,18)
+add_exit_test(cli_plan_other_scene 2 ${CLI} plan "gen:rooms2d?rows=3&cols=3&seed=1" --model ${SMALL_MODEL} --start 2,2 --goal 18,18)
+add_exit_test(cli_plan_missing_roadmap 2 ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL} --roadmap /nonexistent.hntr --start 2,2 --goal 18,18)
+add_exit_test(cli_plan_bad_parameter 2 ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL} --start 2,2 --goal 18,18 --set samples=0)
+add_exit_test(cli_plan_zero_time 2 ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL} --start 2,2 --goal 18,18 --time-limit 0)
+add_test(NAME cli_bench_json COMMAND ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL} --queries 5 --time-limit 2
+         --planners HNTFields,HNTFields-mpc,RRTConnect,FMM --log ${CMAKE_CURRENT_BINARY_DIR}/bench.log --json)
+set_tests_properties(cli_bench_json PROPERTIES FIXTURES_REQUIRED small_model
+  PASS_REGULAR_EXPRESSION "\"planners\".*\"HNTFields\".*\"batched_time_per_query_s\".*\"length_ratio_fmm_mean\".*\"success_rate\": 1\\.0.*\"time_median_s\".*\"queries\": 5")
+add_exit_test(cli_bench_unknown_planner 2 ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL} --planners RRTConnect,Teleport)
+foreach(t cli_plan_start_in_collision cli_plan_other_scene cli_plan_missing_roadmap cli_plan_bad_parameter
+          cli_bench_unknown_planner)
+  set_tests_properties(${t} PROPERTIES FIXTURES_REQUIRED small_model)
+endforeach()
+add_test(NAME cli_train_validation COMMAND ${CLI} train ${TRAIN_ARGS} --validate-every 1 --out ${CMAKE_CURRENT_BINARY_DIR}/validated.hnt --json)
+set_tests_properties(cli_train_validation PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"validation\": \\[.*\"direction_agreement\".*\"epoch\": 1,.*\"median_rel_error\".*\"epoch\": 2,")
+# The linear TD speed trains from the CLI (its slope comes from the scene; it was refused before that was set).
+add_test(NAME cli_train_td_speed_linear COMMAND ${CLI} train ${TRAIN_ARGS} --td-speed linear --out ${CMAKE_CURRENT_BINARY_DIR}/linear.hnt --json)
+set_tests_properties(cli_train_td_speed_linear PROPERTIES PASS_REGULAR_EXPRESSION "\"final_loss\"")
+# A residual on the roadmap prior: trained, then planned with (the model file carries the prior).
+add_test(NAME cli_train_prior COMMAND ${CLI} train ${TRAIN_ARGS} --prior-epochs 1 --out ${CMAKE_CURRENT_BINARY_DIR}/residual.hnt --json)
+set_tests_properties(cli_train_prior PROPERTIES FIXTURES_SETUP residual_model
+  PASS_REGULAR_EXPRESSION "\"mode\": \"full\".*\"prior_epochs\": 1,.*\"prior_train_time_s\"")
+add_test(NAME cli_plan_prior COMMAND ${CLI} plan "gen:rooms2d?rows=2&cols=2&seed=1" --model ${CMAKE_CURRENT_BINARY_DIR}/residual.hnt
+         --start 2,2 --goal 17,17 --json)
+set_tests_properties(cli_plan_prior PROPERTIES FIXTURES_REQUIRED residual_model PASS_REGULAR_EXPRESSION "\"exact\": true")
+# PRM* optimises until the limit and ends just past it: a solution then is a success (time 0.59 s for 0.5 s).
+add_test(NAME cli_bench_anytime_planner_succeeds_at_the_limit COMMAND ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL}
+         --queries 1 --time-limit 0.5 --planners PRMstar --json)
+set_tests_properties(cli_bench_anytime_planner_succeeds_at_the_limit PROPERTIES FIXTURES_REQUIRED small_model
+  PASS_REGULAR_EXPRESSION "\"PRMstar\": {[^}]*\"success_rate\": 1.0")
+add_test(NAME cli_bench_extra_model COMMAND ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL} --extra-model again=${SMALL_MODEL}
+         --queries 2 --time-limit 2 --planners HNTFields,HNTFields-mpc@again --json)
+set_tests_properties(cli_bench_extra_model PROPERTIES FIXTURES_REQUIRED small_model
+  PASS_REGULAR_EXPRESSION "\"HNTFields-mpc@again\"")
+# Without --objective time the bench sets no objective, so LazyPRM stops at its first solution (with one it
+# optimised until the limit and failed every query).
+add_test(NAME cli_bench_lazyprm_stops_at_its_first_solution COMMAND ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL}
+         --queries 2 --time-limit 5 --planners LazyPRM --json)
+set_tests_properties(cli_bench_lazyprm_stops_at_its_first_solution PROPERTIES FIXTURES_REQUIRED small_model
+  PASS_REGULAR_EXPRESSION "\"LazyPRM\": {[^}]*\"success_rate\": 1\.0")
+# BIT* and AIT* minimising travel time, with and without the field in their heuristics.
+add_test(NAME cli_bench_informed_time COMMAND ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL} --objective time
+         --queries 2 --time-limit 0.3 --planners BITstar,BITstar-learned,AITstar,AITstar-learned,FMM --json)
+set_tests_properties(cli_bench_informed_time PROPERTIES FIXTURES_REQUIRED small_model
+  PASS_REGULAR_EXPRESSION "\"objective\": \"time\".*\"AITstar\": {[^{]*\"cost_ratio_fmm_mean\": [0-9][^,]*,[^,]*\"first_solution_median_s\": [0-9].*\"AITstar-learned\".*\"BITstar-learned\"")
+add_exit_test(cli_bench_learned_needs_time 2 ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL} --planners BITstar-learned)
+set_tests_properties(cli_bench_learned_needs_time PROPERTIES FIXTURES_REQUIRED small_model)
+add_exit_test(cli_bench_unknown_model_label 2 ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL} --planners HNTFields-mpc@nothing)
+set_tests_properties(cli_bench_unknown_model_label PROPERTIES FIXTURES_REQUIRED small_model)
+
+# ---- arms (URDF robots in joint space) -----------------------------------------------------------
+set(ROBOTS ${PROJECT_SOURCE_DIR}/data/robots)
+set(ARM ${ROBOTS}/planar3_scene.yaml --robot ${ROBOTS}/planar3.urdf)
+set(ARM_MODEL ${CMAKE_CURRENT_BINARY_DIR}/arm.hnt)
+add_test(NAME cli_arm_info COMMAND ${CLI} info ${ARM} --json)
+set_tests_properties(cli_arm_info PROPERTIES PASS_REGULAR_EXPRESSION "\"dimension\": 3.*\"robot\": \"URDF robot 'planar3'")
+add_test(NAME cli_arm_train COMMAND ${CLI} train ${ARM} --nodes 300 --pairs 4000 --epochs 5 --width 32 --blocks 2
+                                    --out ${ARM_MODEL} --json)
+set_tests_properties(cli_arm_train PROPERTIES FIXTURES_SETUP arm_model PASS_REGULAR_EXPRESSION "\"roadmap_nodes\"")
+add_test(NAME cli_arm_plan_request COMMAND ${CLI} plan ${ARM} --model ${ARM_MODEL} --request ${ROBOTS}/planar3_request.yaml --json)
+set_tests_properties(cli_arm_plan_request PROPERTIES FIXTURES_REQUIRED arm_model
+  PASS_REGULAR_EXPRESSION "\"exact\": true.*\"solved\": true")
+add_test(NAME cli_arm_bench_request COMMAND ${CLI} bench ${ARM} --model ${ARM_MODEL} --request ${ROBOTS}/planar3_request.yaml
+                                            --planners HNTFields,RRTConnect --json)
+set_tests_properties(cli_arm_bench_request PROPERTIES FIXTURES_REQUIRED arm_model
+  PASS_REGULAR_EXPRESSION "\"HNTFields\": {.*\"success_rate\": 1.0")
+add_exit_test(cli_arm_plan_in_collision 2 ${CLI} plan ${ARM} --model ${ARM_MODEL} --start 1.57,0,0 --goal 0.6,0.4,0.4)
+# Three joints: the picture is a slice of the C-space at the goal's third joint.
+add_exit_test(cli_arm_plan_png 0 ${CLI} plan ${ARM} --model ${ARM_MODEL} --request ${ROBOTS}/planar3_request.yaml
+              --png ${CMAKE_CURRENT_BINARY_DIR}/arm.png)
+set_tests_properties(cli_arm_plan_png PROPERTIES FIXTURES_REQUIRED arm_model)
+add_exit_test(cli_arm_missing_urdf 2 ${CLI} info ${ROBOTS}/planar3_scene.yaml --robot /nonexistent.urdf)
+add_exit_test(cli_arm_request_without_robot 2 ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL} --request ${ROBOTS}/planar3_request.yaml)
+add_exit_test(cli_arm_bad_scene 2 ${CLI} info ${ROBOTS}/planar3.urdf --robot ${ROBOTS}/planar3.urdf)
+
+# ---- what people read: suggestions for typos, progress in logs, scene fingerprints -----------------
+# Passes when the command exits 2 and its output matches the pattern.
+function(add_refusal_test name pattern)
+  add_test(NAME ${name} COMMAND sh -c "out=$(\"$0\" \"$@\" 2>&1); test $? -eq 2 && printf '%s' \"$out\" | grep -q -- \"${pattern}\"" ${ARGN})
+endfunction()
+add_refusal_test(cli_mistyped_subcommand "did you mean 'plan'" ${CLI} plna)
+add_refusal_test(cli_mistyped_option "did you mean '--json'" ${CLI} info ${DATA}/empty10.json --jsn)
+add_refusal_test(cli_mistyped_set_name "did you mean 'samples'" ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL}
+                 --start 2,2 --goal 18,18 --set sampels=4)
+# Same bounds, other doors: the model's fingerprint names another scene.
+add_refusal_test(cli_plan_model_of_another_scene "trained on scene" ${CLI} plan "gen:rooms2d?rows=2&cols=2&seed=2"
+                 --model ${SMALL_MODEL} --start 2,2 --goal 17,17)
+add_refusal_test(cli_eval_model_of_another_scene "trained on scene" ${CLI} eval "gen:rooms2d?rows=2&cols=2&seed=2"
+                 --model ${SMALL_MODEL})
+set_tests_properties(cli_mistyped_set_name cli_plan_model_of_another_scene cli_eval_model_of_another_scene
+                     PROPERTIES FIXTURES_REQUIRED small_model)
+# stderr is not a terminal under ctest: progress comes as plain lines, the last at 100 %.
+add_test(NAME cli_train_progress_lines COMMAND ${CLI} train ${TRAIN_ARGS} --out ${CMAKE_CURRENT_BINARY_DIR}/progress.hnt)
+set_tests_properties(cli_train_progress_lines PROPERTIES PASS_REGULAR_EXPRESSION "train \\(full\\): 100% ")
+# Two rooms with no door: bench draws every query inside one of them (the others would fail every planner).
+add_test(NAME cli_train_split COMMAND ${CLI} train ${DATA}/split.map --pairs 2000 --nodes 500 --epochs 1 --batch 500
+         --width 8 --blocks 1 --out ${CMAKE_CURRENT_BINARY_DIR}/split.hnt)
+set_tests_properties(cli_train_split PROPERTIES FIXTURES_SETUP split_model)
+add_test(NAME cli_bench_draws_queries_within_one_component COMMAND ${CLI} bench ${DATA}/split.map
+         --model ${CMAKE_CURRENT_BINARY_DIR}/split.hnt --queries 10 --planners FMM --json)
+set_tests_properties(cli_bench_draws_queries_within_one_component PROPERTIES FIXTURES_REQUIRED split_model
+  PASS_REGULAR_EXPRESSION "\"dropped_queries\": [1-9].*\"success_rate\": 1\\.0")
+# An output never overwrites an input: the scene, the model, or the roadmap beside it.
+configure_file(${DATA}/empty10.json ${CMAKE_CURRENT_BINARY_DIR}/victim.json COPYONLY)
+add_refusal_test(cli_png_would_overwrite_the_scene "would overwrite the input scene" ${CLI} fmm
+                 ${CMAKE_CURRENT_BINARY_DIR}/victim.json --goal 1,1 --png ${CMAKE_CURRENT_BINARY_DIR}/victim.json)
+add_refusal_test(cli_png_would_overwrite_the_roadmap "would overwrite the input --model" ${CLI} plan ${SMALL_SCENE}
+                 --model ${SMALL_MODEL} --start 2,2 --goal 18,18 --png ${CMAKE_CURRENT_BINARY_DIR}/small.hntr)
+add_refusal_test(cli_log_would_overwrite_the_model "would overwrite the input --model" ${CLI} bench ${SMALL_SCENE}
+                 --model ${SMALL_MODEL} --queries 1 --planners FMM --log ${SMALL_MODEL})
+set_tests_properties(cli_png_would_overwrite_the_roadmap cli_log_would_overwrite_the_model PROPERTIES
+                     FIXTURES_REQUIRED small_model)
+add_refusal_test(cli_model_is_a_directory "is not a regular file" ${CLI} eval ${SMALL_SCENE} --model ${CMAKE_CURRENT_BINARY_DIR})
+add_refusal_test(cli_time_limit_nan "not a number of seconds" ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL}
+                 --start 2,2 --goal 18,18 --time-limit nan)
+add_refusal_test(cli_time_limit_huge "not a number of seconds" ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL}
+                 --planners FMM --time-limit 1e308)
+add_refusal_test(cli_demo_out_is_a_file "is a file, not a folder" ${CLI} demo --out ${CMAKE_CURRENT_BINARY_DIR}/victim.json)
+set_tests_properties(cli_time_limit_nan cli_time_limit_huge PROPERTIES FIXTURES_REQUIRED small_model)
+add_refusal_test(cli_set_nan "value out of range or malformed" ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL}
+                 --start 2,2 --goal 18,18 --set step=nan)
+set_tests_properties(cli_set_nan PROPERTIES FIXTURES_REQUIRED small_model)
+add_refusal_test(cli_train_width_too_big "exceed the limit" ${CLI} train ${SMALL_SCENE} --width 2048 --blocks 32
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_refusal_test(cli_extra_model_without_label "expected LABEL=PATH" ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL}
+                 --planners FMM --extra-model nolabel)
+set_tests_properties(cli_extra_model_without_label PROPERTIES FIXTURES_REQUIRED small_model)
+# A path that is not UTF-8 is printed with a replacement character, not refused as an internal error.
+add_test(NAME cli_json_non_utf8_path COMMAND sh -c "d=\"$1/bad$(printf '\\377')\"; mkdir -p \"$d\" && \"$0\" train \"$2\" --pairs 2000 --nodes 300 --epochs 1 --batch 500 --width 8 --out \"$d/m.hnt\" --json"
+         ${CLI} ${CMAKE_CURRENT_BINARY_DIR} ${SMALL_SCENE})
+set_tests_properties(cli_json_non_utf8_path PROPERTIES PASS_REGULAR_EXPRESSION "\"out\": \"[^\"]*bad")
+set_tests_properties(cli_arm_train PROPERTIES LABELS slow)

@@ -1,0 +1,63 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "TestUtil.h"
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/util/AtomicFile.h"
+
+using namespace ompl_hnt;
+
+namespace
+{
+    std::string contents(const std::string& path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+
+    std::size_t filesIn(const std::filesystem::path& dir)
+    {
+        return static_cast<std::size_t>(
+            std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()));
+    }
+}  // namespace
+
+TEST(AtomicFile, ReplacesTheFileOnlyWhenTheWriterSucceeds)
+{
+    test::TempDir dir;
+    const std::string path = dir.file("out.txt", "old");
+    writeStreamAtomically(path, [](std::ostream& out) { out << "new"; });
+    EXPECT_EQ(contents(path), "new");
+
+    EXPECT_THROW(writeStreamAtomically(path,
+                                       [](std::ostream& out)
+                                       {
+                                           out << "half";
+                                           throw std::runtime_error("writer failed");
+                                       }),
+                 std::exception);
+    EXPECT_EQ(contents(path), "new");
+    EXPECT_EQ(filesIn(dir.root()), 1u) << "the temporary file is removed";
+
+    writeFileAtomically(path, [](const std::string& temp) { std::ofstream(temp) << "by path"; });
+    EXPECT_EQ(contents(path), "by path");
+    EXPECT_EQ(filesIn(dir.root()), 1u);
+}
+
+TEST(AtomicFile, AMissingDirectoryIsAFileErrorNamingThePath)
+{
+    test::TempDir dir;
+    const std::string path = dir.path("no/such/dir/out.txt");
+    try
+    {
+        writeStreamAtomically(path, [](std::ostream& out) { out << "x"; });
+        FAIL() << "wrote into a missing directory";
+    }
+    catch (const FileError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("out.txt"), std::string::npos) << e.what();
+    }
+}
