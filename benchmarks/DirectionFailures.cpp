@@ -12,6 +12,7 @@
 #include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/train/Evaluation.h"
 #include "ompl_hnt/util/AtomicFile.h"
+#include "ompl_hnt/util/Statistics.h"
 
 using namespace ompl_hnt;
 
@@ -81,14 +82,6 @@ namespace
                 agree += p.cosine > 0.9;
             }
         return {{"pairs", n}, {"direction_agreement", n ? double(agree) / double(n) : 0.0}};
-    }
-
-    double median(std::vector<double> v)
-    {
-        if (v.empty())
-            return 0;
-        std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-        return v[v.size() / 2];
     }
 
     nlohmann::json summary(const std::string& label, const std::vector<PairRecord>& all)

@@ -22,6 +22,7 @@
 #include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/util/AtomicFile.h"
 #include "ompl_hnt/util/Parse.h"
+#include "ompl_hnt/util/Statistics.h"
 
 using namespace ompl_hnt;
 namespace ob = ompl::base;
@@ -42,12 +43,6 @@ namespace
         const auto start = std::chrono::steady_clock::now();
         f();
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    }
-
-    double median(std::vector<double> v)
-    {
-        std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-        return v[v.size() / 2];
     }
 
     // \e paper: the same pairs with the paper's lower bound (graph time not divided by the stretch).

@@ -17,6 +17,7 @@
 #include "ompl_hnt/scene/FreeStateSampler.h"
 #include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/util/AtomicFile.h"
+#include "ompl_hnt/util/Statistics.h"
 
 using namespace ompl_hnt;
 using Clock = std::chrono::steady_clock;
@@ -61,8 +62,7 @@ namespace
             ss.solve(10.0);
             times.push_back(ss.getLastPlanComputationTime());
         }
-        std::sort(times.begin(), times.end());
-        return times[times.size() / 2];
+        return median(times);
     }
 
     nlohmann::json measure(const std::string& spec)

@@ -1,9 +1,9 @@
 #include "ompl_hnt/scene/SceneLoader.h"
 
 #include "ompl_hnt/Error.h"
+#include "ompl_hnt/robot/UrdfRobot.h"
 #include "ompl_hnt/scene/Generators.h"
 #include "ompl_hnt/scene/PlanningSceneFile.h"
-#include "ompl_hnt/robot/UrdfRobot.h"
 
 namespace ompl_hnt
 {

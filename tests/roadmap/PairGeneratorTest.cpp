@@ -54,7 +54,8 @@ TEST(PairGenerator, BoundsHoldAgainstFastMarching)
     }
     EXPECT_GE(upperOk, 99);  // a real path: never (beyond FMM's own error) below the optimum
     // Graph times overestimate, so the paper's bound (d_G less the joins) is often above the optimum;
-    // shrunk by the stretch it holds nearly always (benchmarks/results/roadmap/roadmap.md has both per scene).
+    // shrunk by the stretch it holds nearly always (benchmarks/results/roadmap/roadmap.md has both per
+    // scene).
     EXPECT_GE(lowerOk, 95);
     EXPECT_LT(unshrunkOk, lowerOk - 10);
     RecordProperty("lower_bound_holds", lowerOk);
