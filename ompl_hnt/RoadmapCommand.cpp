@@ -50,7 +50,8 @@ namespace ompl_hnt::cli
                                    {"samples", s.samples},
                                    {"budget_reached", s.budgetReached},
                                    {"bridges", s.bridges},
-                                   {"bridge_samples", s.bridgeSamples}};
+                                   {"bridge_samples", s.bridgeSamples},
+                                   {"bridge_budget_reached", s.bridgeBudgetReached}};
                 if (!o.out.empty())
                     out["out"] = o.out;
                 std::cout << jsonText(out) << "\n";
@@ -63,8 +64,11 @@ namespace ompl_hnt::cli
             std::printf("coverage    %.4f of free space inside a sphere\n", coverage);
             std::printf("build       %.3f s, %zu samples\n", s.seconds, s.samples);
             if (s.bridgeSamples)
-                std::printf("bridges     %zu narrow nodes joining components (%zu more samples)\n", s.bridges,
-                            s.bridgeSamples);
+                std::printf("bridges     %zu narrow nodes joining components (%zu more samples)%s\n",
+                            s.bridges, s.bridgeSamples,
+                            s.bridgeBudgetReached ? ", stopped at the budget of exact segment checks "
+                                                    "(a fragmented scene)"
+                                                  : "");
             if (!o.out.empty())
                 std::printf("saved       %s\n", o.out.c_str());
             if (!o.png.empty())

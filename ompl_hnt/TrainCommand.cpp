@@ -107,7 +107,9 @@ namespace ompl_hnt::cli
         cmd->add_option("--time-budget", o->pipeline.trainer.timeBudget,
                         "Stop after this many seconds (0: none)")
             ->capture_default_str();
-        cmd->add_option("--threads", o->pipeline.trainer.threads, "Threads (0: all)")->capture_default_str();
+        cmd->add_option("--threads", o->pipeline.trainer.threads, "Threads (0: all)")
+            ->check(CLI::Range(0, 1024))
+            ->capture_default_str();
         cmd->add_option("--seed", o->pipeline.trainer.seed, "Seed of roadmap, pairs, weights and batches")
             ->capture_default_str();
         cmd->add_option("--width", o->pipeline.architecture.frequencies,

@@ -44,3 +44,9 @@ add_test(NAME install_and_find_package
 set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 900 LABELS slow)
 
 add_subdirectory(cli)
+
+# ---- planners sharing one field, roadmap and scene across threads (also run under ThreadSanitizer) ----
+add_executable(ompl_hnt_concurrency_test ompl/ConcurrentPlanningTest.cpp)
+target_compile_options(ompl_hnt_concurrency_test PRIVATE ${OMPL_HNT_WARNINGS})
+target_link_libraries(ompl_hnt_concurrency_test PRIVATE ompl_hnt GTest::gtest_main)
+gtest_discover_tests(ompl_hnt_concurrency_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS concurrency)

@@ -10,8 +10,8 @@ namespace ompl_hnt
     namespace
     {
         constexpr char kMagic[9] = "HNTMODL1";
-        constexpr std::uint32_t kVersion =
-            3;  // 2 adds the prior section (before the weights), 3 the scene's fingerprint
+        // 2 adds the prior section (before the weights), 3 the scene's fingerprint, 4 the roadmap's.
+        constexpr std::uint32_t kVersion = 4;
 
         void putArchitecture(BinaryWriter& w, const nn::Architecture& a)
         {
@@ -128,6 +128,7 @@ namespace ompl_hnt
         w.put(epochs);
         w.put(trainSeconds);
         w.put(sceneFingerprint);
+        w.put(roadmapFingerprint);
         // The prior comes first: the network is built on it.
         w.put<std::uint32_t>(prior ? 1 : 0);
         if (prior)
@@ -169,6 +170,8 @@ namespace ompl_hnt
         m.trainSeconds = r.get<double>();
         if (r.version() >= 3)
             m.sceneFingerprint = r.get<std::uint64_t>();
+        if (r.version() >= 4)
+            m.roadmapFingerprint = r.get<std::uint64_t>();
         if (r.version() >= 2 && r.get<std::uint32_t>() != 0)
             m.prior =
                 std::make_shared<const nn::TimeNetwork<float>>(getNetwork(r, getArchitecture(r), nullptr));

@@ -146,6 +146,8 @@ namespace ompl_hnt
         auto speed = std::make_shared<const SpeedField>(
             std::shared_ptr<const Scene>(si_->getStateValidityChecker(), scene()), m.dMin, m.dMax);
         roadmap_ = SphereRoadmap::load(path, speed);
+        if (roadmapPath_.empty())
+            checkRoadmapBelongsToModel(m, modelPath_, *roadmap_, path);
     }
 
     void HNTFields::checkModelMatchesSpace() const

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "ompl_hnt/Error.h"
+
 namespace ompl_hnt
 {
     SphereIndex::SphereIndex(const Bounds& bounds, int cellsPerSide)
@@ -35,6 +37,8 @@ namespace ompl_hnt
 
     void SphereIndex::insert(std::uint32_t id, const Eigen::Ref<const Eigen::VectorXd>& center, double radius)
     {
+        if (!(radius >= 0) || !std::isfinite(radius) || !center.allFinite())
+            throw ArgumentError("sphere index: a sphere needs a finite centre and a finite radius >= 0");
         if (id >= radii_.size())
         {
             radii_.resize(id + 1, 0.0);

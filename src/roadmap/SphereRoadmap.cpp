@@ -8,6 +8,7 @@
 #include "SphereRoadmapGraph.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/scene/FreeStateSampler.h"
+#include "ompl_hnt/util/Fingerprint.h"
 
 namespace ompl_hnt
 {
@@ -117,6 +118,17 @@ namespace ompl_hnt
             nodes.push_back(previous[nodes.back()]);
         std::reverse(nodes.begin(), nodes.end());
         return nodes;
+    }
+
+    std::uint64_t SphereRoadmap::fingerprint() const
+    {
+        Fingerprint f;
+        f.add<std::uint64_t>(dimension()).add<std::uint64_t>(size());
+        f.addBytes(centers_.data(), sizeof(double) * static_cast<std::size_t>(centers_.size()));
+        f.addBytes(radii_.data(), sizeof(double) * static_cast<std::size_t>(radii_.size()));
+        for (const Edge& e : edges_)
+            f.add(e.a).add(e.b).add(e.time);
+        return f.value();
     }
 
     double SphereRoadmap::coverage(std::size_t samples, std::uint64_t seed) const

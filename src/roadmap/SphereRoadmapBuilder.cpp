@@ -76,6 +76,9 @@ namespace ompl_hnt
         const auto start = std::chrono::steady_clock::now();
         const Scene& scene = field->scene();
         const double minRadius = options.minRadiusRelative * scene.bounds().maxExtent();
+        // A ball as wide as the bounds' diagonal already holds all of them: in open space (no obstacle near,
+        // clearance infinite) one node covers everything instead of every draw becoming an unindexable node.
+        const double maxRadius = scene.bounds().extents().norm();
         FreeStateSampler draws(field->scenePtr(), options.seed);
         SphereIndex index(scene.bounds(), sphereIndexCells(scene.dimension()));
         std::vector<Eigen::VectorXd> centers;
@@ -99,7 +102,7 @@ namespace ompl_hnt
                 if (!(clearance[i] > 0))
                     continue;
                 ++free;
-                const double r = scene.robot().freeRadius(clearance[i]);
+                const double r = std::min(scene.robot().freeRadius(clearance[i]), maxRadius);
                 if (index.contains(batch[i]))
                     ++stats.covered, ++run;
                 else if (r < minRadius)
@@ -235,17 +238,33 @@ namespace ompl_hnt
         std::vector<Eigen::VectorXd> batch(kBatch);
         std::vector<double> clearance(kBatch);
         std::vector<std::uint32_t> near;
+        // Most segments from a narrow draw are blocked: a colliding point inside one proves it in one query,
+        // where sphere tracing would creep up to the wall in many small steps.
+        auto blockedInside = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& c)
+        {
+            for (const double s : {0.5, 0.25, 0.75})
+                if (!(scene.clearance(q + s * (c - q)) > 0))
+                    return true;
+            return false;
+        };
+        // Exact checks cost up to hundreds of clearance queries each; in a fragmented scene (thousands of
+        // components, most draws narrow) they would run for minutes, so there are at most as many as the main
+        // phase had draws.
+        std::size_t traces = 0;
         auto visible = [&](const Eigen::VectorXd& q, const std::function<bool(std::uint32_t)>& wanted)
         {
             for (const std::uint32_t j : near)
             {
-                const double t = wanted(j) ? field_->freeSegmentTime(q, centers_.col(j)) : kInf;
+                const Eigen::VectorXd c = centers_.col(j);
+                const bool tried = wanted(j) && !blockedInside(q, c);
+                traces += tried;
+                const double t = tried ? field_->freeSegmentTime(q, c) : kInf;
                 if (std::isfinite(t))
                     return std::optional<std::pair<std::uint32_t, double>>({j, t});
             }
             return std::optional<std::pair<std::uint32_t, double>>();
         };
-        while (stats.bridgeSamples < budget && stats.bridges < kMaxBridges)
+        while (stats.bridgeSamples < budget && stats.bridges < kMaxBridges && !stats.bridgeBudgetReached)
         {
             for (auto& q : batch)
                 q = draws.uniform();
@@ -254,6 +273,11 @@ namespace ompl_hnt
                 clearance[i] = scene.clearance(batch[i]);
             for (std::size_t i = 0; i < kBatch; ++i)
             {
+                if (traces >= stats.samples)
+                {
+                    stats.bridgeBudgetReached = true;
+                    break;
+                }
                 ++stats.bridgeSamples;
                 const Eigen::VectorXd& q = batch[i];
                 // Wide free draws were the main phase's business; narrow ones inside a sphere are joined.

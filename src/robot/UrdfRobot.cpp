@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <mutex>
 
 #include "UrdfModel.h"
 #include "ompl_hnt/util/Fingerprint.h"
@@ -39,19 +40,54 @@ namespace ompl_hnt
                 f.add(joint).add(position);
             return f.add(o.selfCollision).add(o.disableDefaultCollisions).value();
         }
+
+        /** \brief Collects urdfdom's error messages while it parses, instead of printing them. */
+        class UrdfMessages : public console_bridge::OutputHandler
+        {
+          public:
+            void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override
+            {
+                if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
+                    errors.push_back(text);
+            }
+            std::vector<std::string> errors;
+        };
+
+        /** \brief The parsed URDF. urdfdom drops a collision element it cannot read (a NaN radius, a
+           malformed origin) and carries on with a smaller robot; that is refused here, with urdfdom's own
+           words. */
+        urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& path)
+        {
+            static std::mutex consoleHandler;  // console_bridge's handler is global
+            UrdfMessages messages;
+            urdf::ModelInterfaceSharedPtr urdf;
+            {
+                std::lock_guard<std::mutex> lock(consoleHandler);
+                console_bridge::useOutputHandler(&messages);
+                urdf = urdf::parseURDFFile(path);
+                console_bridge::restorePreviousOutputHandler();
+            }
+            std::string said;
+            bool droppedCollision = false;
+            for (const std::string& e : messages.errors)
+            {
+                said += (said.empty() ? "" : "; ") + e;
+                droppedCollision = droppedCollision || e.find("collision") != std::string::npos;
+            }
+            if (!urdf || !urdf->getRoot())
+                throw FileError(path,
+                                "not a valid URDF (urdfdom: " + (said.empty() ? "no root link" : said) + ")");
+            if (droppedCollision)
+                throw FileError(path, "a collision element cannot be read (urdfdom: " + said + ")");
+            return urdf;
+        }
     }  // namespace
 
     UrdfRobot::UrdfRobot(const UrdfRobotOptions& o) : model_(std::make_unique<Model>())
     {
         if (!std::filesystem::is_regular_file(o.urdf))
             throw FileError(o.urdf, "URDF file not found");
-        // urdfdom warns on stderr about visual-only details (undefined materials); errors still show.
-        const auto level = console_bridge::getLogLevel();
-        console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_ERROR);
-        const auto urdf = urdf::parseURDFFile(o.urdf);
-        console_bridge::setLogLevel(level);
-        if (!urdf || !urdf->getRoot())
-            throw FileError(o.urdf, "not a valid URDF (urdfdom could not parse it)");
+        const auto urdf = parseUrdf(o.urdf);
         Model& m = *model_;
         m.name = urdf->getName();
         m.bodies = readBodies(*urdf->getRoot(), o.urdf);
@@ -68,13 +104,13 @@ namespace ompl_hnt
             std::tie(lo[i], hi[i]) = jointLimits(*urdf, b, o.urdf);
         }
         m.bounds = Bounds(lo, hi);
-        for (const auto& [name, value] : o.fixedPositions)
+        for (const auto& fixed : o.fixedPositions)
         {
             auto it = std::find_if(m.bodies.begin(), m.bodies.end(),
-                                   [&](const Body& b) { return b.joint == name; });
+                                   [&](const Body& b) { return b.joint == fixed.first; });
             if (it == m.bodies.end() || it->kind == JointKind::Fixed)
-                fail(o.urdf, "fixed position for unknown or fixed joint '" + name + "'");
-            it->value = value;
+                fail(o.urdf, "fixed position for unknown or fixed joint '" + fixed.first + "'");
+            it->value = fixed.second;
         }
         for (Body& b : m.bodies)
         {

@@ -34,7 +34,8 @@ namespace ompl_hnt
           public:
             explicit Reader(std::string path) : path_(std::move(path)) {}
 
-            const YAML::Node& need(const YAML::Node& node, const std::string& what) const
+            /** A copy (a YAML::Node is a handle): callers pass temporaries such as root["a"]["b"]. */
+            YAML::Node need(const YAML::Node& node, const std::string& what) const
             {
                 if (!node)
                     throw FileError(path_, "missing " + what);

@@ -33,18 +33,35 @@ namespace ompl_hnt
         checkModelFitsScene(m, *scene, modelPath, options.allowOtherScene);
         out.scene = std::move(scene);
         out.speed = std::make_shared<const SpeedField>(out.scene, m.dMin, m.dMax);
-        if (options.loadRoadmap)
-            out.roadmap = SphereRoadmap::load(
-                options.roadmapPath.empty() ? TimeFieldModel::roadmapPathFor(modelPath) : options.roadmapPath,
-                out.speed);
+        if (!options.loadRoadmap)
+            return out;
+        if (!options.roadmapPath.empty())  // the user's choice of roadmap
+            out.roadmap = SphereRoadmap::load(options.roadmapPath, out.speed);
+        else
+        {
+            const std::string beside = TimeFieldModel::roadmapPathFor(modelPath);
+            out.roadmap = SphereRoadmap::load(beside, out.speed);
+            checkRoadmapBelongsToModel(m, modelPath, *out.roadmap, beside);
+        }
         return out;
+    }
+
+    void checkRoadmapBelongsToModel(const TimeFieldModel& model, const std::string& modelPath,
+                                    const SphereRoadmap& roadmap, const std::string& roadmapPath)
+    {
+        if (model.roadmapFingerprint != 0 && model.roadmapFingerprint != roadmap.fingerprint())
+            throw FileError(roadmapPath, "is not the roadmap saved with model '" + modelPath +
+                                             "' (a save was interrupted, or the file was replaced): train "
+                                             "again, or name a roadmap explicitly");
     }
 
     void saveModel(const TrainedField& trained, const std::string& modelPath)
     {
         if (!trained.roadmap)
             throw ArgumentError("saveModel: the trained field has no roadmap");
-        trained.model.save(modelPath);
         trained.roadmap->save(TimeFieldModel::roadmapPathFor(modelPath));
+        TimeFieldModel model = trained.model;
+        model.roadmapFingerprint = trained.roadmap->fingerprint();
+        model.save(modelPath);
     }
 }  // namespace ompl_hnt

@@ -45,8 +45,17 @@ namespace ompl_hnt
                                 std::to_string(weightAverage));
         if (!(boundsFirst >= 0) || !(boundsFirst < 1))
             throw ArgumentError("trainer: the bounds-first share of epochs must be in [0, 1)");
-        if (!(weightDecay >= 0) || !(timeBudget >= 0) || !(divergenceFactor > 1) || threads < 0)
-            throw ArgumentError("trainer: weight decay and time budget must be >= 0, divergence factor > 1");
+        if (!(weightDecay >= 0))
+            throw ArgumentError("trainer: the weight decay must be >= 0, got " + std::to_string(weightDecay));
+        if (!(timeBudget >= 0))
+            throw ArgumentError("trainer: the time budget must be >= 0 seconds, got " +
+                                std::to_string(timeBudget));
+        if (!(divergenceFactor > 1))
+            throw ArgumentError("trainer: the divergence factor must be > 1, got " +
+                                std::to_string(divergenceFactor));
+        if (threads < 0)
+            throw ArgumentError("trainer: the thread count must be >= 0 (0: all), got " +
+                                std::to_string(threads));
         weights.check();
     }
 

@@ -97,6 +97,8 @@ namespace ompl_hnt
     {
         if (size > payload_.size() - offset_)
             fail("unexpected end of data");
+        if (size == 0)  // data may be null (an empty vector's)
+            return;
         std::memcpy(data, payload_.data() + offset_, size);
         offset_ += size;
     }

@@ -5,9 +5,13 @@ set(CLI $<TARGET_FILE:ompl-hnt>)
 set(DATA ${PROJECT_SOURCE_DIR}/tests/data)
 set(SHARED ${PROJECT_SOURCE_DIR}/../shared/data/movingai_hog2)
 
-# Runs a command and passes only when it exits with the given code.
+# Runs a command and passes only when it exits with the given code. Exit 2 (bad input) carries the label
+# bad_input: scripts/bad-input-table lists those tests in docs/BAD_INPUT.md.
 function(add_exit_test name code)
   add_test(NAME ${name} COMMAND sh -c "\"$0\" \"$@\" >/dev/null 2>&1; test $? -eq ${code}" ${ARGN})
+  if(code EQUAL 2)
+    set_tests_properties(${name} PROPERTIES LABELS bad_input)
+  endif()
 endfunction()
 
 add_test(NAME cli_help COMMAND ${CLI} --help)
@@ -166,6 +170,7 @@ add_exit_test(cli_arm_bad_scene 2 ${CLI} info ${ROBOTS}/planar3.urdf --robot ${R
 # Passes when the command exits 2 and its output matches the pattern.
 function(add_refusal_test name pattern)
   add_test(NAME ${name} COMMAND sh -c "out=$(\"$0\" \"$@\" 2>&1); test $? -eq 2 && printf '%s' \"$out\" | grep -q -- \"${pattern}\"" ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS bad_input)
 endfunction()
 add_refusal_test(cli_mistyped_subcommand "did you mean 'plan'" ${CLI} plna)
 add_refusal_test(cli_mistyped_option "did you mean '--json'" ${CLI} info ${DATA}/empty10.json --jsn)
@@ -210,6 +215,8 @@ add_refusal_test(cli_set_nan "value out of range or malformed" ${CLI} plan ${SMA
                  --start 2,2 --goal 18,18 --set step=nan)
 set_tests_properties(cli_set_nan PROPERTIES FIXTURES_REQUIRED small_model)
 add_refusal_test(cli_train_width_too_big "exceed the limit" ${CLI} train ${SMALL_SCENE} --width 2048 --blocks 32
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_refusal_test(cli_train_negative_threads "--threads: Value -1 not in range" ${CLI} train ${TRAIN_ARGS} --threads -1
                  --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
 add_refusal_test(cli_extra_model_without_label "expected LABEL=PATH" ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL}
                  --planners FMM --extra-model nolabel)

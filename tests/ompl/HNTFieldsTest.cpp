@@ -557,6 +557,41 @@ TEST(ModelFiles, LoadModelLoadsFieldRoadmapAndSpeedAndChecksTheScene)
     EXPECT_THROW(loadModel(loadScene("gen:rooms2d?rows=3&cols=3&seed=1"), model, allow), FileError);
 }
 
+TEST(ModelFiles, ARoadmapThatWasNotSavedWithTheModelIsRefusedUnlessNamed)
+{
+    // What a kill between the two renames of a save leaves: the model beside another roadmap of its scene.
+    const Trained& t = Trained::get();
+    test::TempDir dir;
+    const std::string model = savedModel(dir);
+    SphereRoadmapOptions reseeded;
+    reseeded.seed = 2;
+    const auto stranger = SphereRoadmap::build(t.speed, reseeded);
+    ASSERT_NE(stranger->fingerprint(), t.roadmap->fingerprint());
+    stranger->save(dir.path("m.hntr"));
+    try
+    {
+        loadModel(t.scene, model);
+        ADD_FAILURE() << "a roadmap that is not the model's loaded";
+    }
+    catch (const FileError& e)
+    {
+        EXPECT_EQ(e.path(), dir.path("m.hntr"));
+        EXPECT_NE(std::string(e.what()).find("is not the roadmap saved with model"), std::string::npos);
+    }
+    auto fromFile = std::make_shared<HNTFields>(makeSpaceInformation(t.scene));
+    fromFile->setModelPath(model);
+    EXPECT_TRUE(mentions(setupErrorOf(fromFile), "is not the roadmap saved with model"));
+    EXPECT_THROW(fromFile->rethrowSetupError(), FileError);
+    // Named explicitly, another roadmap of the scene is the user's choice.
+    stranger->save(dir.path("chosen.hntr"));
+    ModelLoadOptions named;
+    named.roadmapPath = dir.path("chosen.hntr");
+    EXPECT_EQ(loadModel(t.scene, model, named).roadmap->fingerprint(), stranger->fingerprint());
+    // Saving again pairs them again.
+    savedModel(dir);
+    EXPECT_EQ(loadModel(t.scene, model).roadmap->fingerprint(), t.roadmap->fingerprint());
+}
+
 TEST(HNTFields, AnAllocatorMakesAPlannerFromTheModelFile)
 {
     const Trained& t = Trained::get();
@@ -688,6 +723,7 @@ TEST(TravelTimeObjective, BITstarWithTheLearnedHeuristicSolvesRepeatedQueries)
     auto bit = std::make_shared<og::BITstar>(si);
     bit->setPruning(
         false);  // as ompl-hnt bench runs BITstar-learned: pruning on an overestimate crashes 1.5.2
+    bit->setStopOnSolnImprovement(true);  // the first solution answers the query (sanitizer builds are slow)
     ss.setPlanner(bit);
     FreeStateSampler sampler(t.scene, 2, t.speed->dMin());
     for (int query = 0; query < 3; ++query)
@@ -697,7 +733,7 @@ TEST(TravelTimeObjective, BITstarWithTheLearnedHeuristicSolvesRepeatedQueries)
         vectorToState(sampler.sample(), s.get());
         vectorToState(sampler.sample(), g.get());
         ss.setStartAndGoalStates(s, g);
-        ASSERT_EQ(ss.solve(0.3), ob::PlannerStatus::EXACT_SOLUTION) << "query " << query;
+        ASSERT_EQ(ss.solve(10.0), ob::PlannerStatus::EXACT_SOLUTION) << "query " << query;
         const og::PathGeometric& path = ss.getSolutionPath();
         EXPECT_TRUE(path.check());
         // The time of a path is at least its length and at most its length at the slowest speed.

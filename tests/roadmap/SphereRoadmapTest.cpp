@@ -10,6 +10,7 @@
 
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/roadmap/SphereRoadmap.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/scene/SceneStatistics.h"
 
 using namespace ompl_hnt;
@@ -123,6 +124,46 @@ TEST(SphereRoadmap, ComponentsAndCoverageMatchTheScene)
         (rm->centers()(0, i) < 5 ? left : right) = i;
     EXPECT_NE(rm->components()[left], rm->components()[right]);
     EXPECT_TRUE(std::isinf(rm->shortestTimes(left)[right]));
+}
+
+TEST(SphereRoadmap, OpenSpaceIsCoveredByAFewNodes)
+{
+    // No obstacle, one far outside the bounds, and very thin bounds: clearance is infinite or larger than
+    // the bounds, and a handful of spheres cover all of it.
+    test::TempDir dir;
+    for (const std::string& json :
+         {std::string(R"({"dimension": 2, "bounds": [[0,10],[0,10]], "obstacles": []})"),
+          std::string(R"({"dimension": 2, "bounds": [[0,10],[0,10]],
+                          "obstacles": [{"type": "box", "center": [1000,1000], "size": [1,1]}]})"),
+          std::string(R"({"dimension": 3, "bounds": [[0,10],[0,10],[0,0.01]], "obstacles": []})")})
+    {
+        const auto rm = SphereRoadmap::build(std::make_shared<SpeedField>(test::jsonScene(dir, json)));
+        EXPECT_LE(rm->size(), 10u) << json;
+        EXPECT_LE(rm->edges().size(), 50u) << json;
+        EXPECT_FALSE(rm->stats().budgetReached) << json;
+        EXPECT_EQ(rm->componentCount(), 1) << json;
+        EXPECT_DOUBLE_EQ(rm->coverage(2000), 1.0) << json;
+    }
+}
+
+TEST(SphereRoadmap, AFragmentedMapStopsTheBridgePhaseAtItsBudget)
+{
+    // 30 % of the cells blocked at random: hundreds of components, most draws narrow. Without a budget the
+    // bridge phase traced segments from every one of its draws (26 s at 400 x 400).
+    std::mt19937 random(1);
+    std::bernoulli_distribution blocked(0.3);
+    std::vector<std::string> rows(150, std::string(150, '.'));
+    for (auto& row : rows)
+        for (char& cell : row)
+            cell = blocked(random) ? '@' : '.';
+    test::TempDir dir;
+    const auto scene = loadScene(dir.file("fragmented.map", test::mapText(rows)));
+    const SphereRoadmapOptions options;
+    const auto rm = SphereRoadmap::build(std::make_shared<SpeedField>(scene), options);
+    const auto& stats = rm->stats();
+    EXPECT_TRUE(stats.bridgeBudgetReached);
+    EXPECT_LT(stats.bridgeSamples, static_cast<std::size_t>(options.bridgeSampleFactor * stats.samples));
+    EXPECT_GT(rm->componentCount(), 10);
 }
 
 TEST(SphereRoadmap, BridgesAPassageTooNarrowForTheMinimumRadius)

@@ -234,6 +234,15 @@ namespace ompl_hnt
         EXPECT_NE(errorOf<ArgumentError>([&] { UrdfRobot r(options(floating)); })
                       .find("joint 'joint3': unsupported type"),
                   std::string::npos);
+        // urdfdom drops a collision element it cannot read, and the robot would shrink: refused.
+        const std::string nanBox =
+            brokenUrdf(dir, R"(<box size="1 0.1 0.1"/>)", R"(<box size="nan 0.1 0.1"/>)");
+        EXPECT_NE(errorOf<FileError>([&] { UrdfRobot r(options(nanBox)); }).find("collision element"),
+                  std::string::npos);
+        const std::string nanOrigin = brokenUrdf(dir, R"(<origin xyz="0.5 0 0" rpy="0 0 0"/>)",
+                                                 R"(<origin xyz="nan 0 0" rpy="0 0 0"/>)");
+        EXPECT_NE(errorOf<FileError>([&] { UrdfRobot r(options(nanOrigin)); }).find("collision element"),
+                  std::string::npos);
         UrdfRobotOptions badSrdf = options(kPlanar);
         badSrdf.srdf = dir.file("bad.srdf", "<robot><disable_collisions link1='a'/></robot>");
         EXPECT_NE(errorOf<FileError>([&] { UrdfRobot r(badSrdf); }).find("without link1 and link2"),

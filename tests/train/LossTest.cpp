@@ -119,8 +119,9 @@ TEST(Loss, TemporalDifferenceWithFixedTargetPassesFiniteDifferences)
 {
     // On a prior, the shifted targets also take the prior's shortcut pass (forwardAgainst on its encoding);
     // with a linear speed, each step's time integrates S* along it (held fixed like the targets).
-    for (const auto& [onPrior, linear] : {std::pair{false, false}, {true, false}, {false, true}})
+    for (const auto& [onPrior, linearSpeed] : {std::pair{false, false}, {true, false}, {false, true}})
     {
+        const bool linear = linearSpeed;  // a lambda may not capture a structured binding before C++20
         Problem p(3, onPrior);
         LossWeights lw;
         lw.eikonal = lw.normal = lw.roadmap = lw.causality = 0;

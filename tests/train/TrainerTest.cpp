@@ -198,6 +198,17 @@ TEST(Trainer, BadInputIsRefused)
     bad = s.options(1);
     bad.weights.tdStep = 0;
     EXPECT_THROW(Trainer(s.data, Normalisation::of(s.scene->bounds()), bad), ArgumentError);
+    bad = s.options(1);
+    bad.threads = -1;  // named as what it is
+    try
+    {
+        Trainer(s.data, Normalisation::of(s.scene->bounds()), bad);
+        ADD_FAILURE() << "a negative thread count was accepted";
+    }
+    catch (const ArgumentError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("thread count"), std::string::npos) << e.what();
+    }
     EXPECT_THROW(Trainer(std::make_shared<PairDataset>(), Normalisation::of(s.scene->bounds()), s.options(1)),
                  ArgumentError);
     nn::Architecture a3 = Small::architecture();

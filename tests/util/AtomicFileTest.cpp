@@ -4,6 +4,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <unistd.h>
+
 #include "TestUtil.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/util/AtomicFile.h"
@@ -45,6 +47,20 @@ TEST(AtomicFile, ReplacesTheFileOnlyWhenTheWriterSucceeds)
     writeFileAtomically(path, [](const std::string& temp) { std::ofstream(temp) << "by path"; });
     EXPECT_EQ(contents(path), "by path");
     EXPECT_EQ(filesIn(dir.root()), 1u);
+}
+
+TEST(AtomicFile, RemovesTheTemporariesOfKilledWritersButNotOfLiveOnes)
+{
+    test::TempDir dir;
+    const std::string path = dir.file("model.hnt", "old");
+    const std::string killed = dir.file("model.hnt.tmp-4194305-0", "half");  // above Linux's largest pid
+    const std::string live = dir.file("model.hnt.tmp-" + std::to_string(::getpid()) + "-999", "writing");
+    const std::string other = dir.file("other.hnt.tmp-4194305-0", "not ours");
+    writeStreamAtomically(path, [](std::ostream& out) { out << "new"; });
+    EXPECT_EQ(contents(path), "new");
+    EXPECT_FALSE(std::filesystem::exists(killed));
+    EXPECT_TRUE(std::filesystem::exists(live));
+    EXPECT_TRUE(std::filesystem::exists(other));
 }
 
 TEST(AtomicFile, AMissingDirectoryIsAFileErrorNamingThePath)

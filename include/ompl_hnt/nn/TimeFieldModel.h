@@ -15,8 +15,10 @@ namespace ompl_hnt
         scene's bounds (which fix the normalisation x = (q - centre) / longest side), the speed parameters
         it was trained with, and how it was trained; for a residual field, also the frozen prior network it
         corrects. Saved as a versioned binary ".hnt" file with a checksum, written atomically; load() checks
-        all of it and says exactly what is wrong (formats 1, without a prior section, and 2, without the
-        scene's fingerprint, still load). A model travels with its roadmap, x.hnt beside x.hntr. */
+        all of it and says exactly what is wrong (formats 1, without a prior section, 2, without the scene's
+        fingerprint, and 3, without the roadmap's, still load). A model travels with its roadmap, x.hnt beside
+        x.hntr, and records that roadmap's fingerprint, so a roadmap that does not belong beside it is
+       refused. */
     struct TimeFieldModel
     {
         nn::Architecture architecture;
@@ -29,6 +31,8 @@ namespace ompl_hnt
         std::uint64_t pairs = 0, epochs = 0;
         double trainSeconds = 0;
         std::uint64_t sceneFingerprint = 0;  ///< Scene::fingerprint() of the training scene; 0: not recorded
+        /// SphereRoadmap::fingerprint() of the roadmap saved beside it (saveModel()); 0: not recorded
+        std::uint64_t roadmapFingerprint = 0;
 
         /** \brief Takes the network's current weights. */
         static TimeFieldModel fromNetwork(const nn::TimeNetwork<float>& net, const Bounds& bounds,

@@ -57,6 +57,9 @@ namespace ompl_hnt
             bool budgetReached = false;     ///< stopped by maxNodes rather than by the rejection run
             std::size_t bridgeSamples = 0;  ///< draws of the bridge phase
             std::size_t bridges = 0;        ///< narrow nodes it added (joining components or detours)
+            /// The bridge phase stopped at its budget of exact segment checks (as many as the main phase's
+            /// draws) before its draws ran out: a fragmented scene (not saved in the file)
+            bool bridgeBudgetReached = false;
             double seconds = 0;
         };
 
@@ -109,6 +112,10 @@ namespace ompl_hnt
             ("outside every component"), or when start and goal lie in different components. */
         std::vector<std::uint32_t> route(const Eigen::Ref<const Eigen::VectorXd>& start,
                                          const Eigen::Ref<const Eigen::VectorXd>& goal) const;
+
+        /** \brief A hash of the nodes (centres, radii) and edges: which roadmap this is. A model file records
+            the fingerprint of the roadmap saved beside it. */
+        std::uint64_t fingerprint() const;
 
         /** \brief Share of \e samples uniform free states that fall inside some sphere. */
         double coverage(std::size_t samples = 10000, std::uint64_t seed = 12345) const;

@@ -44,6 +44,14 @@ namespace ompl_hnt
     void checkModelFitsScene(const TimeFieldModel& model, const Scene& scene, const std::string& modelPath,
                              bool allowOtherScene = false);
 
-    /** \brief Writes the trained model to \e modelPath and its roadmap beside it, each atomically. */
+    /** \brief Throws FileError naming \e roadmapPath when the model records the fingerprint of the roadmap
+        saved beside it and \e roadmap is another (a save interrupted between the two files, or a file
+       replaced by hand). */
+    void checkRoadmapBelongsToModel(const TimeFieldModel& model, const std::string& modelPath,
+                                    const SphereRoadmap& roadmap, const std::string& roadmapPath);
+
+    /** \brief Writes the trained model to \e modelPath and its roadmap beside it, each atomically: the
+        roadmap first, then the model, which records the roadmap's fingerprint. A kill between the two leaves
+        the old model beside a roadmap that is not its own, which loading then refuses. */
     void saveModel(const TrainedField& trained, const std::string& modelPath);
 }  // namespace ompl_hnt

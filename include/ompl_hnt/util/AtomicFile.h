@@ -8,7 +8,8 @@ namespace ompl_hnt
 {
     /** \brief Writes \e path all at once or not at all: \e write fills a temporary file beside it, which is
         renamed over \e path only when writing succeeded. Throws FileError (and removes the temporary) when
-        the directory is not writable or \e write throws. */
+        the directory is not writable or \e write throws. Temporaries of \e path that killed writers left
+        (their process is gone) are removed first. */
     void writeFileAtomically(const std::string& path,
                              const std::function<void(const std::string& tempPath)>& write);
 
