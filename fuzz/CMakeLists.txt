@@ -49,4 +49,5 @@ ompl_hnt_fuzz_target(Srdf ${PROJECT_SOURCE_DIR}/data/robots/ur5_spherized.srdf $
 ompl_hnt_fuzz_target(ModelFile)
 ompl_hnt_fuzz_target(RoadmapFile ${PROJECT_SOURCE_DIR}/tests/data/roadmap_format1.hntr)
 ompl_hnt_fuzz_target(PairDataset)
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/targets "${OMPL_HNT_FUZZ_TARGETS}\n")
+string(REPLACE ";" " " targets "${OMPL_HNT_FUZZ_TARGETS}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/targets "${targets}\n")
