@@ -87,10 +87,11 @@ ompl_hnt_layer(util SOURCES
 ompl_hnt_layer(geometry BELOW util SOURCES
   src/geometry/Bounds.cpp src/geometry/Obstacle.cpp src/geometry/CollisionWorld.cpp src/geometry/FclGeometry.cpp
   src/geometry/MeshLoader.cpp src/geometry/OccupancyGrid.cpp src/geometry/RegularGrid.cpp
-  src/geometry/Components.cpp)
+  src/geometry/Components.cpp src/geometry/PrimitiveDistance.cpp)
 ompl_hnt_layer(robot BELOW util geometry SOURCES
   src/robot/PointRobot.cpp src/robot/UrdfLinks.cpp src/robot/UrdfKinematics.cpp
-  src/robot/UrdfSelfCollision.cpp src/robot/UrdfMotionBound.cpp src/robot/SrdfFile.cpp src/robot/UrdfRobot.cpp)
+  src/robot/UrdfSelfCollision.cpp src/robot/UrdfMotionBound.cpp src/robot/UrdfSphereModel.cpp
+  src/robot/SrdfFile.cpp src/robot/UrdfRobot.cpp)
 ompl_hnt_layer(scene BELOW util geometry robot SOURCES
   src/scene/Scene.cpp src/scene/SceneLoader.cpp src/scene/MovingAIMap.cpp src/scene/SceneFile.cpp
   src/scene/PlanningSceneFile.cpp src/scene/Generators.cpp src/scene/SceneStatistics.cpp

@@ -9,6 +9,7 @@ add_executable(ompl_hnt_tests
   util/UnionFindTest.cpp
   geometry/CollisionWorldTest.cpp
   robot/UrdfRobotTest.cpp
+  robot/SphereModelTest.cpp
   scene/SceneFilesTest.cpp
   scene/GeneratorsTest.cpp
   field/SpeedFieldTest.cpp

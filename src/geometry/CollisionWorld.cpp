@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "geometry/FclGeometry.h"
+#include "geometry/PrimitiveDistance.h"
 #include "ompl_hnt/Error.h"
 
 namespace ompl_hnt
@@ -38,6 +39,7 @@ namespace ompl_hnt
         }
         fcl_->manager.registerObjects(raw);
         fcl_->manager.setup();
+        primitives_ = PrimitiveDistance::of(dimension, obstacles_);
     }
 
     CollisionWorld::~CollisionWorld() = default;

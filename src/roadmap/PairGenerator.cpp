@@ -89,15 +89,27 @@ namespace ompl_hnt
             return q;
         }
 
-        // Uniform over the states a robot can take (clearance >= d_min, as the planners and `eval` see them);
-        // a roadmap node's centre (free) if 100000 draws found none.
-        Eigen::VectorXd uniformFree(const SphereRoadmap& rm, SplitMix64& rng)
+        // The clearance a free end must have: d_min, as the planners and `eval` see free states, unless 20000
+        // uniform draws find no state that far from contact (an arm whose links pass close to each other:
+        // clearance is in metres, d_min in joint units), then any free state.
+        double freeClearance(const SpeedField& field)
+        {
+            SplitMix64 rng(12345, 0);
+            for (int attempt = 0; attempt < 20000; ++attempt)
+                if (field.scene().clearance(uniformPoint(field.scene().bounds(), rng)) >= field.dMin())
+                    return field.dMin();
+            return 1e-12;
+        }
+
+        // Uniform over the states with at least \e clearance; a roadmap node's centre (free) if 100000 draws
+        // found none.
+        Eigen::VectorXd uniformFree(const SphereRoadmap& rm, double clearance, SplitMix64& rng)
         {
             const SpeedField& field = rm.field();
             for (int attempt = 0; attempt < 100000; ++attempt)
             {
                 const Eigen::VectorXd q = uniformPoint(field.scene().bounds(), rng);
-                if (field.scene().clearance(q) >= std::max(field.dMin(), 1e-12))
+                if (field.scene().clearance(q) >= clearance)
                     return q;
             }
             return rm.centers().col(
@@ -280,12 +292,13 @@ namespace ompl_hnt
                 progress->add();
         }
         std::vector<Joined> joined(freePairs);
+        const double clearance = freePairs > 0 ? freeClearance(field) : 0.0;
 #pragma omp parallel for schedule(dynamic, 64)
         for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(freePairs); ++i)
         {
             SplitMix64 rng(o.seed, static_cast<std::uint64_t>(n + i));
-            const Eigen::VectorXd qs = uniformFree(rm, rng);
-            joined[static_cast<std::size_t>(i)] = joinBoth(rm, qs, uniformFree(rm, rng));
+            const Eigen::VectorXd qs = uniformFree(rm, clearance, rng);
+            joined[static_cast<std::size_t>(i)] = joinBoth(rm, qs, uniformFree(rm, clearance, rng));
         }
         fillJoined(data, n, rm, joined, o, progress);
         return data;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "geometry/FclGeometry.h"
+#include "geometry/PrimitiveDistance.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/robot/UrdfRobot.h"
 
@@ -120,5 +121,20 @@ namespace ompl_hnt
         /** Leaves out the self-collision pairs that touch at the default configuration or never change
             distance. */
         void dropStaticPairs();
+
+        // The sphere model: every link shape a sphere (UrdfSphereModel.cpp).
+        struct Sphere
+        {
+            Eigen::Vector3d local;  // centre in the link frame
+            double radius;
+        };
+        std::vector<Sphere> spheres;  // every body's, in body order; empty unless all shapes are spheres
+        std::vector<std::size_t> firstSphere;  // per body and one past the last: its range in spheres
+        std::vector<double> sphereReach;       // per body: a ball about the link origin holding its spheres
+        /** Fills spheres when every geometry is an FCL sphere; \e false otherwise. */
+        bool buildSphereModel();
+        /** clearance() in closed form: the same value and gradient as FCL's. */
+        double sphereClearance(const PrimitiveDistance& world, const std::vector<Eigen::Isometry3d>& poses,
+                               Eigen::VectorXd* gradient) const;
     };
 }  // namespace ompl_hnt

@@ -63,9 +63,12 @@ namespace ompl_hnt
             urdf::ModelInterfaceSharedPtr urdf;
             {
                 std::lock_guard<std::mutex> lock(consoleHandler);
-                console_bridge::useOutputHandler(&messages);
+                struct Listening  // restores the previous handler however parsing ends
+                {
+                    explicit Listening(UrdfMessages& m) { console_bridge::useOutputHandler(&m); }
+                    ~Listening() { console_bridge::restorePreviousOutputHandler(); }
+                } listening(messages);
                 urdf = urdf::parseURDFFile(path);
-                console_bridge::restorePreviousOutputHandler();
             }
             std::string said;
             bool droppedCollision = false;
@@ -132,6 +135,8 @@ namespace ompl_hnt
         if (o.disableDefaultCollisions)
             m.dropStaticPairs();
         lipschitz_ = lipschitzBound(m.bodies, active.size());
+        if (o.sphereModel)
+            m.buildSphereModel();
         fingerprint_ = robotFingerprint(o);
     }
 
@@ -157,7 +162,14 @@ namespace ompl_hnt
     std::string UrdfRobot::description() const
     {
         return "URDF robot '" + model_->name + "', " + std::to_string(dimension()) + " joints, " +
-               std::to_string(model_->selfPairs.size()) + " self-collision pairs";
+               std::to_string(model_->selfPairs.size()) + " self-collision pairs, " +
+               (isSphereModel() ? "sphere model (closed-form distances among primitives)"
+                                : "FCL distances (not every link shape is a sphere)");
+    }
+
+    bool UrdfRobot::isSphereModel() const
+    {
+        return !model_->spheres.empty();
     }
 
     std::vector<std::string> UrdfRobot::linkNames() const
@@ -214,6 +226,8 @@ namespace ompl_hnt
         checkConfiguration(q);
         const Model& m = *model_;
         const auto poses = m.forward(q);
+        if (isSphereModel() && world.primitives())
+            return m.sphereClearance(*world.primitives(), poses, gradient);
         auto objects = m.place(poses);
         const fcl::DistanceRequestd request(gradient != nullptr);
         Closest closest;

@@ -2,12 +2,15 @@
 #include <omp.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 #include "TestUtil.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/field/FastMarching.h"
 #include "ompl_hnt/roadmap/PairGenerator.h"
+#include "ompl_hnt/robot/UrdfRobot.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 
 using namespace ompl_hnt;
 
@@ -139,6 +142,38 @@ TEST(PairGenerator, FreeShareDrawsEndsUniformlyInFreeSpaceWithBoundsThatHold)
     }
     EXPECT_GE(routed, 25);
     EXPECT_GE(bounded, routed - 2);
+}
+
+TEST(PairGenerator, FreeEndsOfAnArmWhoseClearanceNeverReachesDMinAreStillUniformStates)
+{
+    // The UR5's links pass within d_min (in metres, 0.031) of each other everywhere: free ends must not wait
+    // 100,000 draws each and then fall back to roadmap node centres.
+    const std::string ur5 = std::string(OMPL_HNT_SHARED_DATA) + "/vamp_mbm/ur5";
+    if (!std::filesystem::exists(ur5 + "/ur5_spherized.urdf"))
+        GTEST_SKIP() << "no " << ur5;
+    UrdfRobotOptions ro;
+    ro.urdf = ur5 + "/ur5_spherized.urdf";
+    ro.srdf = std::string(OMPL_HNT_ROBOTS_DIR) + "/ur5_spherized.srdf";
+    ro.disableDefaultCollisions = true;
+    const auto scene = loadArmScene(std::make_shared<const UrdfRobot>(ro),
+                                    ur5 + "/problems_extracted/problems/box_ur5/scene0001.yaml");
+    SphereRoadmapOptions small;
+    small.maxNodes = 200;
+    const auto rm = SphereRoadmap::build(std::make_shared<SpeedField>(scene), small);
+    PairOptions o;
+    o.pairs = 40;
+    o.sources = 8;
+    o.freeShare = 1.0;
+    const PairDataset data = PairGenerator(rm).generate(o);
+    int atNodes = 0;
+    for (Eigen::Index i = 0; i < data.start.cols(); ++i)
+    {
+        const Eigen::VectorXd s = data.start.col(i).cast<double>();
+        EXPECT_GT(scene->clearance(s), 0.0);
+        for (std::size_t n = 0; n < rm->size(); ++n)
+            atNodes += (rm->centers().col(static_cast<Eigen::Index>(n)) - s).norm() < 1e-5;
+    }
+    EXPECT_EQ(atNodes, 0);
 }
 
 TEST(PairGenerator, DistanceUniformPairs)

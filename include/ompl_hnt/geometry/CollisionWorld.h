@@ -8,6 +8,8 @@
 
 namespace ompl_hnt
 {
+    class PrimitiveDistance;
+
     /** \brief The obstacles of a scene as FCL geometry in a dynamic AABB tree, for distance and collision
         queries. 2D scenes live in the z = 0 plane with every obstacle extruded far along z, so FCL's 3D
         distances equal the planar ones. Immutable once built; all queries are const and thread-safe. */
@@ -34,6 +36,10 @@ namespace ompl_hnt
         struct Fcl;
         const Fcl& fcl() const { return *fcl_; }
 
+        /** \brief The obstacles in closed form (src/geometry/PrimitiveDistance.h), for the library's sphere
+            robots; null in 2D or when an obstacle is a mesh. */
+        const PrimitiveDistance* primitives() const { return primitives_.get(); }
+
       private:
         /** \brief \e p with z = 0 in 2D, where every query lives in the plane. */
         Eigen::Vector3d planar(const Eigen::Vector3d& p) const;
@@ -41,5 +47,6 @@ namespace ompl_hnt
         int dimension_;
         std::vector<Obstacle> obstacles_;
         std::unique_ptr<Fcl> fcl_;
+        std::unique_ptr<const PrimitiveDistance> primitives_;
     };
 }  // namespace ompl_hnt

@@ -29,17 +29,23 @@ namespace ompl_hnt
             design), and pairs whose distance is the same in 32 sampled configurations (they cannot collide,
             and would cap every clearance at their gap). */
         bool disableDefaultCollisions = false;
+        /** When every link shape is a sphere (VAMP's spherized robots) and the obstacles are boxes, spheres
+            and cylinders: closed-form distances instead of FCL's (the same values, 20+ times faster). false:
+            FCL always, the reference. */
+        bool sphereModel = true;
     };
 
     /** \brief A robot arm from a URDF (urdfdom): revolute, continuous and prismatic joints, forward
         kinematics in Eigen, link collision geometry from URDF boxes, cylinders, spheres and meshes (STL/DAE
         via assimp into FCL BVH models). Its configuration is the vector of active joint positions.
 
-        Clearance is the smallest FCL distance between a link and an obstacle, or half the smallest distance
+        Clearance is the smallest distance between a link and an obstacle, or half the smallest distance
         between two links that can move relative to each other (both move, so half keeps freeRadius()
         valid), skipping parent/child links and the SRDF's disabled pairs. Its gradient maps the nearest
         points' separation direction through the link Jacobians. freeRadius(c) = c / L, with L a Lipschitz
         bound of link-point motion per unit of joint motion: no point of any link moves more than L |dq|.
+        Distances come from FCL, or, for a sphere model among primitive obstacles, from closed forms
+        (UrdfRobotOptions::sphereModel; description() says which).
 
         Mesh paths: "package://p/rest" and plain relative paths resolve against the URDF's directory
         ("rest" relative to it, then "p/rest"), "file://" is absolute. Continuous joints get [-pi, pi]
@@ -77,6 +83,9 @@ namespace ompl_hnt
         Eigen::Isometry3d linkPose(const std::string& link, const Eigen::Ref<const Eigen::VectorXd>& q) const;
         /** \brief Link pairs checked for self-collision. */
         std::vector<std::pair<std::string, std::string>> selfCollisionPairs() const;
+        /** \brief Whether every link shape is a sphere, so that clearance among primitive obstacles takes the
+            closed-form path. */
+        bool isSphereModel() const;
         /** \brief The bound L of freeRadius(). */
         double lipschitz() const { return lipschitz_; }
         /** \brief \e q in the order of jointNames() from (name, position) pairs; joints not listed are

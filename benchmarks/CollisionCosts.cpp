@@ -1,0 +1,165 @@
+// What one collision query of an arm costs, FCL against the sphere model's closed forms, side by side in one
+// process on the same configurations: a clearance (what validity and the exact motion check need), a
+// clearance with its gradient (training), and a certified 0.1 rad motion that starts near an obstacle (the
+// exact motion validator's sphere tracing). VAMP's spherized UR5 and Panda in MotionBenchMaker's box scene.
+// Usage: ompl_hnt_collision_costs SHARED_DATA [--out PREFIX]   (writes PREFIX.json and PREFIX.md)
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/robot/UrdfRobot.h"
+#include "ompl_hnt/scene/SceneLoader.h"
+#include "ompl_hnt/util/AtomicFile.h"
+
+using namespace ompl_hnt;
+
+namespace
+{
+    constexpr int kConfigurations = 20000;
+    constexpr int kMotions = 500;
+    constexpr double kMotion = 0.1;  // rad, the length of a certified motion
+
+    /** Seconds per call of \e f over \e n calls. */
+    double perCall(int n, const std::function<void(int)>& f)
+    {
+        const auto start = std::chrono::steady_clock::now();
+        for (int i = 0; i < n; ++i)
+            f(i);
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / n;
+    }
+
+    struct Workload
+    {
+        std::vector<Eigen::VectorXd> configurations;
+        std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> motions;  // from near an obstacle, 0.1 rad
+    };
+
+    Workload workload(const Scene& reference, const Bounds& bounds)
+    {
+        std::mt19937_64 random(11);
+        auto uniform = [&]
+        {
+            Eigen::VectorXd q(bounds.dimension());
+            for (Eigen::Index k = 0; k < q.size(); ++k)
+                q[k] = std::uniform_real_distribution<double>(bounds.lo()[k], bounds.hi()[k])(random);
+            return q;
+        };
+        Workload w;
+        for (int i = 0; i < kConfigurations; ++i)
+            w.configurations.push_back(uniform());
+        std::normal_distribution<double> normal;
+        while (static_cast<int>(w.motions.size()) < kMotions)
+        {
+            const Eigen::VectorXd q = uniform();
+            const double c = reference.clearance(q);
+            if (!(c > 0) || c > 0.05)  // free, within 5 cm of an obstacle or another link
+                continue;
+            Eigen::VectorXd step(q.size());
+            for (Eigen::Index k = 0; k < q.size(); ++k)
+                step[k] = normal(random);
+            const Eigen::VectorXd to = q + kMotion * step.normalized();
+            if (bounds.contains(to))
+                w.motions.emplace_back(q, to);
+        }
+        return w;
+    }
+
+    nlohmann::json measure(const std::string& name, const std::string& urdf, const std::string& srdf,
+                           const std::string& obstacles)
+    {
+        UrdfRobotOptions o;
+        o.urdf = urdf;
+        o.srdf = srdf;
+        o.disableDefaultCollisions = true;
+        const auto fast = std::make_shared<const UrdfRobot>(o);
+        o.sphereModel = false;
+        const auto fcl = std::make_shared<const UrdfRobot>(o);
+        const auto fastScene = loadArmScene(fast, obstacles), fclScene = loadArmScene(fcl, obstacles);
+        const Workload w = workload(*fclScene, fast->jointBounds());
+        nlohmann::json out{{"robot", name},
+                           {"configurations", kConfigurations},
+                           {"motions", kMotions},
+                           {"motion_rad", kMotion},
+                           {"sphere_model", fast->isSphereModel()}};
+        double sink = 0;
+        for (const auto& [label, scene] : {std::pair{"fcl", fclScene}, std::pair{"spheres", fastScene}})
+        {
+            Eigen::VectorXd g;
+            out[label]["clearance_us"] =
+                1e6 * perCall(kConfigurations, [&](int i) { sink += scene->clearance(w.configurations[i]); });
+            out[label]["clearance_gradient_us"] =
+                1e6 *
+                perCall(kConfigurations, [&](int i) { sink += scene->clearance(w.configurations[i], &g); });
+            out[label]["motion_us"] =
+                1e6 * perCall(kMotions,
+                              [&](int i)
+                              {
+                                  const auto& [a, b] = w.motions[i];
+                                  sink += scene->segmentValidFraction(a, b, scene->segmentTolerance());
+                              });
+        }
+        for (const char* cost : {"clearance_us", "clearance_gradient_us", "motion_us"})
+            out["speedup"][cost] = out["fcl"][cost].get<double>() / out["spheres"][cost].get<double>();
+        out["checksum"] = sink;  // keeps the calls from being optimised away
+        return out;
+    }
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    if (argc < 2)
+    {
+        std::fprintf(stderr, "usage: %s SHARED_DATA [--out PREFIX]\n", argv[0]);
+        return 2;
+    }
+    const std::string shared = argv[1];
+    const std::string prefix = argc >= 4 && std::string(argv[2]) == "--out" ? argv[3] : "collision";
+    const std::string box = shared + "/vamp_mbm/ur5/problems_extracted/problems/box_ur5/scene0001.yaml";
+    try
+    {
+        nlohmann::json results = nlohmann::json::array();
+        results.push_back(measure("UR5 (VAMP spherized)", shared + "/vamp_mbm/ur5/ur5_spherized.urdf",
+                                  OMPL_HNT_ROBOTS_DIR "/ur5_spherized.srdf", box));
+        results.push_back(measure("Panda (VAMP spherized)", shared + "/vamp_mbm/panda/panda_spherized.urdf",
+                                  shared + "/vamp_mbm/panda/panda.srdf", box));
+        const nlohmann::json doc{{"benchmark", "collision costs"}, {"scene", box}, {"robots", results}};
+        writeStreamAtomically(prefix + ".json", [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
+        std::ostringstream md;
+        md << "# Collision costs: FCL against the sphere model, one core\n\n"
+           << "MotionBenchMaker box scene (UR5 problem 1), " << kConfigurations << " uniform configurations, "
+           << kMotions << " certified motions of " << kMotion
+           << " rad from within 5 cm of contact. Microseconds per call.\n\n"
+           << "| robot | path | clearance | with gradient | 0.1 rad motion |\n|---|---|---:|---:|---:|\n";
+        char line[256];
+        for (const auto& r : results)
+        {
+            for (const char* path : {"fcl", "spheres"})
+            {
+                std::snprintf(
+                    line, sizeof line, "| %s | %s | %.2f | %.2f | %.1f |\n",
+                    r["robot"].get<std::string>().c_str(), path, r[path]["clearance_us"].get<double>(),
+                    r[path]["clearance_gradient_us"].get<double>(), r[path]["motion_us"].get<double>());
+                md << line;
+            }
+            std::snprintf(line, sizeof line, "| %s | speed-up | %.1f x | %.1f x | %.1f x |\n",
+                          r["robot"].get<std::string>().c_str(), r["speedup"]["clearance_us"].get<double>(),
+                          r["speedup"]["clearance_gradient_us"].get<double>(),
+                          r["speedup"]["motion_us"].get<double>());
+            md << line;
+        }
+        md << "\nCommand: `build/benchmarks/ompl_hnt_collision_costs ../shared/data --out "
+              "benchmarks/results/collision/collision`\n";
+        writeStreamAtomically(prefix + ".md", [&](std::ostream& out) { out << md.str(); });
+        std::printf("%s", md.str().c_str());
+    }
+    catch (const Error& e)
+    {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return 2;
+    }
+    return 0;
+}

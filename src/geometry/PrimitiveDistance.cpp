@@ -1,0 +1,73 @@
+#include "geometry/PrimitiveDistance.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ompl_hnt
+{
+    std::unique_ptr<const PrimitiveDistance> PrimitiveDistance::of(int dimension,
+                                                                   const std::vector<Obstacle>& obstacles)
+    {
+        if (dimension != 3)
+            return nullptr;
+        auto out = std::make_unique<PrimitiveDistance>();
+        for (const Obstacle& o : obstacles)
+        {
+            Shape s;
+            s.type = o.type;
+            s.center = o.center;
+            s.toLocal = o.rotation.transpose();
+            switch (o.type)
+            {
+                case Obstacle::Type::Box:
+                    s.half = 0.5 * o.size;
+                    break;
+                case Obstacle::Type::Sphere:
+                    s.radius = o.radius;
+                    s.half = Eigen::Vector3d::Constant(o.radius);
+                    break;
+                case Obstacle::Type::Cylinder:
+                    s.radius = o.radius;
+                    s.half = Eigen::Vector3d(o.radius, o.radius, 0.5 * o.height);
+                    break;
+                case Obstacle::Type::Mesh:
+                    return nullptr;
+            }
+            s.bound = s.half.norm();
+            out->shapes_.push_back(s);
+        }
+        return out;
+    }
+
+    double PrimitiveDistance::distance(std::size_t i, const Eigen::Vector3d& p,
+                                       Eigen::Vector3d& nearest) const
+    {
+        const Shape& s = shapes_[i];
+        if (s.type == Obstacle::Type::Sphere)
+        {
+            const Eigen::Vector3d away = p - s.center;
+            const double r = away.norm();
+            if (r <= s.radius)
+            {
+                nearest = p;
+                return 0.0;
+            }
+            nearest = s.center + away * (s.radius / r);
+            return r - s.radius;
+        }
+        const Eigen::Vector3d local = s.toLocal * (p - s.center);
+        Eigen::Vector3d closest;
+        if (s.type == Obstacle::Type::Box)
+            closest = local.cwiseMax(-s.half).cwiseMin(s.half);
+        else  // a cylinder along its local z
+        {
+            const double rho = std::hypot(local.x(), local.y());
+            const double scale = rho > s.radius ? s.radius / rho : 1.0;
+            closest = Eigen::Vector3d(local.x() * scale, local.y() * scale,
+                                      std::clamp(local.z(), -s.half.z(), s.half.z()));
+        }
+        const double d = (local - closest).norm();
+        nearest = d > 0 ? Eigen::Vector3d(s.center + s.toLocal.transpose() * closest) : p;
+        return d;
+    }
+}  // namespace ompl_hnt

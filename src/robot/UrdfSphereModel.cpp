@@ -1,0 +1,103 @@
+// The sphere model of a UrdfRobot: when every link shape is a sphere, clearance among primitive obstacles is
+// computed in closed form (sphere centres from one forward-kinematics pass, point-to-primitive distances, a
+// bounding ball per link and per obstacle to skip pairs that cannot be nearer than the best so far).
+#include <array>
+
+#include "UrdfModel.h"
+
+namespace ompl_hnt
+{
+    using namespace urdf_model;
+
+    bool UrdfRobot::Model::buildSphereModel()
+    {
+        std::vector<Sphere> all;
+        std::vector<std::size_t> first;
+        std::vector<double> reach(bodies.size(), 0.0);
+        for (std::size_t i = 0; i < bodies.size(); ++i)
+        {
+            first.push_back(all.size());
+            for (const Geometry& g : bodies[i].geometry)
+            {
+                const auto* sphere = dynamic_cast<const fcl::Sphered*>(g.shape.get());
+                if (!sphere)
+                    return false;
+                all.push_back({g.local.translation(), sphere->radius});
+                reach[i] = std::max(reach[i], g.local.translation().norm() + sphere->radius);
+            }
+        }
+        first.push_back(all.size());
+        spheres = std::move(all);
+        firstSphere = std::move(first);
+        sphereReach = std::move(reach);
+        return !spheres.empty();
+    }
+
+    double UrdfRobot::Model::sphereClearance(const PrimitiveDistance& world,
+                                             const std::vector<Eigen::Isometry3d>& poses,
+                                             Eigen::VectorXd* gradient) const
+    {
+        // Every sphere's centre in the world at these poses: on the stack for robots of up to 256 spheres.
+        constexpr std::size_t kOnStack = 256;
+        std::array<Eigen::Vector3d, kOnStack> stack;
+        std::vector<Eigen::Vector3d> heap(spheres.size() > kOnStack ? spheres.size() : 0);
+        Eigen::Vector3d* centres = heap.empty() ? stack.data() : heap.data();
+        for (std::size_t i = 0; i < bodies.size(); ++i)
+            for (std::size_t s = firstSphere[i]; s < firstSphere[i + 1]; ++s)
+                centres[s] = poses[i] * spheres[s].local;
+        Closest closest;
+        // Robot against obstacles: a sphere at distance d of its centre is d - r away.
+        for (std::size_t i = 0; i < bodies.size(); ++i)
+        {
+            const Eigen::Vector3d origin = poses[i].translation();
+            for (std::size_t k = 0; k < world.size(); ++k)
+            {
+                const auto& shape = world.shape(k);
+                if ((origin - shape.center).norm() - sphereReach[i] - shape.bound >= closest.distance)
+                    continue;
+                for (std::size_t s = firstSphere[i]; s < firstSphere[i + 1]; ++s)
+                {
+                    const Eigen::Vector3d& c = centres[s];
+                    const double r = spheres[s].radius;
+                    Eigen::Vector3d nearest;
+                    const double d = world.distance(k, c, nearest) - r;
+                    if (d < closest.distance)
+                    {
+                        const Eigen::Vector3d toward = nearest - c;
+                        const double length = toward.norm();
+                        closest = {d, static_cast<int>(i), -1,
+                                   length > 0 ? Eigen::Vector3d(c + toward * (r / length)) : c, nearest};
+                    }
+                }
+            }
+        }
+        // Links against links: half the gap (both move).
+        for (const auto& [a, b] : selfPairs)
+        {
+            const double bound = 0.5 * ((poses[a].translation() - poses[b].translation()).norm() -
+                                        sphereReach[a] - sphereReach[b]);
+            if (bound >= closest.distance)
+                continue;
+            for (std::size_t sa = firstSphere[a]; sa < firstSphere[a + 1]; ++sa)
+                for (std::size_t sb = firstSphere[b]; sb < firstSphere[b + 1]; ++sb)
+                {
+                    const Eigen::Vector3d ab = centres[sb] - centres[sa];
+                    const double ra = spheres[sa].radius, rb = spheres[sb].radius;
+                    const double gap = ab.squaredNorm(), reach = ra + rb + 2 * closest.distance;
+                    if (reach >= 0 && gap >= reach * reach)  // not nearer than the best: skip the root
+                        continue;
+                    const double length = std::sqrt(gap);
+                    const double d = 0.5 * (length - ra - rb);
+                    if (d < closest.distance)
+                    {
+                        const Eigen::Vector3d u =
+                            length > 0 ? Eigen::Vector3d(ab / length) : Eigen::Vector3d::Zero();
+                        closest = {d, a, b, centres[sa] + ra * u, centres[sb] - rb * u};
+                    }
+                }
+        }
+        if (gradient)
+            gradientAt(closest, poses, *gradient);
+        return closest.distance;
+    }
+}  // namespace ompl_hnt

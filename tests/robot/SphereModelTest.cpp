@@ -1,0 +1,120 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+#include "ompl_hnt/robot/UrdfRobot.h"
+#include "ompl_hnt/scene/SceneLoader.h"
+
+// The closed-form path of sphere robots against FCL, the reference, on VAMP's spherized UR5 and Panda in
+// MotionBenchMaker scenes (boxes and cylinders).
+namespace ompl_hnt
+{
+    namespace
+    {
+        const std::string kShared = OMPL_HNT_SHARED_DATA;
+        const std::string kMbm = kShared + "/motion_bench_maker/configs/scenes";
+
+        struct Robots
+        {
+            std::shared_ptr<const UrdfRobot> fast, fcl;
+        };
+
+        Robots robots(const std::string& urdf, const std::string& srdf)
+        {
+            UrdfRobotOptions o;
+            o.urdf = urdf;
+            o.srdf = srdf;
+            o.disableDefaultCollisions = true;
+            Robots r;
+            r.fast = std::make_shared<const UrdfRobot>(o);
+            o.sphereModel = false;
+            r.fcl = std::make_shared<const UrdfRobot>(o);
+            return r;
+        }
+
+        /** Compares both paths on \e count uniform configurations of \e robots among \e obstacles. */
+        void expectTheSameClearance(const Robots& robots, const std::string& obstacles, int count)
+        {
+            const auto fast = loadArmScene(robots.fast, obstacles);
+            const auto reference = loadArmScene(robots.fcl, obstacles);
+            std::mt19937_64 random(7);
+            const Bounds& bounds = robots.fast->jointBounds();
+            int free = 0, withinTolerance = 0;
+            double worst = 0;
+            for (int i = 0; i < count; ++i)
+            {
+                Eigen::VectorXd q(bounds.dimension());
+                for (Eigen::Index k = 0; k < q.size(); ++k)
+                    q[k] = std::uniform_real_distribution<double>(bounds.lo()[k], bounds.hi()[k])(random);
+                const double a = fast->clearance(q), b = reference->clearance(q);
+                if (!(b > 0))
+                {
+                    EXPECT_LE(a, 0.0) << "a collision FCL sees, at configuration " << i;
+                    continue;
+                }
+                ++free;
+                worst = std::max(worst, std::abs(a - b));
+                withinTolerance += std::abs(a - b) <= 1e-9;
+                // Conservative where they differ: never larger than FCL's (up to GJK's own tolerance).
+                EXPECT_LE(a, b + 1e-6) << "configuration " << i;
+            }
+            EXPECT_GT(free, count / 20) << obstacles;
+            EXPECT_GE(withinTolerance, free * 9 / 10) << obstacles << ": largest difference " << worst;
+        }
+    }  // namespace
+
+    TEST(SphereModel, GivesFclsClearanceOnTenThousandConfigurationsOfTheUr5AndPanda)
+    {
+        const std::string ur5 = kShared + "/vamp_mbm/ur5/ur5_spherized.urdf";
+        const std::string panda = kShared + "/vamp_mbm/panda/panda_spherized.urdf";
+        if (!std::filesystem::exists(ur5) || !std::filesystem::exists(panda))
+            GTEST_SKIP() << "no VAMP robots in " << kShared;
+        const Robots arms[] = {robots(ur5, OMPL_HNT_ROBOTS_DIR "/ur5_spherized.srdf"),
+                               robots(panda, kShared + "/vamp_mbm/panda/panda.srdf")};
+        for (const Robots& arm : arms)
+        {
+            EXPECT_TRUE(arm.fast->isSphereModel());
+            EXPECT_NE(arm.fast->description().find("sphere model"), std::string::npos);
+            for (const std::string& scene :
+                 {kShared + "/vamp_mbm/ur5/problems_extracted/problems/box_ur5/scene0001.yaml",
+                  kMbm + "/bookshelf/scene_tall.yaml", kMbm + "/table/scene_table.yaml"})
+                expectTheSameClearance(arm, scene, 10000);
+        }
+    }
+
+    TEST(SphereModel, GradientMatchesFcls)
+    {
+        const std::string ur5 = kShared + "/vamp_mbm/ur5/ur5_spherized.urdf";
+        if (!std::filesystem::exists(ur5))
+            GTEST_SKIP() << "no " << ur5;
+        const Robots arm = robots(ur5, OMPL_HNT_ROBOTS_DIR "/ur5_spherized.srdf");
+        const std::string box = kShared + "/vamp_mbm/ur5/problems_extracted/problems/box_ur5/scene0001.yaml";
+        const auto fast = loadArmScene(arm.fast, box), reference = loadArmScene(arm.fcl, box);
+        std::mt19937_64 random(3);
+        const Bounds& bounds = arm.fast->jointBounds();
+        int compared = 0;
+        for (int i = 0; i < 2000 && compared < 200; ++i)
+        {
+            Eigen::VectorXd q(bounds.dimension());
+            for (Eigen::Index k = 0; k < q.size(); ++k)
+                q[k] = std::uniform_real_distribution<double>(bounds.lo()[k], bounds.hi()[k])(random);
+            Eigen::VectorXd ga, gb;
+            if (!(reference->clearance(q, &gb) > 0))
+                continue;
+            fast->clearance(q, &ga);
+            ++compared;
+            EXPECT_LE((ga - gb).norm(), 1e-6 * std::max(1.0, gb.norm())) << "configuration " << i;
+        }
+        EXPECT_EQ(compared, 200);
+    }
+
+    TEST(SphereModel, ARobotWithAnotherShapeStaysWithFcl)
+    {
+        UrdfRobotOptions o;
+        o.urdf = OMPL_HNT_ROBOTS_DIR "/planar3.urdf";  // boxes
+        const UrdfRobot planar(o);
+        EXPECT_FALSE(planar.isSphereModel());
+        EXPECT_NE(planar.description().find("FCL distances"), std::string::npos);
+    }
+}  // namespace ompl_hnt
