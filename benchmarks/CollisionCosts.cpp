@@ -1,7 +1,8 @@
 // What one collision query of an arm costs, FCL against the sphere model's closed forms, side by side in one
-// process on the same configurations: a clearance (what validity and the exact motion check need), a
-// clearance with its gradient (training), and a certified 0.1 rad motion that starts near an obstacle (the
-// exact motion validator's sphere tracing). VAMP's spherized UR5 and Panda in MotionBenchMaker's box scene.
+// process on the same configurations: a validity check (FCL's path answers it with a clearance), a clearance
+// (what the exact motion check needs), a clearance with its gradient (training), and a certified 0.1 rad
+// motion that starts near an obstacle (the exact motion validator's sphere tracing). VAMP's spherized UR5 and
+// Panda in MotionBenchMaker's box scene.
 // Usage: ompl_hnt_collision_costs SHARED_DATA [--out PREFIX]   (writes PREFIX.json and PREFIX.md)
 #include <chrono>
 #include <cstdio>
@@ -89,6 +90,8 @@ namespace
         for (const auto& [label, scene] : {std::pair{"fcl", fclScene}, std::pair{"spheres", fastScene}})
         {
             Eigen::VectorXd g;
+            out[label]["valid_us"] =
+                1e6 * perCall(kConfigurations, [&](int i) { sink += scene->isValid(w.configurations[i]); });
             out[label]["clearance_us"] =
                 1e6 * perCall(kConfigurations, [&](int i) { sink += scene->clearance(w.configurations[i]); });
             out[label]["clearance_gradient_us"] =
@@ -102,7 +105,7 @@ namespace
                                   sink += scene->segmentValidFraction(a, b, scene->segmentTolerance());
                               });
         }
-        for (const char* cost : {"clearance_us", "clearance_gradient_us", "motion_us"})
+        for (const char* cost : {"valid_us", "clearance_us", "clearance_gradient_us", "motion_us"})
             out["speedup"][cost] = out["fcl"][cost].get<double>() / out["spheres"][cost].get<double>();
         out["checksum"] = sink;  // keeps the calls from being optimised away
         return out;
@@ -133,20 +136,23 @@ int main(int argc, char** argv)
            << "MotionBenchMaker box scene (UR5 problem 1), " << kConfigurations << " uniform configurations, "
            << kMotions << " certified motions of " << kMotion
            << " rad from within 5 cm of contact. Microseconds per call.\n\n"
-           << "| robot | path | clearance | with gradient | 0.1 rad motion |\n|---|---|---:|---:|---:|\n";
+           << "| robot | path | valid? | clearance | with gradient | 0.1 rad motion "
+              "|\n|---|---|---:|---:|---:|---:|\n";
         char line[256];
         for (const auto& r : results)
         {
             for (const char* path : {"fcl", "spheres"})
             {
-                std::snprintf(
-                    line, sizeof line, "| %s | %s | %.2f | %.2f | %.1f |\n",
-                    r["robot"].get<std::string>().c_str(), path, r[path]["clearance_us"].get<double>(),
-                    r[path]["clearance_gradient_us"].get<double>(), r[path]["motion_us"].get<double>());
+                std::snprintf(line, sizeof line, "| %s | %s | %.2f | %.2f | %.2f | %.1f |\n",
+                              r["robot"].get<std::string>().c_str(), path, r[path]["valid_us"].get<double>(),
+                              r[path]["clearance_us"].get<double>(),
+                              r[path]["clearance_gradient_us"].get<double>(),
+                              r[path]["motion_us"].get<double>());
                 md << line;
             }
-            std::snprintf(line, sizeof line, "| %s | speed-up | %.1f x | %.1f x | %.1f x |\n",
-                          r["robot"].get<std::string>().c_str(), r["speedup"]["clearance_us"].get<double>(),
+            std::snprintf(line, sizeof line, "| %s | speed-up | %.1f x | %.1f x | %.1f x | %.1f x |\n",
+                          r["robot"].get<std::string>().c_str(), r["speedup"]["valid_us"].get<double>(),
+                          r["speedup"]["clearance_us"].get<double>(),
                           r["speedup"]["clearance_gradient_us"].get<double>(),
                           r["speedup"]["motion_us"].get<double>());
             md << line;

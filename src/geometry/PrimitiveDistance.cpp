@@ -39,6 +39,16 @@ namespace ompl_hnt
         return out;
     }
 
+    bool PrimitiveDistance::touches(std::size_t i, const Eigen::Vector3d& p, double r) const
+    {
+        const Shape& s = shapes_[i];
+        const Eigen::Vector3d away = p - s.center;
+        if (away.squaredNorm() > (s.bound + r) * (s.bound + r))  // outside the shape's bounding ball
+            return false;
+        Eigen::Vector3d nearest;
+        return distance(i, p, nearest) <= r;
+    }
+
     double PrimitiveDistance::distance(std::size_t i, const Eigen::Vector3d& p,
                                        Eigen::Vector3d& nearest) const
     {

@@ -39,6 +39,9 @@ namespace ompl_hnt
             shape (p itself inside). */
         double distance(std::size_t i, const Eigen::Vector3d& p, Eigen::Vector3d& nearest) const;
 
+        /** \brief Whether the ball of radius \e r about \e p touches shape \e i (distance(i, p) <= r). */
+        bool touches(std::size_t i, const Eigen::Vector3d& p, double r) const;
+
       private:
         std::vector<Shape> shapes_;
     };

@@ -88,9 +88,9 @@ namespace ompl_hnt
             const std::vector<Body>& bodies,
             const std::vector<std::pair<std::string, std::string>>& disabled);
 
-        /** A Lipschitz bound L of link motion: no link point moves farther than L |dq| (see lipschitzBound's
-            definition). */
-        double lipschitzBound(const std::vector<Body>& bodies, std::size_t joints);
+        /** Per active joint, how far any link point lies from the joint's axis (1 for a prismatic joint): no
+            link point moves farther than sum_j r_j |dq_j|, nor than |r| |dq|. */
+        Eigen::VectorXd jointReach(const std::vector<Body>& bodies, std::size_t joints);
     }  // namespace urdf_model
 
     struct UrdfRobot::Model
@@ -136,5 +136,7 @@ namespace ompl_hnt
         /** clearance() in closed form: the same value and gradient as FCL's. */
         double sphereClearance(const PrimitiveDistance& world, const std::vector<Eigen::Isometry3d>& poses,
                                Eigen::VectorXd* gradient) const;
+        /** sphereClearance() > 0, by overlap tests that stop at the first contact. */
+        bool spheresFree(const PrimitiveDistance& world, const std::vector<Eigen::Isometry3d>& poses) const;
     };
 }  // namespace ompl_hnt

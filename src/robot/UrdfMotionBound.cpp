@@ -5,9 +5,9 @@
 // How far a link point can move per unit of joint motion.
 namespace ompl_hnt::urdf_model
 {
-    // L = |r| where r_j bounds the distance of any link point from active joint j's axis (1 for a
-    // prismatic joint): |dp| <= sum_j r_j |dq_j| <= |r| |dq|.
-    double lipschitzBound(const std::vector<Body>& bodies, std::size_t joints)
+    // r_j bounds the distance of any link point from active joint j's axis (1 for a prismatic joint):
+    // |dp| <= sum_j r_j |dq_j| <= |r| |dq|.
+    Eigen::VectorXd jointReach(const std::vector<Body>& bodies, std::size_t joints)
     {
         Eigen::VectorXd r = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joints));
         for (const Body& leaf : bodies)
@@ -24,6 +24,6 @@ namespace ompl_hnt::urdf_model
                 reach += b->origin.translation().norm() + b->travel;
             }
         }
-        return std::max(r.norm(), 1e-12);
+        return r;
     }
 }  // namespace ompl_hnt::urdf_model

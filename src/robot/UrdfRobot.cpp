@@ -134,7 +134,8 @@ namespace ompl_hnt
                                                    : loadDisabledCollisions(o.srdf));
         if (o.disableDefaultCollisions)
             m.dropStaticPairs();
-        lipschitz_ = lipschitzBound(m.bodies, active.size());
+        jointReach_ = urdf_model::jointReach(m.bodies, active.size());
+        lipschitz_ = std::max(jointReach_.norm(), 1e-12);
         if (o.sphereModel)
             m.buildSphereModel();
         fingerprint_ = robotFingerprint(o);
@@ -170,6 +171,19 @@ namespace ompl_hnt
     bool UrdfRobot::isSphereModel() const
     {
         return !model_->spheres.empty();
+    }
+
+    double UrdfRobot::freeStep(double clearance, const Eigen::Ref<const Eigen::VectorXd>& direction) const
+    {
+        return clearance / std::max(jointReach_.dot(direction.cwiseAbs()), 1e-12);
+    }
+
+    bool UrdfRobot::isFree(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q) const
+    {
+        if (!isSphereModel() || !world.primitives())
+            return clearance(world, q) > 0.0;
+        checkConfiguration(q);
+        return model_->spheresFree(*world.primitives(), model_->forward(q));
     }
 
     std::vector<std::string> UrdfRobot::linkNames() const

@@ -100,4 +100,40 @@ namespace ompl_hnt
             gradientAt(closest, poses, *gradient);
         return closest.distance;
     }
+
+    bool UrdfRobot::Model::spheresFree(const PrimitiveDistance& world,
+                                       const std::vector<Eigen::Isometry3d>& poses) const
+    {
+        constexpr std::size_t kOnStack = 256;
+        std::array<Eigen::Vector3d, kOnStack> stack;
+        std::vector<Eigen::Vector3d> heap(spheres.size() > kOnStack ? spheres.size() : 0);
+        Eigen::Vector3d* centres = heap.empty() ? stack.data() : heap.data();
+        for (std::size_t i = 0; i < bodies.size(); ++i)
+        {
+            const Eigen::Vector3d origin = poses[i].translation();
+            for (std::size_t s = firstSphere[i]; s < firstSphere[i + 1]; ++s)
+                centres[s] = poses[i] * spheres[s].local;
+            for (std::size_t k = 0; k < world.size(); ++k)
+            {
+                const auto& shape = world.shape(k);
+                const double reach = sphereReach[i] + shape.bound;
+                if ((origin - shape.center).squaredNorm() > reach * reach)
+                    continue;
+                for (std::size_t s = firstSphere[i]; s < firstSphere[i + 1]; ++s)
+                    if (world.touches(k, centres[s], spheres[s].radius))
+                        return false;
+            }
+        }
+        for (const auto& [a, b] : selfPairs)
+        {
+            const double reach = sphereReach[a] + sphereReach[b];
+            if ((poses[a].translation() - poses[b].translation()).squaredNorm() > reach * reach)
+                continue;
+            for (std::size_t sa = firstSphere[a]; sa < firstSphere[a + 1]; ++sa)
+                for (std::size_t sb = firstSphere[b]; sb < firstSphere[b + 1]; ++sb)
+                    if ((centres[sb] - centres[sa]).norm() <= spheres[sa].radius + spheres[sb].radius)
+                        return false;
+        }
+        return true;
+    }
 }  // namespace ompl_hnt

@@ -55,7 +55,7 @@ namespace ompl_hnt
 
     bool Scene::isValid(const Eigen::Ref<const Eigen::VectorXd>& q) const
     {
-        return q.allFinite() && bounds_.contains(q) && clearance(q) > 0.0;
+        return q.allFinite() && bounds_.contains(q) && robot_->isFree(*world_, q);
     }
 
     void Scene::checkFreeState(const Eigen::Ref<const Eigen::VectorXd>& q, const std::string& what) const
@@ -71,6 +71,7 @@ namespace ompl_hnt
         const double length = (b - a).norm();
         // The bounds are a box, so the segment leaves them at most once: free space ends there.
         const double end = length * bounds_.exitFraction(a, b);
+        const Eigen::VectorXd direction = length > 0 ? Eigen::VectorXd((b - a) / length) : Eigen::VectorXd(a);
         double s = 0.0;  // arc length reached so far; everything before it is free
         while (true)
         {
@@ -78,7 +79,8 @@ namespace ompl_hnt
                 length > 0 ? Eigen::VectorXd(a + (s / length) * (b - a)) : Eigen::VectorXd(a);
             if (!q.allFinite() || !bounds_.contains(q))
                 return length > 0 ? s / length : 0.0;
-            const double radius = robot_->freeRadius(clearance(q));
+            const double c = clearance(q);
+            const double radius = length > 0 ? robot_->freeStep(c, direction) : robot_->freeRadius(c);
             if (radius < tolerance)
                 return length > 0 ? s / length : 0.0;
             if (s + radius >= end)

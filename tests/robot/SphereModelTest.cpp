@@ -48,6 +48,7 @@ namespace ompl_hnt
                 for (Eigen::Index k = 0; k < q.size(); ++k)
                     q[k] = std::uniform_real_distribution<double>(bounds.lo()[k], bounds.hi()[k])(random);
                 const double a = fast->clearance(q), b = reference->clearance(q);
+                EXPECT_EQ(fast->isValid(q), a > 0) << "the overlap test and the distance disagree at " << i;
                 if (!(b > 0))
                 {
                     EXPECT_LE(a, 0.0) << "a collision FCL sees, at configuration " << i;

@@ -164,11 +164,27 @@ namespace ompl_hnt
                 continue;
             const double r = robot.freeRadius(c);
             EXPECT_GT(scene->clearance(q + 0.999 * r * u), 0.0) << q.transpose();
+            // The per-joint step is at least as long, and along it no link moves more than the clearance.
+            const double t = robot.freeStep(c, u);
+            EXPECT_GE(t, r * (1 - 1e-12));
+            for (const double share : {0.25, 0.5, 0.75, 0.999})
+            {
+                EXPECT_GT(scene->clearance(q + share * t * u), 0.0) << q.transpose();
+                for (const std::string& link : robot.linkNames())
+                    EXPECT_LE((robot.linkPose(link, q + share * t * u).translation() -
+                               robot.linkPose(link, q).translation())
+                                  .norm(),
+                              c + 1e-9);
+            }
             ++tested;
         }
         EXPECT_GT(tested, 50);
         EXPECT_NEAR(robot.lipschitz(),
                     std::sqrt(std::pow(3.005, 2) + std::pow(2.005, 2) + std::pow(1.005, 2)), 0.01);
+        EXPECT_NEAR(robot.jointReach()[2], 1.005, 0.01);
+        // Moving the last joint alone, only its link moves: a step three times as long as freeRadius().
+        EXPECT_NEAR(robot.freeStep(0.1, Eigen::Vector3d::UnitZ()) / robot.freeRadius(0.1),
+                    robot.lipschitz() / robot.jointReach()[2], 1e-9);
     }
 
     TEST(UrdfRobot, SelfCollisionAndSrdfPairs)

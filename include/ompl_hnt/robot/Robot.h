@@ -27,10 +27,26 @@ namespace ompl_hnt
         virtual double clearance(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q,
                                  Eigen::VectorXd* gradient = nullptr) const = 0;
 
+        /** \brief Whether clearance(world, q) > 0, answered without distances where a robot can (it may stop
+            at the first contact). */
+        virtual bool isFree(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q) const
+        {
+            return clearance(world, q) > 0.0;
+        }
+
         /** \brief A radius r such that every configuration within r of \e q (Euclidean, in C-space) is
             collision-free, given the clearance c at q. For a point robot r = c; an arm divides by a
             Lipschitz bound of its link motion. */
         virtual double freeRadius(double clearance) const = 0;
+
+        /** \brief How far the robot can move from \e q along the unit C-space \e direction and stay free,
+           given the clearance c at q: at least freeRadius(c); an arm bounds each joint's share of the motion.
+         */
+        virtual double freeStep(double clearance, const Eigen::Ref<const Eigen::VectorXd>& direction) const
+        {
+            (void)direction;
+            return freeRadius(clearance);
+        }
 
         /** \brief A hash of everything that makes this robot what it is (its kind, shape and kinematics), so
             a model trained for one robot can tell another apart (see Scene::fingerprint()). */

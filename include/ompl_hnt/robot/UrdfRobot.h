@@ -43,9 +43,10 @@ namespace ompl_hnt
         between two links that can move relative to each other (both move, so half keeps freeRadius()
         valid), skipping parent/child links and the SRDF's disabled pairs. Its gradient maps the nearest
         points' separation direction through the link Jacobians. freeRadius(c) = c / L, with L a Lipschitz
-        bound of link-point motion per unit of joint motion: no point of any link moves more than L |dq|.
-        Distances come from FCL, or, for a sphere model among primitive obstacles, from closed forms
-        (UrdfRobotOptions::sphereModel; description() says which).
+        bound of link-point motion per unit of joint motion: no point of any link moves more than L |dq|;
+        freeStep() bounds each joint's share instead, so a motion of the wrist steps farther than one of the
+        shoulder. Distances come from FCL, or, for a sphere model among primitive obstacles, from closed forms
+        (UrdfRobotOptions::sphereModel; description() says which), whose isFree() stops at the first contact.
 
         Mesh paths: "package://p/rest" and plain relative paths resolve against the URDF's directory
         ("rest" relative to it, then "p/rest"), "file://" is absolute. Continuous joints get [-pi, pi]
@@ -66,7 +67,13 @@ namespace ompl_hnt
         std::string description() const override;
         double clearance(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q,
                          Eigen::VectorXd* gradient = nullptr) const override;
+        /** \brief For a sphere model among primitives: overlap tests that stop at the first contact. */
+        bool isFree(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q) const override;
         double freeRadius(double clearance) const override { return clearance / lipschitz_; }
+        /** \brief clearance / (r . |direction|), with r_j the farthest any link point lies from joint j's
+           axis (1 for a prismatic joint): no link point moves more than sum_j r_j |dq_j|. At least
+           freeRadius(). */
+        double freeStep(double clearance, const Eigen::Ref<const Eigen::VectorXd>& direction) const override;
         /** \brief Hashes the URDF's and SRDF's bytes and the options that choose joints and pairs. */
         std::uint64_t fingerprint() const override { return fingerprint_; }
 
@@ -88,6 +95,8 @@ namespace ompl_hnt
         bool isSphereModel() const;
         /** \brief The bound L of freeRadius(). */
         double lipschitz() const { return lipschitz_; }
+        /** \brief The per-joint bounds r of freeStep(); lipschitz() is |r|. */
+        const Eigen::VectorXd& jointReach() const { return jointReach_; }
         /** \brief \e q in the order of jointNames() from (name, position) pairs; joints not listed are
             ignored, and an active joint that is missing throws ArgumentError naming it. */
         Eigen::VectorXd configuration(const std::vector<std::pair<std::string, double>>& positions) const;
@@ -99,6 +108,7 @@ namespace ompl_hnt
         struct Model;
         std::unique_ptr<Model> model_;
         double lipschitz_ = 1.0;
+        Eigen::VectorXd jointReach_;
         std::uint64_t fingerprint_ = 0;
     };
 

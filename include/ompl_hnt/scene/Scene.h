@@ -51,8 +51,9 @@ namespace ompl_hnt
         void checkFreeState(const Eigen::Ref<const Eigen::VectorXd>& q, const std::string& what) const;
 
         /** \brief How much of the straight segment a -> b is collision-free, as a fraction of its length (1
-          when all of it), found exactly by sphere tracing: the robot's free radius at a point is free, so
-          the check jumps ahead by it. Points with free radius below \e tolerance count as collisions. */
+          when all of it), found exactly by sphere tracing: the robot's free step along the segment at a point
+          (Robot::freeStep) is free, so the check jumps ahead by it. Points whose step is below \e tolerance
+          count as collisions. */
         double segmentValidFraction(const Eigen::Ref<const Eigen::VectorXd>& a,
                                     const Eigen::Ref<const Eigen::VectorXd>& b, double tolerance) const;
 
