@@ -83,7 +83,7 @@ endfunction()
 
 ompl_hnt_layer(util SOURCES
   src/util/AtomicFile.cpp src/util/BinaryFile.cpp src/util/Parse.cpp src/util/Progress.cpp src/util/Statistics.cpp
-  src/util/UnionFind.cpp)
+  src/util/UnionFind.cpp src/util/Utf8.cpp)
 ompl_hnt_layer(geometry BELOW util SOURCES
   src/geometry/Bounds.cpp src/geometry/Obstacle.cpp src/geometry/CollisionWorld.cpp src/geometry/FclGeometry.cpp
   src/geometry/MeshLoader.cpp src/geometry/OccupancyGrid.cpp src/geometry/RegularGrid.cpp

@@ -4,6 +4,7 @@
 
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/robot/UrdfRobot.h"
+#include "util/Utf8.h"
 
 // The SRDF's disabled collision pairs.
 namespace ompl_hnt
@@ -13,6 +14,7 @@ namespace ompl_hnt
         TiXmlDocument doc;
         if (!std::filesystem::is_regular_file(path))
             throw FileError(path, "SRDF file not found");
+        checkUtf8File(path);
         if (!doc.LoadFile(path))
             throw FileError(path, std::string("not XML: ") + doc.ErrorDesc(), doc.ErrorRow());
         const TiXmlElement* robot = doc.RootElement();

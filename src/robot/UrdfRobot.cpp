@@ -12,6 +12,7 @@
 
 #include "UrdfModel.h"
 #include "ompl_hnt/util/Fingerprint.h"
+#include "util/Utf8.h"
 
 namespace ompl_hnt
 {
@@ -58,6 +59,7 @@ namespace ompl_hnt
            words. */
         urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& path)
         {
+            checkUtf8File(path);
             static std::mutex consoleHandler;  // console_bridge's handler is global
             UrdfMessages messages;
             urdf::ModelInterfaceSharedPtr urdf;

@@ -259,6 +259,15 @@ namespace ompl_hnt
                                                  R"(<origin xyz="nan 0 0" rpy="0 0 0"/>)");
         EXPECT_NE(errorOf<FileError>([&] { UrdfRobot r(options(nanOrigin)); }).find("collision element"),
                   std::string::npos);
+        // TinyXML reads past its buffer on a UTF-8 sequence cut off at the end (found by fuzz/SrdfFuzzer).
+        UrdfRobotOptions cutSrdf = options(kPlanar);
+        cutSrdf.srdf = dir.file("cut.srdf", "<robot><disable_collisions link1='a' link2='b'/></robot>\xec");
+        EXPECT_NE(errorOf<FileError>([&] { UrdfRobot r(cutSrdf); }).find("not UTF-8 text (byte"),
+                  std::string::npos);
+        EXPECT_NE(errorOf<FileError>(
+                      [&] { UrdfRobot r(options(dir.file("cut.urdf", readFile(kPlanar) + "\xe2\x82"))); })
+                      .find("not UTF-8 text"),
+                  std::string::npos);
         UrdfRobotOptions badSrdf = options(kPlanar);
         badSrdf.srdf = dir.file("bad.srdf", "<robot><disable_collisions link1='a'/></robot>");
         EXPECT_NE(errorOf<FileError>([&] { UrdfRobot r(badSrdf); }).find("without link1 and link2"),
