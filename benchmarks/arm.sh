@@ -1,82 +1,105 @@
 #!/usr/bin/env bash
-# The UR5 box problems of MotionBenchMaker (each has its own scene: the box moves around the robot). Per
-# problem it trains a field on that scene (sphere roadmap, pairs, network; cached in build/arm-models/),
-# then runs HNTFields, RRTConnect and LazyPRM on the problem's request in one `ompl-hnt bench` process
-# (OMPL Benchmark log kept). Writes benchmarks/results/arm/ (per problem .json, .log, .train.json) and
-# benchmarks/results/arm/arm.{json,md}. A problem whose result exists is skipped, so a run resumes.
-# Usage: benchmarks/arm.sh [PROBLEMS (30)] [EPOCHS (20)]   (from the repository root, after scripts/setup)
+# MotionBenchMaker's box problems for a spherized arm (VAMP's models; each problem has its own scene: the box
+# moves around the robot). Per problem it trains a field on that scene (sphere roadmap, pairs, network;
+# cached in $OMPL_HNT_BUILD/arm-models/), then runs HNTFields, RRTConnect and LazyPRM on the problem's request
+# in one `ompl-hnt bench` process per motion check: exact (the default) and discrete at MoveIt's default
+# resolution (0.005). Every successful path is checked again with FCL (bench's "collisions").
+# Writes benchmarks/results/arm/ROBOT/ (per problem and check .json, OMPL .log, .train.json) and
+# benchmarks/results/arm/ROBOT/arm.{json,md}. A problem whose results exist is skipped, so a run resumes.
+# Usage: benchmarks/arm.sh [ROBOT: ur5 | panda (ur5)] [PROBLEMS (30)] [EPOCHS (20)]
+#        (from the repository root, after scripts/setup; OMPL_HNT_BUILD: the folder holding ompl-hnt)
 set -euo pipefail
-count=${1:-30} epochs=${2:-20}
+robot=${1:-ur5} count=${2:-30} epochs=${3:-20}
 bin=${OMPL_HNT_BUILD:-build}
-ur5=${OMPL_HNT_DATA:-../shared/data}/vamp_mbm/ur5
-problems=$ur5/problems_extracted/problems/box_ur5
-out=benchmarks/results/arm
+data=${OMPL_HNT_DATA:-../shared/data}/vamp_mbm/$robot
+case $robot in
+  ur5) urdf=$data/ur5_spherized.urdf srdf=data/robots/ur5_spherized.srdf name="UR5 + Robotiq gripper" ;;
+  panda) urdf=$data/panda_spherized.urdf srdf=$data/panda.srdf name="Franka Panda" ;;
+  *) echo "arm.sh: unknown robot '$robot' (ur5 or panda)" >&2; exit 2 ;;
+esac
+problems=$bin/arm-data/$robot/problems/box_$robot
+if [ ! -d "$problems" ]; then
+  mkdir -p "$bin/arm-data/$robot"
+  tar xjf "$data/problems.tar.bz2" -C "$bin/arm-data/$robot" "problems/box_$robot"
+fi
+out=benchmarks/results/arm/$robot
 cache=$bin/arm-models
 mkdir -p "$out" "$cache"
-robot=(--robot "$ur5/ur5_spherized.urdf" --srdf data/robots/ur5_spherized.srdf)
+robot_args=(--robot "$urdf" --srdf "$srdf")
 train_args="--nodes 1000 --pairs 10000 --epochs $epochs"
 for i in $(seq -f %04g 1 "$count"); do
-  result=$out/problem$i.json
-  [ -f "$result" ] && continue
-  model=$cache/box$i-$(printf '%s' "$train_args" | sha1sum | cut -c1-8).hnt
+  [ -f "$out/problem$i.discrete.json" ] && continue
+  model=$cache/$robot$i-$(printf '%s' "$train_args" | sha1sum | cut -c1-8).hnt
   if [ ! -f "$model" ]; then
-    echo "== problem $i: train" >&2
+    echo "== $robot problem $i: train" >&2
     start=$(date +%s.%N)
     # shellcheck disable=SC2086
-    "$bin/ompl-hnt" train "$problems/scene$i.yaml" "${robot[@]}" $train_args --out "$model" --json > "$model.json.tmp"
+    "$bin/ompl-hnt" train "$problems/scene$i.yaml" "${robot_args[@]}" $train_args --out "$model" --json > "$model.json.tmp"
     python3 -c "import json,sys; d=json.load(open(sys.argv[1])); d['wall_s']=float(sys.argv[2]); json.dump(d,open(sys.argv[3],'w'),indent=2)" \
       "$model.json.tmp" "$(echo "$(date +%s.%N) - $start" | bc)" "$model.train.json"
     rm "$model.json.tmp"
   fi
   cp "$model.train.json" "$out/problem$i.train.json"
-  echo "== problem $i: bench" >&2
-  "$bin/ompl-hnt" bench "$problems/scene$i.yaml" "${robot[@]}" --model "$model" --request "$problems/request$i.yaml" \
-    --planners HNTFields,RRTConnect,LazyPRM --time-limit 10 --log "$out/problem$i.log" --json > "$result.tmp"
-  mv "$result.tmp" "$result"
+  for check in exact discrete:0.005; do
+    suffix=$([ "$check" = exact ] && echo "" || echo .discrete)
+    echo "== $robot problem $i: bench, $check motion check" >&2
+    "$bin/ompl-hnt" bench "$problems/scene$i.yaml" "${robot_args[@]}" --model "$model" --request "$problems/request$i.yaml" \
+      --planners HNTFields,RRTConnect,LazyPRM --time-limit 10 --motion-check "$check" --log "$out/problem$i$suffix.log" \
+      --json > "$out/problem$i$suffix.json.tmp"
+    mv "$out/problem$i$suffix.json.tmp" "$out/problem$i$suffix.json"
+  done
 done
-python3 - "$out" "$count" "$epochs" <<'PY'
-import glob, json, os, statistics, sys
-out, count, epochs = sys.argv[1], int(sys.argv[2]), sys.argv[3]
-ids = [f"{i:04d}" for i in range(1, count + 1) if os.path.exists(os.path.join(out, f"problem{i:04d}.json"))]
-planners = {}
-for i in ids:
-    r = json.load(open(os.path.join(out, f"problem{i}.json")))
-    for name, p in r["planners"].items():
-        planners.setdefault(name, []).append({"problem": i, "success": p["success_rate"] == 1.0,
-                                              "time_s": p["time_median_s"], "length": p["length_mean"]})
+python3 - "$out" "$count" "$epochs" "$name" "$robot" <<'PY'
+import json, os, statistics, sys
+out, count, epochs, name, robot = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4], sys.argv[5]
+ids = [f"{i:04d}" for i in range(1, count + 1) if os.path.exists(os.path.join(out, f"problem{i:04d}.discrete.json"))]
 train = [json.load(open(os.path.join(out, f"problem{i}.train.json"))) for i in ids]
-summary = {"problems": len(ids), "epochs": int(epochs), "time_limit_s": 10,
+summary = {"robot": name, "problems": len(ids), "epochs": epochs, "time_limit_s": 10,
            "training_wall_s_median": statistics.median(t["wall_s"] for t in train),
            "training_wall_s_max": max(t["wall_s"] for t in train),
-           "network_train_s_median": statistics.median(t["train_time_s"] for t in train), "planners": {}}
-for name, runs in planners.items():
-    ok = [r for r in runs if r["success"]]
-    summary["planners"][name] = {
-        "success_rate": len(ok) / len(runs),
-        "time_median_s": statistics.median(r["time_s"] for r in runs),
-        "time_mean_s": statistics.mean(r["time_s"] for r in runs),
-        "length_mean": statistics.mean(r["length"] for r in ok) if ok else None, "runs": runs}
-both = [i for i in ids if all(any(r["problem"] == i and r["success"] for r in runs) for runs in planners.values())]
-for name, runs in planners.items():
-    lengths = [r["length"] for r in runs if r["problem"] in both]
-    summary["planners"][name]["length_mean_all_solved"] = statistics.mean(lengths) if lengths else None
-summary["problems_solved_by_all"] = len(both)
+           "roadmap_s_median": statistics.median(t["roadmap_time_s"] for t in train),
+           "pairs_s_median": statistics.median(t["pairs_time_s"] for t in train),
+           "network_train_s_median": statistics.median(t["train_time_s"] for t in train), "motion_checks": {}}
+for check, suffix in (("exact", ""), ("discrete:0.005", ".discrete")):
+    planners = {}
+    for i in ids:
+        r = json.load(open(os.path.join(out, f"problem{i}{suffix}.json")))
+        for planner, p in r["planners"].items():
+            planners.setdefault(planner, []).append({"problem": i, "success": p["success_rate"] == 1.0,
+                                                     "time_s": p["time_median_s"], "length": p["length_mean"],
+                                                     "collisions": p["collisions"]})
+    both = [i for i in ids if all(any(r["problem"] == i and r["success"] for r in runs) for runs in planners.values())]
+    result = {"problems_solved_by_all": len(both), "planners": {}}
+    for planner, runs in planners.items():
+        lengths = [r["length"] for r in runs if r["problem"] in both]
+        result["planners"][planner] = {
+            "success_rate": sum(r["success"] for r in runs) / len(runs),
+            "time_median_s": statistics.median(r["time_s"] for r in runs),
+            "time_mean_s": statistics.mean(r["time_s"] for r in runs),
+            "collisions": sum(r["collisions"] for r in runs),
+            "length_mean_all_solved": statistics.mean(lengths) if lengths else None, "runs": runs}
+    summary["motion_checks"][check] = result
+# The exact check's figures at the top level, in the bench's format.
+summary["planners"] = summary["motion_checks"]["exact"]["planners"]
 json.dump(summary, open(os.path.join(out, "arm.json.tmp"), "w"), indent=2)
 os.replace(os.path.join(out, "arm.json.tmp"), os.path.join(out, "arm.json"))
-lines = ["# UR5 box problems (MotionBenchMaker)", "",
-         f"Command: `benchmarks/arm.sh {count} {epochs}`. UR5 + Robotiq gripper, sphere collision model "
-         "(`ur5_spherized.urdf`), 6 joints in [-pi, pi]; each problem's own scene; one field per problem "
-         f"(1000 roadmap nodes, 10000 pairs, {epochs} epochs); one run per planner and problem, 10 s limit; "
-         "sampling planners' times include OMPL's simplification. Length: joint-space path length (rad) over "
-         "the problems every planner solved.", "",
-         f"Problems: {len(ids)}; solved by all: {len(both)}. Training per problem (roadmap + pairs + network, "
-         f"wall): median {summary['training_wall_s_median']:.0f} s, max {summary['training_wall_s_max']:.0f} s "
-         f"(network alone: median {summary['network_train_s_median']:.0f} s).", "",
-         "| planner | success | median time [s] | mean time [s] | mean length [rad] |", "|---|---:|---:|---:|---:|"]
-for name, p in summary["planners"].items():
-    length = p["length_mean_all_solved"]
-    lines.append(f"| {name} | {100 * p['success_rate']:.0f}% | {p['time_median_s']:.3f} | {p['time_mean_s']:.3f} | "
-                 + (f"{length:.2f}" if length is not None else "-") + " |")
+lines = [f"# {name}: MotionBenchMaker box problems", "",
+         f"Command: `benchmarks/arm.sh {robot} {count} {epochs}` (from an installed copy). VAMP's spherized model, "
+         "each problem's own scene; one field per problem (1000 roadmap nodes, 10000 pairs, "
+         f"{epochs} epochs); per motion check one `ompl-hnt bench` process running every planner once per problem, "
+         "10 s limit; sampling planners' times include OMPL's simplification. Collide: successful paths that FCL, "
+         "checking states 0.0005 of the space's extent apart, finds in collision. Length: joint-space path length "
+         "(rad) over the problems every planner solved.", "",
+         f"Problems: {len(ids)}. Training per problem (wall, 2 cores): median {summary['training_wall_s_median']:.1f} s, "
+         f"max {summary['training_wall_s_max']:.1f} s (roadmap {summary['roadmap_s_median']:.1f} s, pairs "
+         f"{summary['pairs_s_median']:.1f} s, network {summary['network_train_s_median']:.1f} s; medians).", "",
+         "| motion check | planner | success | median time [s] | mean time [s] | collide | mean length [rad] |",
+         "|---|---|---:|---:|---:|---:|---:|"]
+for check, result in summary["motion_checks"].items():
+    for planner, p in result["planners"].items():
+        length = p["length_mean_all_solved"]
+        lines.append(f"| {check} | {planner} | {100 * p['success_rate']:.0f}% | {p['time_median_s']:.4f} | "
+                     f"{p['time_mean_s']:.4f} | {p['collisions']} | " + (f"{length:.2f}" if length is not None else "-") + " |")
 open(os.path.join(out, "arm.md.tmp"), "w").write("\n".join(lines) + "\n")
 os.replace(os.path.join(out, "arm.md.tmp"), os.path.join(out, "arm.md"))
 print("\n".join(lines))

@@ -25,6 +25,7 @@
 #include "ompl_hnt/ompl/TravelTimeObjective.h"
 #include "ompl_hnt/render/Charts.h"
 #include "ompl_hnt/render/FieldPictures.h"
+#include "ompl_hnt/robot/UrdfRobot.h"
 #include "ompl_hnt/scene/FreeStateSampler.h"
 #include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/util/AtomicFile.h"
@@ -42,6 +43,7 @@ namespace ompl_hnt::cli
         {
             std::string scene, model, roadmap, log, pathsPng;
             RobotArguments robot;
+            std::string motionCheck = "exact";
             std::vector<std::string> extraModels;  // LABEL=PATH, for planners named HNTFields...@LABEL
             std::string untrainedModel;            // HNTFields...@untrained: the control made for this run
             std::vector<std::string> requests;     // motion-plan request files instead of random queries
@@ -63,7 +65,8 @@ namespace ompl_hnt::cli
             double time = 0, length = 0;
             double cost = 0;            ///< the cost under the objective of the path the run ends with
             double firstSolution = -1;  ///< when an anytime planner reported its first solution (-1: never)
-            int rescues = -1;  ///< HNTFields: times the roadmap finished the field's plan (-1: not told)
+            int rescues = -1;       ///< HNTFields: times the roadmap finished the field's plan (-1: not told)
+            bool collides = false;  ///< a success whose path the reference check finds in collision
         };
 
         /** The planner behind BITstar-learned and the like (the field in TravelTimeObjective's heuristics);
@@ -203,7 +206,7 @@ namespace ompl_hnt::cli
                                  const std::vector<Outcome>* fmm)
         {
             std::vector<double> times, lengths, ratios, costs, costRatios, firsts;
-            std::size_t successes = 0, told = 0, rescued = 0;
+            std::size_t successes = 0, told = 0, rescued = 0, collisions = 0;
             for (const std::size_t q : subset)
             {
                 const Outcome& o = outcomes[q];
@@ -213,6 +216,7 @@ namespace ompl_hnt::cli
                 if (!o.success)
                     continue;
                 ++successes;
+                collisions += o.collides;
                 lengths.push_back(o.length);
                 costs.push_back(o.cost);
                 if (o.firstSolution >= 0)
@@ -237,7 +241,8 @@ namespace ompl_hnt::cli
                 {"time_median_s", median(times)},
                 {"time_mean_s", m},
                 {"time_sd_s", times.size() > 1 ? std::sqrt(var / double(times.size() - 1)) : 0.0},
-                {"length_mean", mean(lengths)}};
+                {"length_mean", mean(lengths)},
+                {"collisions", collisions}};
             auto orNull = [](const std::vector<double>& v, double value)
             { return v.empty() ? nlohmann::json() : nlohmann::json(value); };
             j["length_ratio_fmm_mean"] = orNull(ratios, mean(ratios));
@@ -250,6 +255,40 @@ namespace ompl_hnt::cli
         }
 
         using Path = std::vector<Eigen::VectorXd>;
+
+        /** Successful paths are checked again, by FCL (an arm's sphere model is checked with FCL's
+            distances instead of the closed forms the planners used) at states this fraction of the space's
+            extent apart: ten times finer than MoveIt's default. */
+        constexpr double kRecheckResolution = 5e-4;
+
+        /** Whether a state of \e path, taken every \e step along it, is invalid in \e reference. */
+        bool collides(const Scene& reference, const Path& path, double step)
+        {
+            for (std::size_t i = 0; i + 1 < path.size(); ++i)
+            {
+                const auto n = static_cast<std::size_t>(std::ceil((path[i + 1] - path[i]).norm() / step));
+                for (std::size_t k = 0; k <= n; ++k)
+                {
+                    const double f = n > 0 ? static_cast<double>(k) / static_cast<double>(n) : 0.0;
+                    if (!reference.isValid(path[i] + f * (path[i + 1] - path[i])))
+                        return true;
+                }
+            }
+            return false;
+        }
+
+        /** The scene whose collision checks re-validate paths: FCL's for an arm's sphere model, else the
+            scene itself (its checks are FCL's). */
+        std::shared_ptr<const Scene> recheckScene(const std::shared_ptr<const Scene>& scene,
+                                                  const BenchOptions& o)
+        {
+            const auto* arm = dynamic_cast<const UrdfRobot*>(&scene->robot());
+            if (!arm || !arm->isSphereModel())
+                return scene;
+            RobotArguments fcl = o.robot;
+            fcl.sphereModel = false;
+            return loadCliScene(o.scene, fcl);
+        }
 
         Path solutionPath(const ob::PlannerPtr& planner, std::size_t dimension)
         {
@@ -392,7 +431,7 @@ namespace ompl_hnt::cli
                 if (const std::size_t eq = entry.find('=');
                     eq == 0 || eq == std::string::npos || eq + 1 == entry.size())
                     throw ArgumentError("--extra-model '" + entry + "': expected LABEL=PATH");
-            const auto scene = loadCliScene(o.scene, o.robot);
+            const auto scene = loadCliScene(o.scene, o.robot, o.motionCheck);
             std::unique_ptr<UntrainedModel> untrained;
             if (namesUntrained(o.planners) && !o.model.empty())
             {
@@ -411,6 +450,8 @@ namespace ompl_hnt::cli
             for (const auto& name : names)
                 planners.push_back(makePlanner(name, si, scene, o));
 
+            const auto recheck = recheckScene(scene, o);
+            const double recheckStep = kRecheckResolution * scene->bounds().extents().norm();
             const SpeedField speed(scene);
             FreeStateSampler sampler(scene, o.seed, speed.dMin());
             std::vector<FieldInference::Query> queries;
@@ -471,8 +512,12 @@ namespace ompl_hnt::cli
                     properties["cost REAL"] = std::to_string(outcome.cost);
                     if (outcome.firstSolution >= 0)
                         properties["time to first solution REAL"] = std::to_string(outcome.firstSolution);
-                    if (!o.pathsPng.empty())
-                        paths[(started - 1) / n][q] = solutionPath(planner, scene->dimension());
+                    if (outcome.success || !o.pathsPng.empty())
+                    {
+                        Path path = solutionPath(planner, scene->dimension());
+                        outcome.collides = outcome.success && collides(*recheck, path, recheckStep);
+                        paths[(started - 1) / n][q] = std::move(path);
+                    }
                     progress.add();
                 });
             // No simplification for travel time: OMPL's shortcutting shortens length and would undo what a
@@ -530,6 +575,10 @@ namespace ompl_hnt::cli
                                      {"dropped_queries", dropped},
                                      {"time_limit_s", o.timeLimit},
                                      {"objective", o.objective},
+                                     {"motion_check", scene->motionCheck().name()},
+                                     {"recheck",
+                                      {{"collision", recheck == scene ? "the scene's (FCL)" : "FCL"},
+                                       {"resolution", kRecheckResolution}}},
                                      {"seed", o.seed},
                                      {"log", o.log},
                                      {"planners", results}};
@@ -539,10 +588,13 @@ namespace ompl_hnt::cli
                 return;
             }
             std::printf(
-                "%s: %zu queries (%zu hard), %g s limit, %s cost\n\n%-24s %8s %8s %11s %11s %9s %9s "
-                "%10s %9s\n",
-                scene->name().c_str(), n, hard.size(), o.timeLimit, o.objective.c_str(), "planner", "success",
-                "hard", "median [s]", "mean [s]", "length", "vs FMM", "first [s]", "cost/FMM");
+                "%s: %zu queries (%zu hard), %g s limit, %s cost, %s motion check; 'collide': successful "
+                "paths in collision when checked again (%s, states %g of the extent apart)\n\n%-24s %8s %8s "
+                "%11s %11s %9s %9s %10s %9s %8s\n",
+                scene->name().c_str(), n, hard.size(), o.timeLimit, o.objective.c_str(),
+                scene->motionCheck().name().c_str(), recheck == scene ? "the scene's FCL" : "FCL",
+                kRecheckResolution, "planner", "success", "hard", "median [s]", "mean [s]", "length",
+                "vs FMM", "first [s]", "cost/FMM", "collide");
             auto orDash = [](const nlohmann::json& value, const char* format)
             {
                 char text[32] = "-";
@@ -553,14 +605,14 @@ namespace ompl_hnt::cli
             for (const auto& name : names)
             {
                 const auto& r = results[name];
-                std::printf("%-24s %7.1f%% %7.1f%% %11.4f %11.4f %9.3f %9s %10s %9s\n", name.c_str(),
-                            100 * r["success_rate"].get<double>(),
-                            r["hard"].is_null() ? 0.0 : 100 * r["hard"]["success_rate"].get<double>(),
-                            r["time_median_s"].get<double>(), r["time_mean_s"].get<double>(),
-                            r["length_mean"].get<double>(),
-                            orDash(r["length_ratio_fmm_mean"], "%.3f").c_str(),
-                            orDash(r["first_solution_median_s"], "%.4f").c_str(),
-                            orDash(r["cost_ratio_fmm_mean"], "%.3f").c_str());
+                std::printf(
+                    "%-24s %7.1f%% %7.1f%% %11.4f %11.4f %9.3f %9s %10s %9s %8zu\n", name.c_str(),
+                    100 * r["success_rate"].get<double>(),
+                    r["hard"].is_null() ? 0.0 : 100 * r["hard"]["success_rate"].get<double>(),
+                    r["time_median_s"].get<double>(), r["time_mean_s"].get<double>(),
+                    r["length_mean"].get<double>(), orDash(r["length_ratio_fmm_mean"], "%.3f").c_str(),
+                    orDash(r["first_solution_median_s"], "%.4f").c_str(),
+                    orDash(r["cost_ratio_fmm_mean"], "%.3f").c_str(), r["collisions"].get<std::size_t>());
             }
         }
     }  // namespace
@@ -573,6 +625,7 @@ namespace ompl_hnt::cli
             "Benchmark HNTFields against OMPL planners and FMM on random queries (ompl::tools::Benchmark)");
         addSceneArgument(*cmd, o->scene);
         addRobotOptions(*cmd, o->robot);
+        addMotionCheckOption(*cmd, o->motionCheck, "every planner's motions");
         cmd->add_option("--model", o->model, "Model file (.hnt) trained on this scene")->required();
         cmd->add_option("--roadmap", o->roadmap, "Its roadmap (default: the model's path + r)");
         cmd->add_option(
@@ -618,7 +671,8 @@ namespace ompl_hnt::cli
         cmd->add_flag("--json", o->json,
                       "Print JSON (planners.NAME.success_rate, time_median_s, time_mean_s, time_sd_s, "
                       "length_mean, length_ratio_fmm_mean, cost_mean, cost_ratio_fmm_mean, "
-                      "first_solution_median_s, hard, batched_time_per_query_s; queries)");
+                      "first_solution_median_s, collisions (successful paths that a finer FCL check finds "
+                      "in collision), hard, batched_time_per_query_s; queries, motion_check, recheck)");
         cmd->callback(
             [o, cmd]
             {

@@ -76,15 +76,29 @@ namespace ompl_hnt::cli
             ->needs(cmd.get_option("--robot"));
     }
 
-    std::shared_ptr<const Scene> loadCliScene(const std::string& scene, const RobotArguments& robot)
+    std::shared_ptr<const Scene> loadCliScene(const std::string& scene, const RobotArguments& robot,
+                                              const std::string& motionCheck)
     {
+        const MotionCheck check = MotionCheck::parse(motionCheck, "--motion-check");
         if (robot.urdf.empty())
-            return loadScene(scene);
+            return loadScene(scene)->withMotionCheck(check);
         UrdfRobotOptions options;
         options.urdf = robot.urdf;
         options.srdf = robot.srdf;
         options.disableDefaultCollisions = true;
-        return loadArmScene(std::make_shared<const UrdfRobot>(options), scene == "none" ? "" : scene);
+        options.sphereModel = robot.sphereModel;
+        return loadArmScene(std::make_shared<const UrdfRobot>(options), scene == "none" ? "" : scene)
+            ->withMotionCheck(check);
+    }
+
+    void addMotionCheckOption(CLI::App& cmd, std::string& motionCheck, const std::string& what)
+    {
+        cmd.add_option("--motion-check", motionCheck,
+                       "How " + what +
+                           " are checked: exact (certified free steps; never steps over an obstacle) or "
+                           "discrete[:RESOLUTION] (OMPL's DiscreteMotionValidator: states every RESOLUTION "
+                           "of the space's extent, 0.01 when not given; MoveIt's default is 0.005)")
+            ->capture_default_str();
     }
 
     FieldInference::Query loadRequest(const Scene& scene, const std::string& path)
@@ -230,6 +244,7 @@ namespace ompl_hnt::cli
                 {"stop_reason", r.stopReason},
                 {"rollbacks", r.rollbacks},
                 {"roadmap_nodes", trained.roadmap->size()},
+                {"motion_check", trained.roadmap->field().scene().motionCheck().name()},
                 {"roadmap_time_s", trained.roadmap->stats().seconds},
                 {"pairs_time_s", trained.pairSeconds},
                 {"prior_epochs", trained.priorReport.epochs},

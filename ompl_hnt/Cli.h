@@ -40,14 +40,21 @@ namespace ompl_hnt::cli
     struct RobotArguments
     {
         std::string urdf, srdf;
+        bool sphereModel = true;  ///< false: FCL distances even for a sphere model (the reference)
     };
 
     /** \brief Adds --robot and --srdf. */
     void addRobotOptions(CLI::App& cmd, RobotArguments& robot);
 
     /** \brief loadScene(scene), or with --robot the arm (UrdfRobot, SRDF pairs and default collisions left
-       out) among the obstacles of \e scene: a planning-scene YAML, a 3D JSON scene, or "none". */
-    std::shared_ptr<const Scene> loadCliScene(const std::string& scene, const RobotArguments& robot);
+       out) among the obstacles of \e scene: a planning-scene YAML, a 3D JSON scene, or "none"; checking
+       motions by \e motionCheck (--motion-check's text). */
+    std::shared_ptr<const Scene> loadCliScene(const std::string& scene, const RobotArguments& robot,
+                                              const std::string& motionCheck = "exact");
+
+    /** \brief Adds --motion-check exact|discrete[:RESOLUTION] (MotionCheck::parse; loadCliScene applies it),
+        \e what saying which motions it checks. */
+    void addMotionCheckOption(CLI::App& cmd, std::string& motionCheck, const std::string& what);
 
     /** \brief Start and goal of a MoveIt motion-plan request file, for the arm of \e scene; throws
         ArgumentError when the scene has no URDF robot. */

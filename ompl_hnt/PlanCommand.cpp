@@ -19,6 +19,7 @@ namespace ompl_hnt::cli
         {
             std::string scene, model, roadmap, start, goal, request, png, inference = "guided";
             RobotArguments robot;
+            std::string motionCheck = "exact";
             double timeLimit = 10.0;
             std::vector<std::string> settings;
             bool json = false;
@@ -26,7 +27,7 @@ namespace ompl_hnt::cli
 
         void runPlan(const PlanOptions& o)
         {
-            const auto scene = loadCliScene(o.scene, o.robot);
+            const auto scene = loadCliScene(o.scene, o.robot, o.motionCheck);
             if (o.request.empty() && (o.start.empty() || o.goal.empty()))
                 throw ArgumentError("give --start and --goal, or --request");
             const FieldInference::Query query =
@@ -78,6 +79,7 @@ namespace ompl_hnt::cli
                                {"time_s", ss.getLastPlanComputationTime()},
                                {"length", pathLength(path)},
                                {"inference", o.inference},
+                               {"motion_check", scene->motionCheck().name()},
                                {"mpc_steps", std::stoul(data.properties["mpc steps INTEGER"])},
                                {"fallbacks", std::stoul(data.properties["fallbacks INTEGER"])},
                                {"rescues", std::stoul(data.properties["rescues INTEGER"])},
@@ -105,6 +107,7 @@ namespace ompl_hnt::cli
         CLI::App* cmd = app.add_subcommand("plan", "Plan one query with the HNTFields planner");
         addSceneArgument(*cmd, o->scene);
         addRobotOptions(*cmd, o->robot);
+        addMotionCheckOption(*cmd, o->motionCheck, "the planner's motions");
         cmd->add_option("--model", o->model, "Model file (.hnt) trained on this scene")->required();
         cmd->add_option("--roadmap", o->roadmap,
                         "Its roadmap (default: the model's path + r, as train writes)");

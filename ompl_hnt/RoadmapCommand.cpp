@@ -15,13 +15,14 @@ namespace ompl_hnt::cli
         {
             std::string scene, out, png;
             RobotArguments robot;
+            std::string motionCheck = "exact";
             SphereRoadmapOptions build;
             bool json = false;
         };
 
         void runRoadmap(const RoadmapOptions& o)
         {
-            const auto scene = loadCliScene(o.scene, o.robot);
+            const auto scene = loadCliScene(o.scene, o.robot, o.motionCheck);
             const auto field = std::make_shared<const SpeedField>(scene);
             std::shared_ptr<const SphereRoadmap> roadmap;
             {
@@ -46,6 +47,7 @@ namespace ompl_hnt::cli
                                    {"edges", roadmap->edges().size()},
                                    {"components", roadmap->componentCount()},
                                    {"coverage", coverage},
+                                   {"motion_check", scene->motionCheck().name()},
                                    {"build_time_s", s.seconds},
                                    {"samples", s.samples},
                                    {"budget_reached", s.budgetReached},
@@ -82,6 +84,7 @@ namespace ompl_hnt::cli
         CLI::App* cmd = app.add_subcommand("roadmap", "Build the sparse sphere-packing roadmap of a scene");
         addSceneArgument(*cmd, o->scene);
         addRobotOptions(*cmd, o->robot);
+        addMotionCheckOption(*cmd, o->motionCheck, "the edges between spheres that do not overlap");
         cmd->add_option("--nodes", o->build.maxNodes, "Node budget")
             ->capture_default_str()
             ->check(CLI::Range(1, 10000000));

@@ -18,6 +18,7 @@ namespace ompl_hnt::cli
             std::string scene, out, mode = "full", weighting = "mixed", output = "sigmoid", eikonal = "paper",
                                     tdSpeed = "start";
             RobotArguments robot;
+            std::string motionCheck = "exact";
             PipelineOptions pipeline;
             bool json = false;
         };
@@ -34,7 +35,7 @@ namespace ompl_hnt::cli
             p.trainer.weights.symmetricEikonal = o.eikonal == "symmetric";
             p.trainer.weights.linearTdSpeed = o.tdSpeed == "linear";
             p.progress = true;
-            const auto scene = loadCliScene(o.scene, o.robot);
+            const auto scene = loadCliScene(o.scene, o.robot, o.motionCheck);
             const TrainedField trained = trainTimeField(scene, p);
             const TrainingReport& report = trained.report;
             saveModel(trained, o.out);
@@ -69,6 +70,7 @@ namespace ompl_hnt::cli
             app.add_subcommand("train", "Build the roadmap and pairs of a scene and train a time field");
         addSceneArgument(*cmd, o->scene);
         addRobotOptions(*cmd, o->robot);
+        addMotionCheckOption(*cmd, o->motionCheck, "the roadmap's edges");
         cmd->add_option("--out", o->out, "Model file to write (.hnt); its roadmap goes beside it (.hntr)")
             ->required();
         cmd->add_option("--mode", o->mode, "Losses: full, pde, roadmap or eikonal")->capture_default_str();

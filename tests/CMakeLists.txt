@@ -12,6 +12,7 @@ add_executable(ompl_hnt_tests
   robot/SphereModelTest.cpp
   scene/SceneFilesTest.cpp
   scene/GeneratorsTest.cpp
+  scene/MotionCheckTest.cpp
   field/SpeedFieldTest.cpp
   field/FastMarchingTest.cpp
   roadmap/SphereIndexTest.cpp

@@ -8,6 +8,11 @@
 
 namespace ompl_hnt
 {
+    namespace
+    {
+        constexpr double kInf = std::numeric_limits<double>::infinity();
+    }
+
     SpeedField::SpeedField(std::shared_ptr<const Scene> scene)
         : SpeedField(scene, kDefaultMinRatio * kDefaultMaxRelative * scene->bounds().maxExtent(),
                      kDefaultMaxRelative * scene->bounds().maxExtent())
@@ -63,46 +68,54 @@ namespace ompl_hnt
     }
 
     double SpeedField::integrate(const Eigen::Ref<const Eigen::VectorXd>& a,
-                                 const Eigen::Ref<const Eigen::VectorXd>& b, bool checkFree) const
+                                 const Eigen::Ref<const Eigen::VectorXd>& b, bool checkFree,
+                                 double limit) const
     {
         const double length = (b - a).norm();
         if (length == 0.0)
-            return checkFree && !scene_->isValid(a) ? std::numeric_limits<double>::infinity() : 0.0;
+            return checkFree && !scene_->isValid(a) ? kInf : 0.0;
+        if (checkFree && scene_->blockedInside(a, b))
+            return kInf;
+        if (checkFree && scene_->motionCheck().isDiscrete())
+            return scene_->segmentValidFraction(a, b, 0.0) >= 1.0 ? integrate(a, b, false, limit) : kInf;
         const double step = 0.5 * dMin_, tolerance = scene_->segmentTolerance();
         const Robot& robot = scene_->robot();
+        const Eigen::VectorXd direction = (b - a) / length;
         double s = 0.0, time = 0.0;
         double c = scene_->clearance(a);
         while (s < length)
         {
-            if (checkFree && robot.freeRadius(c) < tolerance)
-                return std::numeric_limits<double>::infinity();
-            // Clearance stays above d_max for freeRadius(c - d_max) ahead (the robot's Lipschitz bound; 1 for
-            // a point): cross that stretch at speed 1 in one go.
-            const double free = c > dMax_ ? robot.freeRadius(c - dMax_) : c - dMax_;
+            if (checkFree && robot.freeStep(c, direction) < tolerance)
+                return kInf;
+            // Clearance stays above d_max for freeStep(c - d_max) ahead along the segment (the robot's bound
+            // on how fast clearance changes in this direction): cross that stretch at speed 1 in one go.
+            const double free = c > dMax_ ? robot.freeStep(c - dMax_, direction) : c - dMax_;
             double ds = std::min(length - s, std::max(step, free));
             if (checkFree)
-                ds = std::min(ds, robot.freeRadius(c));
+                ds = std::min(ds, robot.freeStep(c, direction));
             const double cNext = scene_->clearance(a + ((s + ds) / length) * (b - a));
             time +=
                 free >= ds ? ds : 0.5 * ds * (1.0 / speedFromClearance(c) + 1.0 / speedFromClearance(cNext));
             s += ds;
             c = cNext;
+            if (time + (length - s) > limit)  // S* <= 1: the rest takes at least its length
+                return kInf;
         }
-        return checkFree && !(c > 0) ? std::numeric_limits<double>::infinity() : time;
+        return checkFree && !(c > 0) ? kInf : time;
     }
 
     double SpeedField::segmentTime(const Eigen::Ref<const Eigen::VectorXd>& a,
                                    const Eigen::Ref<const Eigen::VectorXd>& b) const
     {
-        return integrate(a, b, false);
+        return integrate(a, b, false, kInf);
     }
 
     double SpeedField::freeSegmentTime(const Eigen::Ref<const Eigen::VectorXd>& a,
-                                       const Eigen::Ref<const Eigen::VectorXd>& b) const
+                                       const Eigen::Ref<const Eigen::VectorXd>& b, double limit) const
     {
         if (!scene_->bounds().contains(a) || !scene_->bounds().contains(b))
-            return std::numeric_limits<double>::infinity();
-        return integrate(a, b, true);
+            return kInf;
+        return integrate(a, b, true, limit);
     }
 
     std::vector<double> SpeedField::sample(const RegularGrid& grid) const

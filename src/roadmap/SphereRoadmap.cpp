@@ -61,10 +61,14 @@ namespace ompl_hnt
     {
         std::optional<std::uint32_t> best;
         double bestTime = kInf;
+        // S* <= 1, so a segment takes at least its length: one no shorter than the best time is skipped,
+        // and a walk stops once it is slower.
         auto consider = [&](std::uint32_t i, bool knownFree)
         {
+            if ((q - centers_.col(i)).norm() >= bestTime)
+                return;
             const double t = knownFree ? field_->segmentTime(q, centers_.col(i))
-                                       : field_->freeSegmentTime(q, centers_.col(i));
+                                       : field_->freeSegmentTime(q, centers_.col(i), bestTime);
             if (t < bestTime)
             {
                 bestTime = t;

@@ -238,15 +238,6 @@ namespace ompl_hnt
         std::vector<Eigen::VectorXd> batch(kBatch);
         std::vector<double> clearance(kBatch);
         std::vector<std::uint32_t> near;
-        // Most segments from a narrow draw are blocked: a colliding point inside one proves it in one query,
-        // where sphere tracing would creep up to the wall in many small steps.
-        auto blockedInside = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& c)
-        {
-            for (const double s : {0.5, 0.25, 0.75})
-                if (!(scene.clearance(q + s * (c - q)) > 0))
-                    return true;
-            return false;
-        };
         // Exact checks cost up to hundreds of clearance queries each; in a fragmented scene (thousands of
         // components, most draws narrow) they would run for minutes, so there are at most as many as the main
         // phase had draws.
@@ -256,7 +247,7 @@ namespace ompl_hnt
             for (const std::uint32_t j : near)
             {
                 const Eigen::VectorXd c = centers_.col(j);
-                const bool tried = wanted(j) && !blockedInside(q, c);
+                const bool tried = wanted(j) && !scene.blockedInside(q, c);
                 traces += tried;
                 const double t = tried ? field_->freeSegmentTime(q, c) : kInf;
                 if (std::isfinite(t))

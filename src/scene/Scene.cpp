@@ -1,5 +1,7 @@
 #include "ompl_hnt/scene/Scene.h"
 
+#include <cmath>
+
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/util/Fingerprint.h"
 
@@ -65,13 +67,46 @@ namespace ompl_hnt
             throw ArgumentError(what + " (" + formatPoint(q) + ") is in collision");
     }
 
+    std::shared_ptr<const Scene> Scene::withMotionCheck(const MotionCheck& check) const
+    {
+        auto scene = std::make_shared<Scene>(*this);
+        scene->motionCheck_ = check;
+        return scene;
+    }
+
     double Scene::segmentValidFraction(const Eigen::Ref<const Eigen::VectorXd>& a,
                                        const Eigen::Ref<const Eigen::VectorXd>& b, double tolerance) const
+    {
+        return motionCheck_.isDiscrete() ? discreteValidFraction(a, b) : exactValidFraction(a, b, tolerance);
+    }
+
+    double Scene::discreteValidFraction(const Eigen::Ref<const Eigen::VectorXd>& a,
+                                        const Eigen::Ref<const Eigen::VectorXd>& b) const
+    {
+        // OMPL's DiscreteMotionValidator: ceil(distance / longest valid segment) segments, the longest
+        // valid segment a fraction of the space's maximum extent (the bounds' diagonal).
+        const double longest = motionCheck_.resolution() * bounds_.extents().norm();
+        const double segments = std::ceil((b - a).norm() / longest);
+        if (!(segments < 1e9))  // a non-finite or absurdly long motion
+            return 0.0;
+        const auto n = static_cast<std::size_t>(segments);
+        for (std::size_t i = 0; i <= n; ++i)
+        {
+            const double f = n > 0 ? static_cast<double>(i) / static_cast<double>(n) : 0.0;
+            if (!isValid(a + f * (b - a)))
+                return i > 0 ? static_cast<double>(i - 1) / static_cast<double>(n) : 0.0;
+        }
+        return 1.0;
+    }
+
+    double Scene::exactValidFraction(const Eigen::Ref<const Eigen::VectorXd>& a,
+                                     const Eigen::Ref<const Eigen::VectorXd>& b, double tolerance) const
     {
         const double length = (b - a).norm();
         // The bounds are a box, so the segment leaves them at most once: free space ends there.
         const double end = length * bounds_.exitFraction(a, b);
-        const Eigen::VectorXd direction = length > 0 ? Eigen::VectorXd((b - a) / length) : Eigen::VectorXd(a);
+        const Eigen::VectorXd direction =
+            length > 0 ? Eigen::VectorXd((b - a) / length) : Eigen::VectorXd::Zero(a.size());
         double s = 0.0;  // arc length reached so far; everything before it is free
         while (true)
         {
@@ -87,6 +122,15 @@ namespace ompl_hnt
                 return end >= length ? 1.0 : end / length;
             s += radius;
         }
+    }
+
+    bool Scene::blockedInside(const Eigen::Ref<const Eigen::VectorXd>& a,
+                              const Eigen::Ref<const Eigen::VectorXd>& b) const
+    {
+        for (const double f : {0.5, 0.25, 0.75})
+            if (!isValid(a + f * (b - a)))
+                return true;
+        return false;
     }
 
     bool Scene::isSegmentValid(const Eigen::Ref<const Eigen::VectorXd>& a,

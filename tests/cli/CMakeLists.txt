@@ -226,3 +226,22 @@ add_test(NAME cli_json_non_utf8_path COMMAND sh -c "d=\"$1/bad$(printf '\\377')\
          ${CLI} ${CMAKE_CURRENT_BINARY_DIR} ${SMALL_SCENE})
 set_tests_properties(cli_json_non_utf8_path PROPERTIES PASS_REGULAR_EXPRESSION "\"out\": \"[^\"]*bad")
 set_tests_properties(cli_arm_train PROPERTIES LABELS slow)
+
+# ---- --motion-check: the exact check by default, OMPL's discrete one on request ----------------------
+add_test(NAME cli_bench_discrete_motion_check COMMAND ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL} --queries 3
+         --time-limit 2 --planners HNTFields,RRTConnect --motion-check discrete:0.005 --json)
+set_tests_properties(cli_bench_discrete_motion_check PROPERTIES FIXTURES_REQUIRED small_model
+  PASS_REGULAR_EXPRESSION "\"motion_check\": \"discrete:0.005\".*\"collisions\": [0-9]")
+add_test(NAME cli_arm_bench_rechecks_paths_with_fcl COMMAND ${CLI} bench ${ARM} --model ${ARM_MODEL}
+         --request ${ROBOTS}/planar3_request.yaml --planners HNTFields,RRTConnect --json)
+set_tests_properties(cli_arm_bench_rechecks_paths_with_fcl PROPERTIES FIXTURES_REQUIRED arm_model
+  PASS_REGULAR_EXPRESSION "\"motion_check\": \"exact\".*\"HNTFields\": {.*\"collisions\": 0")
+add_test(NAME cli_roadmap_discrete_motion_check COMMAND ${CLI} roadmap ${DATA}/empty10.json --nodes 50
+         --motion-check discrete --json)
+set_tests_properties(cli_roadmap_discrete_motion_check PROPERTIES PASS_REGULAR_EXPRESSION "\"motion_check\": \"discrete:0.01\"")
+foreach(bad 0 nan -1 2 "")
+  add_refusal_test(cli_plan_motion_check_resolution_${bad} "--motion-check" ${CLI} plan ${DATA}/empty10.json
+                   --model /nonexistent.hnt --start 1,1 --goal 2,2 --motion-check discrete:${bad})
+endforeach()
+add_refusal_test(cli_train_motion_check_unknown "--motion-check: expected exact, discrete" ${CLI} train
+                 ${DATA}/empty10.json --out ${CMAKE_CURRENT_BINARY_DIR}/never.hnt --motion-check fast)

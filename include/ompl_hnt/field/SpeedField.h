@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -47,22 +48,25 @@ namespace ompl_hnt
         /** \brief Travel time of the straight segment a -> b under S*, the integral of ds / S*: trapezoids
             no longer than d_min / 2 where S* < 1, and one jump across every stretch where the clearance
             exceeds d_max by a margin (S* = 1 there: clearance changes by at most c - d_max within
-            Robot::freeRadius(c - d_max)). */
+            Robot::freeStep(c - d_max) along the segment). */
         double segmentTime(const Eigen::Ref<const Eigen::VectorXd>& a,
                            const Eigen::Ref<const Eigen::VectorXd>& b) const;
 
-        /** \brief segmentTime() for a segment not known to be free: +inf when it is blocked. Checks and
-            integrates in one walk, never stepping further than the clearance (exact, like
-            Scene::segmentValidFraction). */
+        /** \brief segmentTime() for a segment not known to be free: +inf when it is blocked, or when its time
+            exceeds \e limit (the walk stops there: a caller keeping the fastest of several segments passes
+            the best time so far). Checks the segment as the scene's MotionCheck says: exact, checking and
+            integrating in one walk that never steps further than the clearance; discrete, the
+            resolution's states first. */
         double freeSegmentTime(const Eigen::Ref<const Eigen::VectorXd>& a,
-                               const Eigen::Ref<const Eigen::VectorXd>& b) const;
+                               const Eigen::Ref<const Eigen::VectorXd>& b,
+                               double limit = std::numeric_limits<double>::infinity()) const;
 
         /** \brief S* at every node of \e grid, 0 at nodes in collision (parallel). */
         std::vector<double> sample(const RegularGrid& grid) const;
 
       private:
         double integrate(const Eigen::Ref<const Eigen::VectorXd>& a,
-                         const Eigen::Ref<const Eigen::VectorXd>& b, bool checkFree) const;
+                         const Eigen::Ref<const Eigen::VectorXd>& b, bool checkFree, double limit) const;
 
         std::shared_ptr<const Scene> scene_;
         double dMin_, dMax_;

@@ -9,6 +9,7 @@
 #include "ompl_hnt/geometry/CollisionWorld.h"
 #include "ompl_hnt/geometry/OccupancyGrid.h"
 #include "ompl_hnt/robot/Robot.h"
+#include "ompl_hnt/scene/MotionCheck.h"
 
 namespace ompl_hnt
 {
@@ -50,12 +51,27 @@ namespace ompl_hnt
             finite, is outside the bounds or is in collision. */
         void checkFreeState(const Eigen::Ref<const Eigen::VectorXd>& q, const std::string& what) const;
 
+        /** \brief How this scene checks straight motions (exact unless withMotionCheck() said otherwise):
+            segmentValidFraction(), the roadmap's edges and makeSpaceInformation()'s motion validator follow
+            it. */
+        const MotionCheck& motionCheck() const { return motionCheck_; }
+
+        /** \brief This scene (the same obstacles and robot, shared) checking motions by \e check. */
+        std::shared_ptr<const Scene> withMotionCheck(const MotionCheck& check) const;
+
         /** \brief How much of the straight segment a -> b is collision-free, as a fraction of its length (1
-          when all of it), found exactly by sphere tracing: the robot's free step along the segment at a point
-          (Robot::freeStep) is free, so the check jumps ahead by it. Points whose step is below \e tolerance
-          count as collisions. */
+          when all of it). Exact check: by sphere tracing, the robot's free step along the segment at a point
+          (Robot::freeStep) is free, so the check jumps ahead by it; points whose step is below \e tolerance
+          count as collisions. Discrete check: the fraction before the first invalid state of the
+          resolution's (MotionCheck); \e tolerance is not used. */
         double segmentValidFraction(const Eigen::Ref<const Eigen::VectorXd>& a,
                                     const Eigen::Ref<const Eigen::VectorXd>& b, double tolerance) const;
+
+        /** \brief Whether the segment a -> b's midpoint or quarter points are invalid: most blocked segments
+            are blocked well inside, which one boolean check proves where sphere tracing would creep up to
+            the obstacle in ever smaller steps. False says nothing. */
+        bool blockedInside(const Eigen::Ref<const Eigen::VectorXd>& a,
+                           const Eigen::Ref<const Eigen::VectorXd>& b) const;
 
         /** \brief segmentValidFraction() == 1 with the default tolerance, 1e-7 of the longest side. */
         bool isSegmentValid(const Eigen::Ref<const Eigen::VectorXd>& a,
@@ -65,11 +81,17 @@ namespace ompl_hnt
         double segmentTolerance() const { return 1e-7 * bounds_.maxExtent(); }
 
       private:
+        double exactValidFraction(const Eigen::Ref<const Eigen::VectorXd>& a,
+                                  const Eigen::Ref<const Eigen::VectorXd>& b, double tolerance) const;
+        double discreteValidFraction(const Eigen::Ref<const Eigen::VectorXd>& a,
+                                     const Eigen::Ref<const Eigen::VectorXd>& b) const;
+
         std::string name_;
         Bounds bounds_;
         std::shared_ptr<const CollisionWorld> world_;
         std::shared_ptr<const Robot> robot_;
         std::shared_ptr<const OccupancyGrid> grid_;
         std::uint64_t fingerprint_ = 0;
+        MotionCheck motionCheck_;
     };
 }  // namespace ompl_hnt
