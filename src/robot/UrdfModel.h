@@ -55,6 +55,14 @@ namespace ompl_hnt
             std::vector<Geometry> geometry;
         };
 
+        /** A link pair checked for self-collision, with the pairs of their geometries (indices into each
+            Body::geometry) that are checked: every pair, less those that cannot collide. */
+        struct SelfPair
+        {
+            int a, b;
+            std::vector<std::pair<int, int>> geometries;
+        };
+
         // The nearest points of the closest pair found so far, for the gradient.
         struct Closest
         {
@@ -83,10 +91,9 @@ namespace ompl_hnt
                                     const std::function<int(const std::string&)>& bodyIndex);
 
         /** Pairs of links with geometry that can move relative to each other, are not parent and child,
-            and are not disabled (by the SRDF). */
-        std::vector<std::pair<int, int>> selfPairs(
-            const std::vector<Body>& bodies,
-            const std::vector<std::pair<std::string, std::string>>& disabled);
+            and are not disabled (by the SRDF), each with all its geometry pairs. */
+        std::vector<SelfPair> selfPairs(const std::vector<Body>& bodies,
+                                        const std::vector<std::pair<std::string, std::string>>& disabled);
 
         /** Per active joint, how far any link point lies from the joint's axis (1 for a prismatic joint): no
             link point moves farther than sum_j r_j |dq_j|, nor than |r| |dq|. */
@@ -100,7 +107,7 @@ namespace ompl_hnt
         std::vector<std::string> joints;
         std::vector<int> carriers;  // the body each active joint moves
         Bounds bounds;
-        std::vector<std::pair<int, int>> selfPairs;
+        std::vector<urdf_model::SelfPair> selfPairs;
 
         int bodyIndex(const std::string& link) const;
         /** Every body's world pose at \e q. */
@@ -115,11 +122,13 @@ namespace ompl_hnt
         /** One FCL object per link geometry, placed at the given link poses. */
         std::vector<std::vector<fcl::CollisionObjectd>> place(
             const std::vector<Eigen::Isometry3d>& poses) const;
-        /** Half the distance between two links: both move, so half keeps freeRadius() a guarantee. */
+        /** Half the distance between two links over the pair's geometries: both move, so half keeps
+            freeRadius() a guarantee. */
         static urdf_model::Closest pairDistance(std::vector<std::vector<fcl::CollisionObjectd>>& objects,
-                                                int a, int b, const fcl::DistanceRequestd& request);
-        /** Leaves out the self-collision pairs that touch at the default configuration or never change
-            distance. */
+                                                const urdf_model::SelfPair& pair,
+                                                const fcl::DistanceRequestd& request);
+        /** Leaves out the self-collision pairs that touch at the default configuration, and the geometry
+            pairs (then link pairs left with none) that never change distance. */
         void dropStaticPairs();
 
         // The sphere model: every link shape a sphere (UrdfSphereModel.cpp).

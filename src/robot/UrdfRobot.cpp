@@ -199,8 +199,8 @@ namespace ompl_hnt
     std::vector<std::pair<std::string, std::string>> UrdfRobot::selfCollisionPairs() const
     {
         std::vector<std::pair<std::string, std::string>> names;
-        for (const auto& [a, b] : model_->selfPairs)
-            names.emplace_back(model_->bodies[a].name, model_->bodies[b].name);
+        for (const auto& p : model_->selfPairs)
+            names.emplace_back(model_->bodies[p.a].name, model_->bodies[p.b].name);
         return names;
     }
 
@@ -264,8 +264,8 @@ namespace ompl_hnt
                     consider({r.min_distance, static_cast<int>(i), -1, r.nearest_points[robotFirst ? 0 : 1],
                               r.nearest_points[robotFirst ? 1 : 0]});
                 }
-        for (const auto& [a, b] : m.selfPairs)
-            consider(m.pairDistance(objects, a, b, request));
+        for (const auto& p : m.selfPairs)
+            consider(m.pairDistance(objects, p, request));
         if (gradient)
             m.gradientAt(closest, poses, *gradient);
         return closest.distance;

@@ -24,26 +24,37 @@ namespace ompl_hnt
         return objects;
     }
 
+    namespace
+    {
+        fcl::DistanceResultd geometryDistance(std::vector<std::vector<fcl::CollisionObjectd>>& objects,
+                                              const SelfPair& p, const std::pair<int, int>& g,
+                                              const fcl::DistanceRequestd& request)
+        {
+            fcl::DistanceResultd r;
+            fcl::distance(&objects[p.a][g.first], &objects[p.b][g.second], request, r);
+            return r;
+        }
+    }  // namespace
+
     // Half the distance between two links: both move, so half keeps freeRadius() a guarantee.
-    Closest UrdfRobot::Model::pairDistance(std::vector<std::vector<fcl::CollisionObjectd>>& objects, int a,
-                                           int b, const fcl::DistanceRequestd& request)
+    Closest UrdfRobot::Model::pairDistance(std::vector<std::vector<fcl::CollisionObjectd>>& objects,
+                                           const SelfPair& p, const fcl::DistanceRequestd& request)
     {
         Closest closest;
-        for (auto& oa : objects[a])
-            for (auto& ob : objects[b])
-            {
-                fcl::DistanceResultd r;
-                fcl::distance(&oa, &ob, request, r);
-                if (0.5 * r.min_distance < closest.distance)
-                    closest = {0.5 * r.min_distance, a, b, r.nearest_points[0], r.nearest_points[1]};
-            }
+        for (const auto& g : p.geometries)
+        {
+            const fcl::DistanceResultd r = geometryDistance(objects, p, g, request);
+            if (0.5 * r.min_distance < closest.distance)
+                closest = {0.5 * r.min_distance, p.a, p.b, r.nearest_points[0], r.nearest_points[1]};
+        }
         return closest;
     }
 
-    // Pairs to leave out: those touching at the default configuration (every joint at 0, clamped into
+    // Pairs to leave out: link pairs touching at the default configuration (every joint at 0, clamped into
     // its limits; MoveIt's setup assistant's "Default" rule: sphere models overlap there by design), and
-    // those whose distance never changes over sampled configurations (a sphere on the axis between
-    // them): they cannot collide, and keeping them would cap every clearance at their gap.
+    // geometry pairs whose distance never changes over sampled configurations (two spheres on the axis
+    // of the joints between them, as at a Panda's wrist): they cannot collide, and keeping them would cap
+    // every clearance at their gap. A link pair left with no geometry pair goes too.
     void UrdfRobot::Model::dropStaticPairs()
     {
         constexpr int kSamples = 32;
@@ -60,28 +71,38 @@ namespace ompl_hnt
                 q[i] = lo[i] + unit(rng) * (hi[i] - lo[i]);
             samples.push_back(place(forward(q)));
         }
-        auto isStatic = [&](const std::pair<int, int>& p)
+        auto changes = [&](const SelfPair& p, const std::pair<int, int>& g)
         {
-            const double d0 = pairDistance(defaultObjects, p.first, p.second, request).distance;
-            if (!(d0 > 0))
-                return true;
+            const double d0 = geometryDistance(defaultObjects, p, g, request).min_distance;
             for (auto& objects : samples)
-                if (std::abs(pairDistance(objects, p.first, p.second, request).distance - d0) > 1e-9)
-                    return false;
-            return true;
+                if (std::abs(geometryDistance(objects, p, g, request).min_distance - d0) > 1e-9)
+                    return true;
+            return false;
         };
-        selfPairs.erase(std::remove_if(selfPairs.begin(), selfPairs.end(), isStatic), selfPairs.end());
+        std::vector<SelfPair> kept;
+        for (SelfPair& p : selfPairs)
+        {
+            if (!(pairDistance(defaultObjects, p, request).distance > 0))
+                continue;
+            SelfPair moving{p.a, p.b, {}};
+            for (const auto& g : p.geometries)
+                if (changes(p, g))
+                    moving.geometries.push_back(g);
+            if (!moving.geometries.empty())
+                kept.push_back(std::move(moving));
+        }
+        selfPairs = std::move(kept);
     }
 
     namespace urdf_model
     {
-        std::vector<std::pair<int, int>> selfPairs(
-            const std::vector<Body>& bodies, const std::vector<std::pair<std::string, std::string>>& disabled)
+        std::vector<SelfPair> selfPairs(const std::vector<Body>& bodies,
+                                        const std::vector<std::pair<std::string, std::string>>& disabled)
         {
             std::set<std::pair<std::string, std::string>> skip;
             for (const auto& [a, b] : disabled)
                 skip.insert(std::minmax(a, b));
-            std::vector<std::pair<int, int>> pairs;
+            std::vector<SelfPair> pairs;
             for (int a = 0; a < static_cast<int>(bodies.size()); ++a)
                 for (int b = a + 1; b < static_cast<int>(bodies.size()); ++b)
                 {
@@ -89,7 +110,11 @@ namespace ompl_hnt
                     if (A.geometry.empty() || B.geometry.empty() || A.movedBy == B.movedBy || B.parent == a ||
                         skip.count(std::minmax(A.name, B.name)))
                         continue;
-                    pairs.emplace_back(a, b);
+                    SelfPair p{a, b, {}};
+                    for (int ga = 0; ga < static_cast<int>(A.geometry.size()); ++ga)
+                        for (int gb = 0; gb < static_cast<int>(B.geometry.size()); ++gb)
+                            p.geometries.emplace_back(ga, gb);
+                    pairs.push_back(std::move(p));
                 }
             return pairs;
         }

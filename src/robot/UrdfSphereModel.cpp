@@ -72,29 +72,30 @@ namespace ompl_hnt
             }
         }
         // Links against links: half the gap (both move).
-        for (const auto& [a, b] : selfPairs)
+        for (const SelfPair& p : selfPairs)
         {
+            const int a = p.a, b = p.b;
             const double bound = 0.5 * ((poses[a].translation() - poses[b].translation()).norm() -
                                         sphereReach[a] - sphereReach[b]);
             if (bound >= closest.distance)
                 continue;
-            for (std::size_t sa = firstSphere[a]; sa < firstSphere[a + 1]; ++sa)
-                for (std::size_t sb = firstSphere[b]; sb < firstSphere[b + 1]; ++sb)
+            for (const auto& [ga, gb] : p.geometries)
+            {
+                const std::size_t sa = firstSphere[a] + ga, sb = firstSphere[b] + gb;
+                const Eigen::Vector3d ab = centres[sb] - centres[sa];
+                const double ra = spheres[sa].radius, rb = spheres[sb].radius;
+                const double gap = ab.squaredNorm(), reach = ra + rb + 2 * closest.distance;
+                if (reach >= 0 && gap >= reach * reach)  // not nearer than the best: skip the root
+                    continue;
+                const double length = std::sqrt(gap);
+                const double d = 0.5 * (length - ra - rb);
+                if (d < closest.distance)
                 {
-                    const Eigen::Vector3d ab = centres[sb] - centres[sa];
-                    const double ra = spheres[sa].radius, rb = spheres[sb].radius;
-                    const double gap = ab.squaredNorm(), reach = ra + rb + 2 * closest.distance;
-                    if (reach >= 0 && gap >= reach * reach)  // not nearer than the best: skip the root
-                        continue;
-                    const double length = std::sqrt(gap);
-                    const double d = 0.5 * (length - ra - rb);
-                    if (d < closest.distance)
-                    {
-                        const Eigen::Vector3d u =
-                            length > 0 ? Eigen::Vector3d(ab / length) : Eigen::Vector3d::Zero();
-                        closest = {d, a, b, centres[sa] + ra * u, centres[sb] - rb * u};
-                    }
+                    const Eigen::Vector3d u =
+                        length > 0 ? Eigen::Vector3d(ab / length) : Eigen::Vector3d::Zero();
+                    closest = {d, a, b, centres[sa] + ra * u, centres[sb] - rb * u};
                 }
+            }
         }
         if (gradient)
             gradientAt(closest, poses, *gradient);
@@ -124,15 +125,17 @@ namespace ompl_hnt
                         return false;
             }
         }
-        for (const auto& [a, b] : selfPairs)
+        for (const SelfPair& p : selfPairs)
         {
-            const double reach = sphereReach[a] + sphereReach[b];
-            if ((poses[a].translation() - poses[b].translation()).squaredNorm() > reach * reach)
+            const double reach = sphereReach[p.a] + sphereReach[p.b];
+            if ((poses[p.a].translation() - poses[p.b].translation()).squaredNorm() > reach * reach)
                 continue;
-            for (std::size_t sa = firstSphere[a]; sa < firstSphere[a + 1]; ++sa)
-                for (std::size_t sb = firstSphere[b]; sb < firstSphere[b + 1]; ++sb)
-                    if ((centres[sb] - centres[sa]).norm() <= spheres[sa].radius + spheres[sb].radius)
-                        return false;
+            for (const auto& [ga, gb] : p.geometries)
+            {
+                const std::size_t sa = firstSphere[p.a] + ga, sb = firstSphere[p.b] + gb;
+                if ((centres[sb] - centres[sa]).norm() <= spheres[sa].radius + spheres[sb].radius)
+                    return false;
+            }
         }
         return true;
     }

@@ -84,6 +84,32 @@ namespace ompl_hnt
         }
     }
 
+    // Two of the Panda's wrist spheres (panda_link5 and panda_link7) lie on the axis of joints 6 and 7, 7.6
+    // mm apart in every configuration: kept, that one pair capped every clearance at 3.8 mm, and the roadmap
+    // found no ball above its minimum radius.
+    TEST(SphereModel, SpherePairsWhoseGapNeverChangesDoNotCapTheClearance)
+    {
+        const std::string panda = kShared + "/vamp_mbm/panda/panda_spherized.urdf";
+        if (!std::filesystem::exists(panda))
+            GTEST_SKIP() << "no " << panda;
+        const Robots arm = robots(panda, kShared + "/vamp_mbm/panda/panda.srdf");
+        const auto alone = loadArmScene(arm.fast, "");
+        std::mt19937_64 random(5);
+        const Bounds& bounds = arm.fast->jointBounds();
+        int free = 0, above = 0;
+        for (int i = 0; i < 400; ++i)
+        {
+            Eigen::VectorXd q(bounds.dimension());
+            for (Eigen::Index k = 0; k < q.size(); ++k)
+                q[k] = std::uniform_real_distribution<double>(bounds.lo()[k], bounds.hi()[k])(random);
+            const double c = alone->clearance(q);
+            free += c > 0;
+            above += c > 0.01;
+        }
+        EXPECT_GT(free, 200);
+        EXPECT_GT(above, free / 2);
+    }
+
     TEST(SphereModel, GradientMatchesFcls)
     {
         const std::string ur5 = kShared + "/vamp_mbm/ur5/ur5_spherized.urdf";

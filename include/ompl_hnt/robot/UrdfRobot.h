@@ -26,8 +26,8 @@ namespace ompl_hnt
         bool selfCollision = true;  ///< check link pairs that can move relative to each other
         /** Leave out self-collision pairs already touching at the default configuration (every joint at 0,
             clamped into its limits; MoveIt's setup assistant's "Default" rule: sphere models overlap by
-            design), and pairs whose distance is the same in 32 sampled configurations (they cannot collide,
-            and would cap every clearance at their gap). */
+            design), and pairs of link geometries (a sphere of each, say) whose distance is the same in 32
+            sampled configurations: they cannot collide, and would cap every clearance at their gap. */
         bool disableDefaultCollisions = false;
         /** When every link shape is a sphere (VAMP's spherized robots) and the obstacles are boxes, spheres
             and cylinders: closed-form distances instead of FCL's (the same values, 20+ times faster). false:
