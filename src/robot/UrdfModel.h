@@ -142,6 +142,9 @@ namespace ompl_hnt
         std::vector<double> sphereReach;       // per body: a ball about the link origin holding its spheres
         /** Fills spheres when every geometry is an FCL sphere; \e false otherwise. */
         bool buildSphereModel();
+        /** The first body holding a shape that is not a sphere, when others are spheres (a sphere model
+            with a box or mesh left in it); -1 otherwise. */
+        int mixedSphereModelBody() const;
         /** clearance() in closed form: the same value and gradient as FCL's. */
         double sphereClearance(const PrimitiveDistance& world, const std::vector<Eigen::Isometry3d>& poses,
                                Eigen::VectorXd* gradient) const;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -138,8 +139,13 @@ namespace ompl_hnt
             m.dropStaticPairs();
         jointReach_ = urdf_model::jointReach(m.bodies, active.size());
         lipschitz_ = std::max(jointReach_.norm(), 1e-12);
-        if (o.sphereModel)
-            m.buildSphereModel();
+        if (o.sphereModel && !m.buildSphereModel())
+            if (const int body = m.mixedSphereModelBody(); body >= 0)
+                std::fprintf(
+                    stderr,
+                    "ompl_hnt: warning: %s: link '%s' has a collision shape that is not a sphere, so "
+                    "the robot's distances come from FCL, not from the sphere model's closed forms\n",
+                    o.urdf.c_str(), m.bodies[static_cast<std::size_t>(body)].name.c_str());
         fingerprint_ = robotFingerprint(o);
     }
 

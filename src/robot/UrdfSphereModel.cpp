@@ -33,6 +33,21 @@ namespace ompl_hnt
         return !spheres.empty();
     }
 
+    int UrdfRobot::Model::mixedSphereModelBody() const
+    {
+        int other = -1;
+        bool sphere = false;
+        for (std::size_t i = 0; i < bodies.size(); ++i)
+            for (const Geometry& g : bodies[i].geometry)
+            {
+                const bool isSphere = dynamic_cast<const fcl::Sphered*>(g.shape.get()) != nullptr;
+                sphere = sphere || isSphere;
+                if (!isSphere && other < 0)
+                    other = static_cast<int>(i);
+            }
+        return sphere ? other : -1;
+    }
+
     double UrdfRobot::Model::sphereClearance(const PrimitiveDistance& world,
                                              const std::vector<Eigen::Isometry3d>& poses,
                                              Eigen::VectorXd* gradient) const

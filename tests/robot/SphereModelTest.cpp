@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <random>
 
+#include "TestUtil.h"
 #include "ompl_hnt/robot/UrdfRobot.h"
 #include "ompl_hnt/scene/SceneLoader.h"
 
@@ -134,6 +135,39 @@ namespace ompl_hnt
             EXPECT_LE((ga - gb).norm(), 1e-6 * std::max(1.0, gb.norm())) << "configuration " << i;
         }
         EXPECT_EQ(compared, 200);
+    }
+
+    TEST(SphereModel, ASphereModelWithABoxLeftInItFallsBackToFclAndSaysSoOnce)
+    {
+        const test::TempDir dir;
+        auto link = [](const std::string& name, const std::string& shape) {
+            return "<link name=\"" + name + "\"><collision><geometry>" + shape +
+                   "</geometry></collision></link>\n";
+        };
+        const std::string urdf = dir.file(
+            "mixed.urdf",
+            "<?xml version=\"1.0\"?>\n<robot name=\"mixed\">\n" + link("base", "<sphere radius=\"0.1\"/>") +
+                link("arm", "<sphere radius=\"0.05\"/>") + link("tool", "<box size=\"0.1 0.1 0.1\"/>") +
+                "<joint name=\"j1\" type=\"revolute\"><parent link=\"base\"/><child link=\"arm\"/>"
+                "<origin xyz=\"0 0 0.5\"/><axis xyz=\"0 0 1\"/>"
+                "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n"
+                "<joint name=\"j2\" type=\"fixed\"><parent link=\"arm\"/><child link=\"tool\"/>"
+                "<origin xyz=\"0.5 0 0\"/></joint>\n</robot>\n");
+        UrdfRobotOptions o;
+        o.urdf = urdf;
+        testing::internal::CaptureStderr();
+        const UrdfRobot robot(o);
+        const std::string said = testing::internal::GetCapturedStderr();
+        EXPECT_FALSE(robot.isSphereModel());
+        EXPECT_NE(said.find("link 'tool'"), std::string::npos) << said;
+        EXPECT_NE(said.find("FCL"), std::string::npos) << said;
+        EXPECT_EQ(said.find("warning"), said.rfind("warning")) << "said once: " << said;
+        // A robot that is not a sphere model at all is not warned about.
+        UrdfRobotOptions planar;
+        planar.urdf = OMPL_HNT_ROBOTS_DIR "/planar3.urdf";
+        testing::internal::CaptureStderr();
+        const UrdfRobot boxes(planar);
+        EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
     }
 
     TEST(SphereModel, ARobotWithAnotherShapeStaysWithFcl)
