@@ -21,7 +21,23 @@ namespace ompl_hnt
 
     std::vector<Eigen::Isometry3d> UrdfRobot::Model::forward(const Eigen::Ref<const Eigen::VectorXd>& q) const
     {
-        std::vector<Eigen::Isometry3d> poses(bodies.size());
+        std::vector<Eigen::Isometry3d> poses;
+        forward(q, poses);
+        return poses;
+    }
+
+    const std::vector<Eigen::Isometry3d>& UrdfRobot::Model::forwardInThread(
+        const Eigen::Ref<const Eigen::VectorXd>& q) const
+    {
+        thread_local std::vector<Eigen::Isometry3d> poses;
+        forward(q, poses);
+        return poses;
+    }
+
+    void UrdfRobot::Model::forward(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                   std::vector<Eigen::Isometry3d>& poses) const
+    {
+        poses.resize(bodies.size());
         for (std::size_t i = 0; i < bodies.size(); ++i)
         {
             const Body& b = bodies[i];
@@ -33,7 +49,6 @@ namespace ompl_hnt
                 t.translate(v * b.axis);
             poses[i] = t;
         }
-        return poses;
     }
 
     // d p / d q for a world point p fixed to a body.

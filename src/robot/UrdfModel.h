@@ -112,6 +112,11 @@ namespace ompl_hnt
         int bodyIndex(const std::string& link) const;
         /** Every body's world pose at \e q. */
         std::vector<Eigen::Isometry3d> forward(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+        /** forward() into \e poses, reusing its storage: no allocation once it has held them. */
+        void forward(const Eigen::Ref<const Eigen::VectorXd>& q, std::vector<Eigen::Isometry3d>& poses) const;
+        /** forward() into this thread's buffer, the collision queries' poses without an allocation each. */
+        const std::vector<Eigen::Isometry3d>& forwardInThread(
+            const Eigen::Ref<const Eigen::VectorXd>& q) const;
         /** Adds weight * direction . d p / d q for a world point p fixed to \e body. */
         void addJacobianTranspose(const std::vector<Eigen::Isometry3d>& poses, int body,
                                   const Eigen::Vector3d& p, const Eigen::Vector3d& direction, double weight,

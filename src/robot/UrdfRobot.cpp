@@ -191,7 +191,7 @@ namespace ompl_hnt
         if (!isSphereModel() || !world.primitives())
             return clearance(world, q) > 0.0;
         checkConfiguration(q);
-        return model_->spheresFree(*world.primitives(), model_->forward(q));
+        return model_->spheresFree(*world.primitives(), model_->forwardInThread(q));
     }
 
     std::vector<std::string> UrdfRobot::linkNames() const
@@ -247,7 +247,7 @@ namespace ompl_hnt
     {
         checkConfiguration(q);
         const Model& m = *model_;
-        const auto poses = m.forward(q);
+        const std::vector<Eigen::Isometry3d>& poses = m.forwardInThread(q);
         if (isSphereModel() && world.primitives())
             return m.sphereClearance(*world.primitives(), poses, gradient);
         auto objects = m.place(poses);

@@ -61,19 +61,52 @@ namespace ompl_hnt
             for (std::size_t s = firstSphere[i]; s < firstSphere[i + 1]; ++s)
                 centres[s] = poses[i] * spheres[s].local;
         Closest closest;
-        // Robot against obstacles: a sphere at distance d of its centre is d - r away.
+        // Whether points |d| apart (d: squared) with bounding radii summing to r are at least \e gap apart:
+        // |d| - r >= gap without a square root.
+        auto apart = [](double d, double r, double gap)
+        { return r + gap >= 0 && d >= (r + gap) * (r + gap); };
+        // Links against links: half the gap (both move).
+        for (const SelfPair& p : selfPairs)
+        {
+            const int a = p.a, b = p.b;
+            if (apart((poses[a].translation() - poses[b].translation()).squaredNorm(),
+                      sphereReach[a] + sphereReach[b], 2 * closest.distance))
+                continue;
+            for (const auto& [ga, gb] : p.geometries)
+            {
+                const std::size_t sa = firstSphere[a] + ga, sb = firstSphere[b] + gb;
+                const Eigen::Vector3d ab = centres[sb] - centres[sa];
+                const double ra = spheres[sa].radius, rb = spheres[sb].radius;
+                const double gap = ab.squaredNorm();
+                if (apart(gap, ra + rb, 2 * closest.distance))  // not nearer than the best
+                    continue;
+                const double length = std::sqrt(gap);
+                const double d = 0.5 * (length - ra - rb);
+                if (d < closest.distance)
+                {
+                    const Eigen::Vector3d u =
+                        length > 0 ? Eigen::Vector3d(ab / length) : Eigen::Vector3d::Zero();
+                    closest = {d, a, b, centres[sa] + ra * u, centres[sb] - rb * u};
+                }
+            }
+        }
+        // Robot against obstacles: a sphere at distance d of its centre is d - r away. After the links,
+        // whose gaps are small in most arms, so the bounding balls cull most spheres.
         for (std::size_t i = 0; i < bodies.size(); ++i)
         {
             const Eigen::Vector3d origin = poses[i].translation();
             for (std::size_t k = 0; k < world.size(); ++k)
             {
                 const auto& shape = world.shape(k);
-                if ((origin - shape.center).norm() - sphereReach[i] - shape.bound >= closest.distance)
+                if (apart((origin - shape.center).squaredNorm(), sphereReach[i] + shape.bound,
+                          closest.distance))
                     continue;
                 for (std::size_t s = firstSphere[i]; s < firstSphere[i + 1]; ++s)
                 {
                     const Eigen::Vector3d& c = centres[s];
                     const double r = spheres[s].radius;
+                    if (apart((c - shape.center).squaredNorm(), r + shape.bound, closest.distance))
+                        continue;
                     Eigen::Vector3d nearest;
                     const double d = world.distance(k, c, nearest) - r;
                     if (d < closest.distance)
@@ -83,32 +116,6 @@ namespace ompl_hnt
                         closest = {d, static_cast<int>(i), -1,
                                    length > 0 ? Eigen::Vector3d(c + toward * (r / length)) : c, nearest};
                     }
-                }
-            }
-        }
-        // Links against links: half the gap (both move).
-        for (const SelfPair& p : selfPairs)
-        {
-            const int a = p.a, b = p.b;
-            const double bound = 0.5 * ((poses[a].translation() - poses[b].translation()).norm() -
-                                        sphereReach[a] - sphereReach[b]);
-            if (bound >= closest.distance)
-                continue;
-            for (const auto& [ga, gb] : p.geometries)
-            {
-                const std::size_t sa = firstSphere[a] + ga, sb = firstSphere[b] + gb;
-                const Eigen::Vector3d ab = centres[sb] - centres[sa];
-                const double ra = spheres[sa].radius, rb = spheres[sb].radius;
-                const double gap = ab.squaredNorm(), reach = ra + rb + 2 * closest.distance;
-                if (reach >= 0 && gap >= reach * reach)  // not nearer than the best: skip the root
-                    continue;
-                const double length = std::sqrt(gap);
-                const double d = 0.5 * (length - ra - rb);
-                if (d < closest.distance)
-                {
-                    const Eigen::Vector3d u =
-                        length > 0 ? Eigen::Vector3d(ab / length) : Eigen::Vector3d::Zero();
-                    closest = {d, a, b, centres[sa] + ra * u, centres[sb] - rb * u};
                 }
             }
         }
@@ -136,8 +143,12 @@ namespace ompl_hnt
                 if ((origin - shape.center).squaredNorm() > reach * reach)
                     continue;
                 for (std::size_t s = firstSphere[i]; s < firstSphere[i + 1]; ++s)
-                    if (world.touches(k, centres[s], spheres[s].radius))
+                {
+                    const double r = spheres[s].radius + shape.bound;
+                    if ((centres[s] - shape.center).squaredNorm() <= r * r &&
+                        world.touches(k, centres[s], spheres[s].radius))
                         return false;
+                }
             }
         }
         for (const SelfPair& p : selfPairs)
@@ -148,7 +159,8 @@ namespace ompl_hnt
             for (const auto& [ga, gb] : p.geometries)
             {
                 const std::size_t sa = firstSphere[p.a] + ga, sb = firstSphere[p.b] + gb;
-                if ((centres[sb] - centres[sa]).norm() <= spheres[sa].radius + spheres[sb].radius)
+                const double r = spheres[sa].radius + spheres[sb].radius;
+                if ((centres[sb] - centres[sa]).squaredNorm() <= r * r)
                     return false;
             }
         }
