@@ -143,6 +143,7 @@ add_executable(ompl-hnt
   ompl_hnt/Cli.cpp
   ompl_hnt/Suggestions.cpp
   ompl_hnt/UntrainedModel.cpp
+  ompl_hnt/PathRecheck.cpp
   ompl_hnt/InfoCommand.cpp
   ompl_hnt/FmmCommand.cpp
   ompl_hnt/RoadmapCommand.cpp

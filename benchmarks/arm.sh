@@ -2,8 +2,9 @@
 # MotionBenchMaker's box problems for a spherized arm (VAMP's models; each problem has its own scene: the box
 # moves around the robot). Per problem it trains a field on that scene (sphere roadmap, pairs, network;
 # cached in $OMPL_HNT_BUILD/arm-models/), then runs HNTFields, RRTConnect and LazyPRM on the problem's request
-# in one `ompl-hnt bench` process per motion check: exact (the default) and discrete at MoveIt's default
-# resolution (0.005). Every successful path is checked again with FCL (bench's "collisions").
+# in one `ompl-hnt bench` process per motion check: exact (the default; with HNTFields@untrained, the same
+# roadmap with a field trained 100 steps) and discrete at MoveIt's default resolution (0.005). Every
+# successful path is checked again with FCL (bench's "collisions").
 # Writes benchmarks/results/arm/ROBOT/ (per problem and check .json, OMPL .log, .train.json) and
 # benchmarks/results/arm/ROBOT/arm.{json,md}. A problem whose results exist is skipped, so a run resumes.
 # Usage: benchmarks/arm.sh [ROBOT: ur5 | panda (ur5)] [PROBLEMS (30)] [EPOCHS (20)]
@@ -42,9 +43,13 @@ for i in $(seq -f %04g 1 "$count"); do
   cp "$model.train.json" "$out/problem$i.train.json"
   for check in exact discrete:0.005; do
     suffix=$([ "$check" = exact ] && echo "" || echo .discrete)
+    # What the field adds: under the exact check also the same planner and roadmap on a field trained for
+    # 100 steps only (bench makes it).
+    planners=HNTFields,RRTConnect,LazyPRM
+    [ "$check" = exact ] && planners=HNTFields,HNTFields@untrained,RRTConnect,LazyPRM
     echo "== $robot problem $i: bench, $check motion check" >&2
     "$bin/ompl-hnt" bench "$problems/scene$i.yaml" "${robot_args[@]}" --model "$model" --request "$problems/request$i.yaml" \
-      --planners HNTFields,RRTConnect,LazyPRM --time-limit 10 --motion-check "$check" --log "$out/problem$i$suffix.log" \
+      --planners "$planners" --time-limit 10 --motion-check "$check" --log "$out/problem$i$suffix.log" \
       --json > "$out/problem$i$suffix.json.tmp"
     mv "$out/problem$i$suffix.json.tmp" "$out/problem$i$suffix.json"
   done

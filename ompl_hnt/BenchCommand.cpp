@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "Cli.h"
+#include "PathRecheck.h"
 #include "UntrainedModel.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/field/FastMarching.h"
@@ -25,7 +26,6 @@
 #include "ompl_hnt/ompl/TravelTimeObjective.h"
 #include "ompl_hnt/render/Charts.h"
 #include "ompl_hnt/render/FieldPictures.h"
-#include "ompl_hnt/robot/UrdfRobot.h"
 #include "ompl_hnt/scene/FreeStateSampler.h"
 #include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/util/AtomicFile.h"
@@ -256,40 +256,6 @@ namespace ompl_hnt::cli
 
         using Path = std::vector<Eigen::VectorXd>;
 
-        /** Successful paths are checked again, by FCL (an arm's sphere model is checked with FCL's
-            distances instead of the closed forms the planners used) at states this fraction of the space's
-            extent apart: ten times finer than MoveIt's default. */
-        constexpr double kRecheckResolution = 5e-4;
-
-        /** Whether a state of \e path, taken every \e step along it, is invalid in \e reference. */
-        bool collides(const Scene& reference, const Path& path, double step)
-        {
-            for (std::size_t i = 0; i + 1 < path.size(); ++i)
-            {
-                const auto n = static_cast<std::size_t>(std::ceil((path[i + 1] - path[i]).norm() / step));
-                for (std::size_t k = 0; k <= n; ++k)
-                {
-                    const double f = n > 0 ? static_cast<double>(k) / static_cast<double>(n) : 0.0;
-                    if (!reference.isValid(path[i] + f * (path[i + 1] - path[i])))
-                        return true;
-                }
-            }
-            return false;
-        }
-
-        /** The scene whose collision checks re-validate paths: FCL's for an arm's sphere model, else the
-            scene itself (its checks are FCL's). */
-        std::shared_ptr<const Scene> recheckScene(const std::shared_ptr<const Scene>& scene,
-                                                  const BenchOptions& o)
-        {
-            const auto* arm = dynamic_cast<const UrdfRobot*>(&scene->robot());
-            if (!arm || !arm->isSphereModel())
-                return scene;
-            RobotArguments fcl = o.robot;
-            fcl.sphereModel = false;
-            return loadCliScene(o.scene, fcl);
-        }
-
         Path solutionPath(const ob::PlannerPtr& planner, std::size_t dimension)
         {
             Path path;
@@ -450,8 +416,7 @@ namespace ompl_hnt::cli
             for (const auto& name : names)
                 planners.push_back(makePlanner(name, si, scene, o));
 
-            const auto recheck = recheckScene(scene, o);
-            const double recheckStep = kRecheckResolution * scene->bounds().extents().norm();
+            const PathRecheck recheck(scene, o.scene, o.robot);
             const SpeedField speed(scene);
             FreeStateSampler sampler(scene, o.seed, speed.dMin());
             std::vector<FieldInference::Query> queries;
@@ -515,7 +480,7 @@ namespace ompl_hnt::cli
                     if (outcome.success || !o.pathsPng.empty())
                     {
                         Path path = solutionPath(planner, scene->dimension());
-                        outcome.collides = outcome.success && collides(*recheck, path, recheckStep);
+                        outcome.collides = outcome.success && recheck.collides(path);
                         paths[(started - 1) / n][q] = std::move(path);
                     }
                     progress.add();
@@ -568,20 +533,19 @@ namespace ompl_hnt::cli
                 }
                 results[names[p]] = j;
             }
-            const nlohmann::json out{{"scene", scene->name()},
-                                     {"model", o.model},
-                                     {"queries", n},
-                                     {"hard_queries", hard.size()},
-                                     {"dropped_queries", dropped},
-                                     {"time_limit_s", o.timeLimit},
-                                     {"objective", o.objective},
-                                     {"motion_check", scene->motionCheck().name()},
-                                     {"recheck",
-                                      {{"collision", recheck == scene ? "the scene's (FCL)" : "FCL"},
-                                       {"resolution", kRecheckResolution}}},
-                                     {"seed", o.seed},
-                                     {"log", o.log},
-                                     {"planners", results}};
+            const nlohmann::json out{
+                {"scene", scene->name()},
+                {"model", o.model},
+                {"queries", n},
+                {"hard_queries", hard.size()},
+                {"dropped_queries", dropped},
+                {"time_limit_s", o.timeLimit},
+                {"objective", o.objective},
+                {"motion_check", scene->motionCheck().name()},
+                {"recheck", {{"collision", recheck.checker()}, {"resolution", PathRecheck::kResolution}}},
+                {"seed", o.seed},
+                {"log", o.log},
+                {"planners", results}};
             if (o.json)
             {
                 std::cout << jsonText(out) << "\n";
@@ -592,9 +556,9 @@ namespace ompl_hnt::cli
                 "paths in collision when checked again (%s, states %g of the extent apart)\n\n%-24s %8s %8s "
                 "%11s %11s %9s %9s %10s %9s %8s\n",
                 scene->name().c_str(), n, hard.size(), o.timeLimit, o.objective.c_str(),
-                scene->motionCheck().name().c_str(), recheck == scene ? "the scene's FCL" : "FCL",
-                kRecheckResolution, "planner", "success", "hard", "median [s]", "mean [s]", "length",
-                "vs FMM", "first [s]", "cost/FMM", "collide");
+                scene->motionCheck().name().c_str(), recheck.checker().c_str(), PathRecheck::kResolution,
+                "planner", "success", "hard", "median [s]", "mean [s]", "length", "vs FMM", "first [s]",
+                "cost/FMM", "collide");
             auto orDash = [](const nlohmann::json& value, const char* format)
             {
                 char text[32] = "-";
