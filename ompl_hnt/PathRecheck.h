@@ -29,8 +29,7 @@ namespace ompl_hnt::cli
         std::string checker() const;
 
       private:
-        std::shared_ptr<const Scene> reference_;
+        std::shared_ptr<const Scene> reference_;  ///< checking motions discretely at kResolution
         bool ownScene_;
-        double step_;
     };
 }  // namespace ompl_hnt::cli

@@ -7,13 +7,23 @@
 
 namespace ompl_hnt
 {
+    namespace
+    {
+        // Throws ArgumentError, \e who first, unless the resolution \e given (as its text) is in (0, 1].
+        void checkResolution(std::optional<double> resolution, const std::string& given,
+                             const std::string& who)
+        {
+            if (!resolution || !(*resolution > 0 && *resolution <= 1))
+                throw ArgumentError(who +
+                                    ": the resolution must be in (0, 1] (a fraction of the space's extent), "
+                                    "got '" +
+                                    given + "'");
+        }
+    }  // namespace
+
     MotionCheck MotionCheck::discrete(double resolution)
     {
-        if (!(resolution > 0 && resolution <= 1))
-            throw ArgumentError(
-                "motion check: the discrete resolution must be in (0, 1] (a fraction of the "
-                "space's extent), got " +
-                std::to_string(resolution));
+        checkResolution(resolution, std::to_string(resolution), "motion check");
         return MotionCheck(resolution);
     }
 
@@ -29,12 +39,8 @@ namespace ompl_hnt
                                 "'");
         const std::string value = text.substr(prefix.size() + 1);
         const std::optional<double> resolution = parseNumber(value);
-        if (!resolution || !(*resolution > 0 && *resolution <= 1))
-            throw ArgumentError(option +
-                                ": the resolution must be in (0, 1] (a fraction of the space's "
-                                "extent), got '" +
-                                value + "'");
-        return discrete(*resolution);
+        checkResolution(resolution, value, option);
+        return MotionCheck(*resolution);
     }
 
     std::string MotionCheck::name() const
