@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "ompl_hnt/Error.h"
+#include "ompl_hnt/field/SpeedField.h"
 #include "ompl_hnt/robot/UrdfRobot.h"
 #include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/util/AtomicFile.h"
@@ -86,6 +87,19 @@ namespace
                            {"motions", kMotions},
                            {"motion_rad", kMotion},
                            {"sphere_model", fast->isSphereModel()}};
+        // Where the default speed field is not flat: the free configurations whose clearance exceeds d_min.
+        const SpeedField speed(fastScene);
+        std::size_t free = 0, aboveMin = 0, atMax = 0;
+        for (const auto& q : w.configurations)
+        {
+            const double c = fastScene->clearance(q);
+            free += c > 0;
+            aboveMin += c > speed.dMin();
+            atMax += c >= speed.dMax();
+        }
+        out["free_configurations"] = free;
+        out["free_above_d_min"] = aboveMin;
+        out["free_at_d_max"] = atMax;
         double sink = 0;
         for (const auto& [label, scene] : {std::pair{"fcl", fclScene}, std::pair{"spheres", fastScene}})
         {
@@ -157,6 +171,12 @@ int main(int argc, char** argv)
                           r["speedup"]["motion_us"].get<double>());
             md << line;
         }
+        md << "\nThe default speed field (d_min = 0.005, d_max = 0.05 of the longest joint range): free "
+              "configurations with clearance above d_min, and at d_max:\n\n";
+        for (const auto& r : results)
+            md << "- " << r["robot"].get<std::string>() << ": " << r["free_above_d_min"].get<std::size_t>()
+               << " and " << r["free_at_d_max"].get<std::size_t>() << " of "
+               << r["free_configurations"].get<std::size_t>() << "\n";
         md << "\nCommand: `build/benchmarks/ompl_hnt_collision_costs ../shared/data --out "
               "benchmarks/results/collision/collision`\n";
         writeStreamAtomically(prefix + ".md", [&](std::ostream& out) { out << md.str(); });

@@ -5,8 +5,9 @@
 # in one `ompl-hnt bench` process per motion check: exact (the default; with HNTFields@untrained, the same
 # roadmap with a field trained 100 steps) and discrete at MoveIt's default resolution (0.005). Every
 # successful path is checked again with FCL (bench's "collisions").
-# Writes benchmarks/results/arm/ROBOT/ (per problem and check .json, OMPL .log, .train.json) and
-# benchmarks/results/arm/ROBOT/arm.{json,md}. A problem whose results exist is skipped, so a run resumes.
+# Per problem and check the bench JSON, OMPL's log and the training JSON go to $OMPL_HNT_BUILD/arm-runs/ROBOT/
+# (a problem whose results exist there is skipped, so a run resumes); the summary, with every run, to
+# benchmarks/results/arm/ROBOT/arm.{json,md}.
 # Usage: benchmarks/arm.sh [ROBOT: ur5 | panda (ur5)] [PROBLEMS (30)] [EPOCHS (20)]
 #        (from the repository root, after scripts/setup; OMPL_HNT_BUILD: the folder holding ompl-hnt)
 set -euo pipefail
@@ -23,9 +24,10 @@ if [ ! -d "$problems" ]; then
   mkdir -p "$bin/arm-data/$robot"
   tar xjf "$data/problems.tar.bz2" -C "$bin/arm-data/$robot" "problems/box_$robot"
 fi
-out=benchmarks/results/arm/$robot
+out=$bin/arm-runs/$robot
+results=benchmarks/results/arm/$robot
 cache=$bin/arm-models
-mkdir -p "$out" "$cache"
+mkdir -p "$out" "$results" "$cache"
 robot_args=(--robot "$urdf" --srdf "$srdf")
 train_args="--nodes 1000 --pairs 10000 --epochs $epochs"
 for i in $(seq -f %04g 1 "$count"); do
@@ -54,9 +56,9 @@ for i in $(seq -f %04g 1 "$count"); do
     mv "$out/problem$i$suffix.json.tmp" "$out/problem$i$suffix.json"
   done
 done
-python3 - "$out" "$count" "$epochs" "$name" "$robot" <<'PY'
+python3 - "$out" "$count" "$epochs" "$name" "$robot" "$results" <<'PY'
 import json, os, statistics, sys
-out, count, epochs, name, robot = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4], sys.argv[5]
+out, count, epochs, name, robot, results = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4], sys.argv[5], sys.argv[6]
 ids = [f"{i:04d}" for i in range(1, count + 1) if os.path.exists(os.path.join(out, f"problem{i:04d}.discrete.json"))]
 train = [json.load(open(os.path.join(out, f"problem{i}.train.json"))) for i in ids]
 summary = {"robot": name, "problems": len(ids), "epochs": epochs, "time_limit_s": 10,
@@ -86,8 +88,8 @@ for check, suffix in (("exact", ""), ("discrete:0.005", ".discrete")):
     summary["motion_checks"][check] = result
 # The exact check's figures at the top level, in the bench's format.
 summary["planners"] = summary["motion_checks"]["exact"]["planners"]
-json.dump(summary, open(os.path.join(out, "arm.json.tmp"), "w"), indent=2)
-os.replace(os.path.join(out, "arm.json.tmp"), os.path.join(out, "arm.json"))
+json.dump(summary, open(os.path.join(results, "arm.json.tmp"), "w"), indent=2)
+os.replace(os.path.join(results, "arm.json.tmp"), os.path.join(results, "arm.json"))
 lines = [f"# {name}: MotionBenchMaker box problems", "",
          f"Command: `benchmarks/arm.sh {robot} {count} {epochs}` (from an installed copy). VAMP's spherized model, "
          "each problem's own scene; one field per problem (1000 roadmap nodes, 10000 pairs, "
@@ -105,7 +107,7 @@ for check, result in summary["motion_checks"].items():
         length = p["length_mean_all_solved"]
         lines.append(f"| {check} | {planner} | {100 * p['success_rate']:.0f}% | {p['time_median_s']:.4f} | "
                      f"{p['time_mean_s']:.4f} | {p['collisions']} | " + (f"{length:.2f}" if length is not None else "-") + " |")
-open(os.path.join(out, "arm.md.tmp"), "w").write("\n".join(lines) + "\n")
-os.replace(os.path.join(out, "arm.md.tmp"), os.path.join(out, "arm.md"))
+open(os.path.join(results, "arm.md.tmp"), "w").write("\n".join(lines) + "\n")
+os.replace(os.path.join(results, "arm.md.tmp"), os.path.join(results, "arm.md"))
 print("\n".join(lines))
 PY
