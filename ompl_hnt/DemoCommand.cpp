@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "Cli.h"
+#include "RunSummary.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/field/FastMarching.h"
 #include "ompl_hnt/ompl/FMMPlanner.h"
@@ -19,7 +20,6 @@
 #include "ompl_hnt/train/Pipeline.h"
 #include "ompl_hnt/util/AtomicFile.h"
 #include "ompl_hnt/util/Progress.h"
-#include "ompl_hnt/util/Statistics.h"
 
 namespace ompl_hnt::cli
 {
@@ -50,10 +50,10 @@ namespace ompl_hnt::cli
             Eigen::VectorXd start, goal;
         };
 
+        /** One run, and its path for the pictures. */
         struct Outcome
         {
-            bool success = false;
-            double time = 0, length = 0;
+            RunOutcome run;
             std::vector<Eigen::VectorXd> path;
         };
 
@@ -71,40 +71,20 @@ namespace ompl_hnt::cli
             ss.setPlanner(planner);
             const ob::PlannerStatus status = ss.solve(limit);
             Outcome o;
-            o.time = ss.getLastPlanComputationTime();
+            o.run.time = ss.getLastPlanComputationTime();
             if (status != ob::PlannerStatus::EXACT_SOLUTION)
                 return o;
             if (simplify)
             {
                 ss.simplifySolution();
-                o.time += ss.getLastSimplificationTime();
+                o.run.time += ss.getLastSimplificationTime();
             }
             const og::PathGeometric& path = ss.getSolutionPath();
-            o.success = path.check() && o.time <= limit;
-            o.length = path.length();
+            o.run.success = path.check() && o.run.time <= limit;
+            o.run.length = path.length();
             for (std::size_t i = 0; i < path.getStateCount(); ++i)
                 o.path.push_back(stateToVector(path.getState(i), si->getStateDimension()));
             return o;
-        }
-
-        nlohmann::json summarise(const std::vector<Outcome>& outcomes)
-        {
-            std::vector<double> times;
-            double length = 0;
-            int successes = 0;
-            for (const auto& o : outcomes)
-            {
-                times.push_back(o.time);
-                if (o.success)
-                {
-                    ++successes;
-                    length += o.length;
-                }
-            }
-            return {
-                {"success_rate", outcomes.empty() ? 0.0 : static_cast<double>(successes) / outcomes.size()},
-                {"time_median_s", median(times)},
-                {"length_mean", successes ? length / successes : 0.0}};
         }
 
         /** Trains the default model (progress bars) and saves it with its roadmap into the output folder. */
@@ -181,18 +161,21 @@ namespace ompl_hnt::cli
                 {std::make_shared<HNTFields>(si, field, trained.roadmap), false},
                 {std::make_shared<og::RRTConnect>(si), true},
                 {fmm, false}};
-            nlohmann::json results;
             std::vector<std::vector<Outcome>> outcomes(planners.size());
+            std::vector<std::vector<RunOutcome>> runs(planners.size());
             for (std::size_t p = 0; p < planners.size(); ++p)
             {
                 Progress progress(planners[p].first->getName(), queries.size(), !o.json);
                 for (const Query& q : queries)
                 {
                     outcomes[p].push_back(plan(si, planners[p].first, q, o.timeLimit, planners[p].second));
+                    runs[p].push_back(outcomes[p].back().run);
                     progress.add();
                 }
-                results[planners[p].first->getName()] = summarise(outcomes[p]);
             }
+            nlohmann::json results;  // FMM, the last planner, is the yardstick of lengths
+            for (std::size_t p = 0; p < planners.size(); ++p)
+                results[planners[p].first->getName()] = summariseRuns(runs[p], &runs.back());
             const auto pictures = drawPictures(o, *speed, *field, *trained.roadmap, *fmm, queries, outcomes);
 
             const nlohmann::json summary{

@@ -21,8 +21,16 @@ add_executable(ompl_hnt_tests
   nn/TimeNetworkTest.cpp
   train/LossTest.cpp
   train/TrainerTest.cpp
+  train/EvaluationTest.cpp
+  train/TimeFieldModelTest.cpp
+  train/PipelineTest.cpp
+  train/ModelFilesTest.cpp
   ompl/FMMPlannerTest.cpp
+  ompl/PlannerConformanceTest.cpp
   ompl/HNTFieldsTest.cpp
+  ompl/HNTFieldsSetupTest.cpp
+  ompl/TimeFieldObjectiveTest.cpp
+  ompl/TravelTimeObjectiveTest.cpp
   ompl/RoadmapSphereSamplerTest.cpp
   render/PictureTest.cpp
   render/ChartsTest.cpp)
@@ -44,6 +52,24 @@ add_test(NAME install_and_find_package
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 900 LABELS slow)
+
+# ---- the layers, enforced by the build: a layer that includes a header above it does not compile ----
+set(OMPL_HNT_LAYER_CHECKS
+  "geometry ompl_hnt/geometry/Bounds.h ompl_hnt/scene/Scene.h"
+  "nn ompl_hnt/nn/TimeField.h ompl_hnt/field/SpeedField.h"
+  "inference ompl_hnt/inference/FieldInference.h ompl_hnt/ompl/HNTFields.h"
+  "render ompl_hnt/render/FieldPictures.h ompl_hnt/train/Trainer.h")
+foreach(check ${OMPL_HNT_LAYER_CHECKS})
+  separate_arguments(check)
+  list(GET check 0 layer)
+  list(GET check 1 visible)
+  list(GET check 2 hidden)
+  add_test(NAME layer_${layer}_cannot_include_layers_above
+    COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DROOT=${PROJECT_BINARY_DIR}/layers/${layer}
+            "-DINCLUDES=$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>;${OMPL_INCLUDE_DIRS},|>"
+            -DVISIBLE=${visible} -DHIDDEN=${hidden} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layers/${layer}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check.cmake)
+endforeach()
 
 add_subdirectory(cli)
 

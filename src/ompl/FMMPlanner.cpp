@@ -19,6 +19,7 @@ namespace ompl_hnt
     {
         if (!field_)
             throw ArgumentError("FMM planner: no speed field");
+        specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;  // it marches from a state the goal samples
         specs_.approximateSolutions = true;
         specs_.optimizingPaths = false;
         declareParam<int>("resolution", this, &FMMPlanner::setResolution, &FMMPlanner::getResolution,

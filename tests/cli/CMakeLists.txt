@@ -98,6 +98,11 @@ add_test(NAME cli_bench_json COMMAND ${CLI} bench ${SMALL_SCENE} --model ${SMALL
          --planners HNTFields,HNTFields-mpc,RRTConnect,FMM --log ${CMAKE_CURRENT_BINARY_DIR}/bench.log --json)
 set_tests_properties(cli_bench_json PROPERTIES FIXTURES_REQUIRED small_model
   PASS_REGULAR_EXPRESSION "\"planners\".*\"HNTFields\".*\"batched_time_per_query_s\".*\"length_ratio_fmm_mean\".*\"success_rate\": 1\\.0.*\"time_median_s\".*\"queries\": 5")
+# Benchmark's own log carries bench's properties of each run, which the summary is read from.
+add_test(NAME cli_bench_log_records_each_run
+  COMMAND sh -c "for p in 'query INTEGER' 'cost REAL' 'collides BOOLEAN'; do grep -qx \"$p\" \"$0\" || exit 1; done"
+          ${CMAKE_CURRENT_BINARY_DIR}/bench.log)
+set_tests_properties(cli_bench_log_records_each_run PROPERTIES DEPENDS cli_bench_json FIXTURES_REQUIRED small_model)
 add_exit_test(cli_bench_unknown_planner 2 ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL} --planners RRTConnect,Teleport)
 foreach(t cli_plan_start_in_collision cli_plan_other_scene cli_plan_missing_roadmap cli_plan_bad_parameter
           cli_bench_unknown_planner)

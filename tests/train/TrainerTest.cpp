@@ -1,87 +1,13 @@
 #include <gtest/gtest.h>
 
-#include <cstring>
-
 #include <cmath>
-#include <fstream>
 
-#include "TestUtil.h"
 #include "ompl_hnt/Error.h"
-#include "ompl_hnt/field/FastMarching.h"
-#include "ompl_hnt/nn/TimeField.h"
-#include "ompl_hnt/roadmap/PairGenerator.h"
 #include "ompl_hnt/train/Evaluation.h"
-#include "ompl_hnt/train/Pipeline.h"
-#include "ompl_hnt/train/Trainer.h"
+#include "train/SmallTraining.h"
 
 using namespace ompl_hnt;
-
-namespace
-{
-    struct Small
-    {
-        std::shared_ptr<const Scene> scene = loadScene("gen:rooms2d?rows=2&cols=2&seed=2");
-        std::shared_ptr<const SpeedField> field = std::make_shared<SpeedField>(scene);
-        std::shared_ptr<const PairDataset> data;
-
-        Small()
-        {
-            PairOptions o;
-            o.pairs = 4000;
-            o.sources = 64;
-            data = std::make_shared<PairDataset>(PairGenerator(SphereRoadmap::build(field)).generate(o));
-        }
-
-        static nn::Architecture architecture()
-        {
-            nn::Architecture a;
-            a.frequencies = 16;
-            a.blocks = 2;
-            a.headWidth = 16;
-            a.fourierSigma = 3.0;  // pinned: the tests' thresholds should not move with the library default
-            return a;
-        }
-
-        static TrainerOptions options(std::size_t epochs)
-        {
-            TrainerOptions o;
-            o.epochs = epochs;
-            o.batch = 500;
-            o.learningRate = 3e-3;
-            return o;
-        }
-
-        TimeField asField(const nn::TimeNetwork<float>& net) const
-        {
-            return TimeField(TimeFieldModel::fromNetwork(net, scene->bounds(), field->dMin(), field->dMax()));
-        }
-    };
-
-    // The whole pipeline (roadmap, pairs, training) at the small network's size, for \e epochs.
-    PipelineOptions smallPipeline(std::size_t epochs)
-    {
-        PipelineOptions o;
-        o.roadmap.maxNodes = 300;
-        o.pairs.pairs = 3000;
-        o.pairs.sources = 32;
-        o.architecture = Small::architecture();
-        o.trainer = Small::options(epochs);
-        return o;
-    }
-
-    // Bit-identical times and start gradients of two fields on the pairs (A, B); returns the times.
-    Eigen::VectorXd expectSameOutputs(const TimeField& a, const TimeField& b, const Eigen::MatrixXd& A,
-                                      const Eigen::MatrixXd& B)
-    {
-        Eigen::VectorXd t1, t2;
-        Eigen::MatrixXd g1, g2;
-        a.timesAndGradients(A, B, t1, &g1, nullptr);
-        b.timesAndGradients(A, B, t2, &g2, nullptr);
-        EXPECT_EQ(t1, t2);
-        EXPECT_EQ(g1, g2);
-        return t2;
-    }
-}  // namespace
+using namespace ompl_hnt::test;
 
 TEST(Trainer, LossFallsAndTheTrainedFieldBeatsAnUntrainedOne)
 {
@@ -102,25 +28,6 @@ TEST(Trainer, LossFallsAndTheTrainedFieldBeatsAnUntrainedOne)
     EXPECT_EQ(after.all.straightLineAgreement, before.all.straightLineAgreement);
     EXPECT_GT(after.all.straightLineAgreement, 0.1);
     EXPECT_LT(std::abs(std::log(after.all.medianGradientRatio)), 0.5);
-}
-
-TEST(Evaluation, TheGroundTruthAgreesWithItselfAndBadShapesAreRefused)
-{
-    Small s;
-    const FastMarching fm(*s.field, defaultFmmResolution(*s.scene));
-    const TimePredictor fmm = fastMarchingPredictor(fm);
-    const FieldEvaluation e = evaluatePredictor(fmm, *s.field, 60, 6);
-    EXPECT_EQ(e.all.pairs, 60u);
-    EXPECT_EQ(e.all.medianRelativeError, 0.0);
-    EXPECT_EQ(e.all.directionAgreement, 1.0);
-    EXPECT_LT(e.all.straightLineAgreement, 1.0);
-    const TimePredictor truncated = [&](const Eigen::MatrixXd& starts, const Eigen::VectorXd& goal,
-                                        Eigen::VectorXd& T, Eigen::MatrixXd& grad)
-    {
-        fmm(starts, goal, T, grad);
-        T.conservativeResize(T.size() - 1);
-    };
-    EXPECT_THROW(evaluatePredictor(truncated, *s.field, 60, 6), ArgumentError);
 }
 
 TEST(Trainer, OneThreadIsReproducible)
@@ -218,54 +125,6 @@ TEST(Trainer, BadInputIsRefused)
                  ArgumentError);
 }
 
-TEST(TimeFieldModel, SaveLoadGivesBitIdenticalOutputsAndBadFilesAreNamed)
-{
-    Small s;
-    test::TempDir dir;
-    nn::TimeNetwork<float> net(Small::architecture());
-    TimeFieldModel model =
-        TimeFieldModel::fromNetwork(net, s.scene->bounds(), s.field->dMin(), s.field->dMax());
-    model.mode = "full";
-    model.scene = s.scene->name();
-    model.sceneFingerprint = s.scene->fingerprint();
-    const std::string path = dir.path("m.hnt");
-    model.save(path);
-    const TimeField original(model);
-    const auto loaded = TimeField::load(path);
-    EXPECT_EQ(loaded->model().mode, "full");
-    EXPECT_EQ(loaded->model().sceneFingerprint, s.scene->fingerprint());
-    EXPECT_TRUE(loaded->model().fitsScene(*s.scene));
-    EXPECT_FALSE(loaded->model().fitsScene(*loadScene("gen:rooms2d?rows=2&cols=2&seed=9")));
-    const Eigen::MatrixXd A = (Eigen::MatrixXd::Random(2, 700).array() + 1) * 9,
-                          B = (Eigen::MatrixXd::Random(2, 700).array() + 1) * 9;
-    const Eigen::VectorXd t2 = expectSameOutputs(original, *loaded, A, B);
-    EXPECT_NEAR(loaded->time(A.col(3), B.col(3)), t2[3], 1e-5 * t2[3]);  // one column takes another kernel
-    EXPECT_THROW(loaded->time(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()), ArgumentError);
-    EXPECT_THROW(loaded->time(Eigen::Vector2d(std::nan(""), 1), Eigen::Vector2d::Zero()), ArgumentError);
-
-    std::ifstream in(path, std::ios::binary);
-    std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    bytes[bytes.size() - 20] ^= 1;
-    std::ofstream(dir.path("corrupt.hnt"), std::ios::binary)
-        .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    EXPECT_THROW(TimeField::load(dir.path("corrupt.hnt")), FileError);
-    std::ofstream(dir.path("short.hnt"), std::ios::binary).write(bytes.data(), 30);
-    EXPECT_THROW(TimeField::load(dir.path("short.hnt")), FileError);
-    EXPECT_THROW(TimeField::load(dir.file("roadmap.hnt", "HNTRMAP1 not a model")), FileError);
-    // Not files at all: refused before a byte is read (a directory; /dev/zero would read forever).
-    EXPECT_THROW(TimeField::load(dir.root().string()), FileError);
-    EXPECT_THROW(TimeField::load("/dev/zero"), FileError);
-    // A header claiming a payload far beyond the file: refused by its size, not by reading.
-    std::vector<char> claims = bytes;
-    const std::uint64_t huge = std::uint64_t{1} << 40;
-    std::memcpy(claims.data() + 12, &huge, sizeof huge);
-    std::ofstream(dir.path("claims.hnt"), std::ios::binary)
-        .write(claims.data(), static_cast<std::streamsize>(claims.size()));
-    EXPECT_THROW(TimeField::load(dir.path("claims.hnt")), FileError);
-    EXPECT_THROW(evaluateField(*loaded, SpeedField(loadScene("gen:rooms2d?rows=3&cols=2&seed=1")), 10, 2),
-                 ArgumentError);
-}
-
 TEST(Trainer, BoundsFirstTrainsOnTheRoadmapBoundsBeforeThePhysics)
 {
     Small s;
@@ -284,45 +143,4 @@ TEST(Trainer, BoundsFirstTrainsOnTheRoadmapBoundsBeforeThePhysics)
     EXPECT_EQ(report.stopReason, "epochs");
     o.boundsFirst = 1.0;
     EXPECT_THROW(Trainer(s.data, Normalisation::of(s.scene->bounds()), o), ArgumentError);
-}
-
-TEST(Pipeline, ResidualOnTheRoadmapFieldTrainsAndItsFileKeepsThePrior)
-{
-    PipelineOptions o = smallPipeline(3);
-    o.priorEpochs = 2;
-    const auto scene = loadScene("gen:rooms2d?rows=2&cols=2&seed=2");
-    const TrainedField trained = trainTimeField(scene, o);
-    ASSERT_TRUE(trained.model.prior);
-    EXPECT_EQ(trained.priorReport.epochs, 2u);
-    EXPECT_EQ(trained.priorReport.lastTerms.eikonal, 0.0);  // the prior learns the bounds alone
-    EXPECT_GT(trained.report.lastTerms.eikonal, 0.0);
-    EXPECT_EQ(trained.model.architecture.output, nn::OutputForm::Exponential);
-
-    test::TempDir dir;
-    const std::string path = dir.path("residual.hnt");
-    trained.model.save(path);
-    const TimeField original(trained.model);
-    const auto loaded = TimeField::load(path);
-    ASSERT_TRUE(loaded->model().prior);
-    const Eigen::MatrixXd A = (Eigen::MatrixXd::Random(2, 300).array() + 1) * 9,
-                          B = (Eigen::MatrixXd::Random(2, 300).array() + 1) * 9;
-    const Eigen::VectorXd t1 = expectSameOutputs(original, *loaded, A, B);
-    o.priorSigma = -1;
-    EXPECT_THROW(trainTimeField(scene, o), ArgumentError);
-    // The residual really uses its prior: the same weights on no prior give other times.
-    TimeFieldModel alone = trained.model;
-    alone.prior = nullptr;
-    EXPECT_GT((TimeField(alone).times(A, B) - t1).norm(), 1e-3 * t1.norm());
-}
-
-TEST(Pipeline, TrainsWithTheLinearTdSpeedItsSceneGivesTheSlopeOf)
-{
-    // The pipeline, not its caller, knows S*'s slope: a linear TD speed must not be refused before it is set
-    // (train --td-speed linear was, on every scene).
-    PipelineOptions o = smallPipeline(1);
-    o.trainer.weights.linearTdSpeed = true;
-    const auto scene = loadScene("gen:rooms2d?rows=2&cols=2&seed=2");
-    const TrainedField trained = trainTimeField(scene, o);
-    EXPECT_EQ(trained.report.epochs, 1u);
-    EXPECT_GT(trained.report.lastTerms.td, 0.0);
 }

@@ -1,0 +1,106 @@
+#include <gtest/gtest.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+
+#include "ompl/TrainedBuilding.h"
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/ompl/TravelTimeObjective.h"
+#include "ompl_hnt/scene/FreeStateSampler.h"
+
+using namespace ompl_hnt;
+using namespace ompl_hnt::test;
+
+TEST(TravelTimeObjective, CostIsTimeUnderTheSpeedAndHeuristicsBoundItFromBelow)
+{
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    TravelTimeObjective euclidean(si, t.speed);
+    EXPECT_FALSE(euclidean.fieldHeuristic());
+    EXPECT_THROW(euclidean.setFieldHeuristic(true), ArgumentError);
+    const auto a = state(si, 1.5, 1.5), b = state(si, 1.5, 6.0);
+    // A motion next to a wall, where S* < 1, takes longer than its length; the Euclidean heuristic is the
+    // length, a lower bound of any motion's time since S* <= 1.
+    FreeStateSampler sampler(t.scene, 1, t.speed->dMin());
+    Eigen::VectorXd slow = sampler.sample();
+    while (t.speed->speed(slow) > 0.5)
+        slow = sampler.sample();
+    const auto s = state(si, slow[0], slow[1]), s2 = state(si, slow[0] + 1e-3, slow[1]);
+    EXPECT_NEAR(euclidean.stateCost(s.get()).value(), 1.0 / t.speed->speed(slow), 1e-12);
+    EXPECT_GT(euclidean.motionCost(s.get(), s2.get()).value(), 2e-3 * 0.99);
+    EXPECT_GE(euclidean.motionCost(a.get(), b.get()).value(), 4.5 * (1 - 1e-9));
+    EXPECT_NEAR(euclidean.motionCostHeuristic(a.get(), b.get()).value(), 4.5, 1e-9);
+
+    TravelTimeObjective learned(si, t.speed, t.field, 0.5);
+    EXPECT_TRUE(learned.fieldHeuristic());
+    const double T = t.field->time(Eigen::Vector2d(1.5, 1.5), Eigen::Vector2d(1.5, 6.0));
+    EXPECT_NEAR(learned.motionCostHeuristic(a.get(), b.get()).value(), std::max(4.5, 0.5 * T), 1e-3 * T);
+    // The network's smoothing leaves T(a, a) > 0; the bound must still vanish (BIT* takes the goal's
+    // cost-to-go from it and crashed on OMPL 1.5.2 without this).
+    EXPECT_GT(t.field->time(Eigen::Vector2d(1.5, 1.5), Eigen::Vector2d(1.5, 1.5)), 0.0);
+    EXPECT_EQ(learned.motionCostHeuristic(a.get(), a.get()).value(), 0.0);
+    ob::GoalState goal(si);
+    goal.setState(b);
+    EXPECT_DOUBLE_EQ(learned.costToGo(a.get(), &goal).value(),
+                     learned.motionCostHeuristic(a.get(), b.get()).value());
+    learned.setFieldHeuristic(false);
+    EXPECT_NEAR(learned.costToGo(a.get(), &goal).value(), 4.5, 1e-9);
+
+    EXPECT_THROW(TravelTimeObjective(si, nullptr), ArgumentError);
+    auto slower = std::make_shared<SpeedField>(t.scene, t.speed->dMin(), 2 * t.speed->dMax());
+    EXPECT_THROW(TravelTimeObjective(si, slower, t.field), ArgumentError);
+    EXPECT_THROW(TravelTimeObjective(si, t.speed, t.field, 0.0), ArgumentError);
+    EXPECT_THROW(TravelTimeObjective(si, t.speed, t.field, std::nan("")), ArgumentError);
+    auto si3 = makeSpaceInformation(loadScene("gen:building3d?floors=2&rows=2&cols=2&seed=1"));
+    EXPECT_THROW(TravelTimeObjective(si3, t.speed), ArgumentError);
+}
+TEST(TravelTimeObjective, FieldHeuristicNeverExceedsTheMotionsOwnCost)
+{
+    // A field scaled far past its true times overestimates everywhere; the motion heuristic must still stay
+    // at or below the motion's cost, or AIT*'s forward search loses its consistency (OMPL 1.5.2 aborts:
+    // AITstar-learned on cli_bench_informed_time's scene and model did in 6 of 20 runs before the cap).
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    TravelTimeObjective inflated(si, t.speed, t.field, 5.0);
+    FreeStateSampler sampler(t.scene, 4, t.speed->dMin());
+    int clamped = 0;
+    for (int i = 0; i < 200; ++i)
+    {
+        const Eigen::VectorXd qa = sampler.sample(), qb = sampler.sample();
+        const auto a = state(si, qa[0], qa[1]), b = state(si, qb[0], qb[1]);
+        const double motion = inflated.motionCost(a.get(), b.get()).value(),
+                     heuristic = inflated.motionCostHeuristic(a.get(), b.get()).value();
+        EXPECT_LE(heuristic, motion * (1 + 1e-12));
+        EXPECT_GE(heuristic, (qa - qb).norm() * (1 - 1e-9));
+        clamped += heuristic < 5.0 * t.field->time(qa, qb) * (1 - 1e-6);
+    }
+    EXPECT_GT(clamped, 100);  // the scale does overestimate, so the cap is what held the bound
+}
+TEST(TravelTimeObjective, BITstarWithTheLearnedHeuristicSolvesRepeatedQueries)
+{
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    auto objective = std::make_shared<TravelTimeObjective>(si, t.speed, t.field, 0.6);
+    og::SimpleSetup ss(si);
+    ss.setOptimizationObjective(objective);
+    auto bit = std::make_shared<og::BITstar>(si);
+    bit->setPruning(
+        false);  // as ompl-hnt bench runs BITstar-learned: pruning on an overestimate crashes 1.5.2
+    bit->setStopOnSolnImprovement(true);  // the first solution answers the query (sanitizer builds are slow)
+    ss.setPlanner(bit);
+    FreeStateSampler sampler(t.scene, 2, t.speed->dMin());
+    for (int query = 0; query < 3; ++query)
+    {
+        ss.clear();
+        ob::ScopedState<> s(si), g(si);
+        vectorToState(sampler.sample(), s.get());
+        vectorToState(sampler.sample(), g.get());
+        ss.setStartAndGoalStates(s, g);
+        ASSERT_EQ(ss.solve(10.0), ob::PlannerStatus::EXACT_SOLUTION) << "query " << query;
+        const og::PathGeometric& path = ss.getSolutionPath();
+        EXPECT_TRUE(path.check());
+        // The time of a path is at least its length and at most its length at the slowest speed.
+        const double time = path.cost(objective).value();
+        EXPECT_GE(time, path.length() * (1 - 1e-9));
+        EXPECT_LE(time, path.length() * t.speed->dMax() / t.speed->dMin() * (1 + 1e-9));
+    }
+}
