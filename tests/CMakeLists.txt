@@ -10,7 +10,12 @@ add_executable(ompl_hnt_tests
   geometry/CollisionWorldTest.cpp
   robot/UrdfRobotTest.cpp
   robot/SphereModelTest.cpp
-  scene/SceneFilesTest.cpp
+  robot/PointRobotTest.cpp
+  scene/SceneTest.cpp
+  scene/SceneLoaderTest.cpp
+  scene/MovingAIMapTest.cpp
+  scene/SceneFileTest.cpp
+  scene/PlanningSceneFileTest.cpp
   scene/GeneratorsTest.cpp
   scene/MotionCheckTest.cpp
   field/SpeedFieldTest.cpp
@@ -18,7 +23,10 @@ add_executable(ompl_hnt_tests
   roadmap/SphereIndexTest.cpp
   roadmap/SphereRoadmapTest.cpp
   roadmap/PairGeneratorTest.cpp
+  roadmap/PairDatasetTest.cpp
+  nn/LayersTest.cpp
   nn/TimeNetworkTest.cpp
+  nn/ArchitectureTest.cpp
   train/LossTest.cpp
   train/TrainerTest.cpp
   train/EvaluationTest.cpp
@@ -26,6 +34,7 @@ add_executable(ompl_hnt_tests
   train/PipelineTest.cpp
   train/ModelFilesTest.cpp
   ompl/FMMPlannerTest.cpp
+  ompl/ClearanceMotionValidatorTest.cpp
   ompl/PlannerConformanceTest.cpp
   ompl/HNTFieldsTest.cpp
   ompl/HNTFieldsSetupTest.cpp

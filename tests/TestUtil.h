@@ -5,6 +5,9 @@
 #include <random>
 #include <string>
 
+#include <gtest/gtest.h>
+
+#include "ompl_hnt/Error.h"
 #include "ompl_hnt/scene/SceneLoader.h"
 
 namespace ompl_hnt::test
@@ -62,5 +65,21 @@ namespace ompl_hnt::test
     inline std::shared_ptr<const Scene> jsonScene(const TempDir& dir, const std::string& json)
     {
         return loadSceneFile(dir.file("scene.json", json));
+    }
+
+    /** Expects \e load to throw a FileError whose message contains every fragment. */
+    template <typename F>
+    void expectFileError(F&& load, const std::vector<std::string>& fragments)
+    {
+        try
+        {
+            load();
+            FAIL() << "no error";
+        }
+        catch (const FileError& e)
+        {
+            for (const auto& f : fragments)
+                EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what() << " lacks " << f;
+        }
     }
 }  // namespace ompl_hnt::test

@@ -10,7 +10,7 @@
 
 using namespace ompl_hnt;
 using namespace ompl_hnt::nn;
-using ompl_hnt::test::relativeError;
+using namespace ompl_hnt::test;
 using Md = Matrix<double>;
 using Vd = Vector<double>;
 
@@ -19,32 +19,6 @@ namespace
     Architecture small(std::uint32_t d)
     {
         return test::tinyArchitecture(d, 6, 3);
-    }
-
-    Md random(Eigen::Index r, Eigen::Index c, std::mt19937& rng, double scale = 0.4)
-    {
-        std::uniform_real_distribution<double> u(-scale, scale);
-        Md m(r, c);
-        for (Eigen::Index i = 0; i < m.size(); ++i)
-            m.data()[i] = u(rng);
-        return m;
-    }
-
-    // Central differences of f at every entry of x, against the analytic gradient g.
-    void expectGradient(const std::function<double()>& f, Md& x, const Md& g, double tolerance,
-                        const char* what)
-    {
-        ASSERT_EQ(x.size(), g.size());
-        for (Eigen::Index i = 0; i < x.size(); ++i)
-        {
-            const double keep = x.data()[i], h = 1e-6;
-            x.data()[i] = keep + h;
-            const double up = f();
-            x.data()[i] = keep - h;
-            const double down = f();
-            x.data()[i] = keep;
-            EXPECT_LT(relativeError((up - down) / (2 * h), g.data()[i]), tolerance) << what << " entry " << i;
-        }
     }
 
     // Any loss of T and grad T back-propagates through adjoints (dT, dgs, dgg); random adjoints of a
@@ -75,91 +49,13 @@ namespace
         expectGradient(g, params, gradM, 1e-4, "parameter");
     }
 
-    Dual<double> randomDual(Eigen::Index rows, Eigen::Index batch, Eigen::Index k, std::mt19937& rng)
-    {
-        Dual<double> d;
-        d.value = random(rows, batch, rng, 1.0);
-        d.tangents = random(rows, batch * k, rng, 1.0);
-        return d;
-    }
-
-    // A scalar probe of a Dual: sum of R .* value + Q .* tangents, whose adjoints are R and Q.
-    double probe(const Dual<double>& d, const Dual<double>& adjoint)
-    {
-        return d.value.cwiseProduct(adjoint.value).sum() + d.tangents.cwiseProduct(adjoint.tangents).sum();
-    }
 }  // namespace
 
-TEST(Layers, DensePassesFiniteDifferences)
-{
-    std::mt19937 rng(1);
-    Md W = random(4, 3, rng), b = random(4, 1, rng);
-    Dual<double> in = randomDual(3, 5, 2, rng), adj = randomDual(4, 5, 2, rng), out, dIn;
-    auto f = [&]
-    {
-        denseForward(W, b.col(0), in, out);
-        return probe(out, adj);
-    };
-    f();
-    Md dW = Md::Zero(4, 3), db = Md::Zero(4, 1);
-    dIn.setZero(3, 5, 2);
-    denseBackward(W, in, adj, dW, db.col(0), &dIn);
-    expectGradient(f, W, dW, 1e-6, "W");
-    expectGradient(f, b, db, 1e-6, "b");
-    expectGradient(f, in.value, dIn.value, 1e-6, "input");
-    expectGradient(f, in.tangents, dIn.tangents, 1e-6, "input tangents");
-}
-
-TEST(Layers, TanhPassesFiniteDifferencesIncludingSecondOrder)
-{
-    std::mt19937 rng(2);
-    Dual<double> pre = randomDual(4, 6, 3, rng), adj = randomDual(4, 6, 3, rng), out, dPre;
-    auto f = [&]
-    {
-        tanhForward(pre, out);
-        return probe(out, adj);
-    };
-    f();
-    tanhBackward(pre, out, adj, dPre);
-    expectGradient(f, pre.value, dPre.value, 1e-6, "value");
-    expectGradient(f, pre.tangents, dPre.tangents, 1e-6, "tangents");
-}
-
-TEST(Layers, GatePassesFiniteDifferences)
-{
-    std::mt19937 rng(3);
-    Dual<double> a = randomDual(3, 4, 2, rng), U = randomDual(3, 4, 2, rng), V = randomDual(3, 4, 2, rng);
-    Dual<double> h = randomDual(3, 4, 2, rng), adj = randomDual(3, 4, 2, rng), out, da;
-    auto f = [&]
-    {
-        gateForward(a, U, V, h, out);
-        return probe(out, adj);
-    };
-    f();
-    Dual<double> dU, dV;
-    dU.setZero(3, 4, 2);
-    dV.setZero(3, 4, 2);
-    gateBackward(a, U, V, adj, da, dU, dV);
-    expectGradient(f, a.value, da.value, 1e-6, "a");
-    expectGradient(f, a.tangents, da.tangents, 1e-6, "a tangents");
-    expectGradient(f, U.value, dU.value, 1e-6, "U");
-    expectGradient(f, U.tangents, dU.tangents, 1e-6, "U tangents");
-    expectGradient(f, V.value, dV.value, 1e-6, "V");
-    expectGradient(f, V.tangents, dV.tangents, 1e-6, "V tangents");
-    expectGradient(f, h.value, adj.value, 1e-6, "residual");  // the residual passes adjoints on unchanged
-    expectGradient(f, h.tangents, adj.tangents, 1e-6, "residual tangents");
-    // Every block's gate adds its adjoints to what is there (the encoder zero-fills them once).
-    Dual<double> dU2 = dU, dV2 = dV;
-    gateBackward(a, U, V, adj, da, dU2, dV2);
-    EXPECT_TRUE(dU2.value.isApprox(2 * dU.value) && dU2.tangents.isApprox(2 * dU.tangents));
-    EXPECT_TRUE(dV2.value.isApprox(2 * dV.value) && dV2.tangents.isApprox(2 * dV.tangents));
-}
-
-class NetworkGradients : public ::testing::TestWithParam<std::uint32_t>
+class TimeNetworkGradients : public ::testing::TestWithParam<std::uint32_t>
 {
 };
 
-TEST_P(NetworkGradients, InputGradientsMatchFiniteDifferences)
+TEST_P(TimeNetworkGradients, InputGradientsMatchFiniteDifferences)
 {
     const std::uint32_t d = GetParam();
     const TimeNetwork<double> net(small(d));
@@ -185,7 +81,7 @@ TEST_P(NetworkGradients, InputGradientsMatchFiniteDifferences)
             }
 }
 
-TEST_P(NetworkGradients, WeightGradientsOfValuesAndInputGradientsMatchFiniteDifferences)
+TEST_P(TimeNetworkGradients, WeightGradientsOfValuesAndInputGradientsMatchFiniteDifferences)
 {
     const std::uint32_t d = GetParam();
     for (const OutputForm form : {OutputForm::Exponential, OutputForm::InverseSigmoid})
@@ -199,7 +95,7 @@ TEST_P(NetworkGradients, WeightGradientsOfValuesAndInputGradientsMatchFiniteDiff
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Dimensions, NetworkGradients, ::testing::Values(2u, 3u));
+INSTANTIATE_TEST_SUITE_P(Dimensions, TimeNetworkGradients, ::testing::Values(2u, 3u));
 
 TEST(TimeNetwork, SymmetricAndPositive)
 {
@@ -286,20 +182,4 @@ TEST(TimeNetwork, MultiScaleFourierFeaturesAlternateRows)
     EXPECT_NEAR(std::sqrt(odd / even), 0.1, 0.02);  // rows alternate between the two std-devs
     a.fourierSigmaLow = -1;
     EXPECT_THROW(TimeNetwork<double> bad(a), ArgumentError);
-}
-
-TEST(Architecture, RefusesShapesWhoseWeightsWouldNotFitInMemory)
-{
-    nn::Architecture a;
-    EXPECT_NO_THROW(a.check());
-    EXPECT_EQ(a.parameterCount(), static_cast<std::uint64_t>(nn::TimeNetwork<float>(a).parameters().size()));
-    a.frequencies = 4096;  // what a hostile model header declared: 2 GB of weights per block
-    a.blocks = 64;
-    a.headWidth = 8192;
-    EXPECT_THROW(a.check(), ArgumentError);
-    a = nn::Architecture();
-    a.frequencies = 2048;
-    a.blocks = 32;
-    EXPECT_GT(a.parameterCount(), nn::Architecture::kMaxParameters);
-    EXPECT_THROW(a.check(), ArgumentError);
 }

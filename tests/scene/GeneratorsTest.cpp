@@ -36,7 +36,7 @@ namespace
     }
 }  // namespace
 
-TEST(Rooms2D, SameSeedSameSceneOtherSeedOtherScene)
+TEST(Generators, Rooms2DSameSeedSameSceneOtherSeedOtherScene)
 {
     const auto a = loadScene("gen:rooms2d?rows=3&cols=4&seed=7");
     const auto b = loadScene("gen:rooms2d?rows=3&cols=4&seed=7");
@@ -46,7 +46,7 @@ TEST(Rooms2D, SameSeedSameSceneOtherSeedOtherScene)
     EXPECT_EQ(a->bounds().hi(), Eigen::Vector2d(40, 30));
 }
 
-TEST(Rooms2D, EveryRoomIsReachable)
+TEST(Generators, Rooms2DEveryRoomIsReachable)
 {
     for (int seed = 1; seed <= 6; ++seed)
     {
@@ -62,7 +62,7 @@ TEST(Rooms2D, EveryRoomIsReachable)
     }
 }
 
-TEST(Rooms2D, OptionsChangeTheLayout)
+TEST(Generators, Rooms2DOptionsChangeTheLayout)
 {
     const auto scene = loadScene("gen:rooms2d?rows=2&cols=2&room=20&door=3&wall=1&furniture=0&seed=1");
     EXPECT_EQ(scene->bounds().hi(), Eigen::Vector2d(40, 40));
@@ -74,7 +74,7 @@ TEST(Rooms2D, OptionsChangeTheLayout)
     EXPECT_FALSE(scene->isValid(Eigen::Vector2d(0.5, 20)));  // outer wall, 1 thick
 }
 
-TEST(Building3D, FloorsConnectThroughSlabOpenings)
+TEST(Generators, Building3DFloorsConnectThroughSlabOpenings)
 {
     for (int seed = 1; seed <= 3; ++seed)
     {
