@@ -35,7 +35,9 @@ namespace ompl_hnt::cli
             RobotArguments robot;
             std::string motionCheck = "exact";
             PlannerSources sources;
-            std::vector<std::string> requests;  // motion-plan request files instead of random queries
+            std::vector<std::string> requests;  // motion-plan request files, before any random queries
+            bool topUp = false;                 // --queries given beside --request: random ones up to it
+            bool skipInvalidRequests = false;
             std::string planners =
                 "HNTFields,HNTFields-field,HNTFields-mpc,HNTFields-gradient,RRTConnect,LazyPRM,FMM";
             int queries = 100;
@@ -133,22 +135,60 @@ namespace ompl_hnt::cli
         }
 
         /** The queries: the --request files, else random ones inside one roadmap component. */
-        std::vector<FieldInference::Query> benchQueries(const BenchOptions& o, const Scene& scene,
-                                                        const std::shared_ptr<const Scene>& shared,
-                                                        std::size_t* dropped)
+        /** Which queries a run plans: the --request files first (those valid in the scene, with
+            --skip-invalid-requests), then random ones up to --queries. */
+        struct QuerySet
         {
             std::vector<FieldInference::Query> queries;
+            std::size_t requests = 0;         ///< from request files
+            std::size_t invalidRequests = 0;  ///< request files left out: start or goal not free here
+            std::size_t dropped = 0;          ///< random pairs drawn again: their ends lay in two components
+        };
+
+        /** The request files' queries; an invalid one is an error naming it, or, with
+            --skip-invalid-requests, left out and counted. */
+        void addRequests(const BenchOptions& o, const Scene& scene, QuerySet& set)
+        {
             for (const auto& path : o.requests)
             {
-                queries.push_back(loadRequest(scene, path));
-                scene.checkFreeState(queries.back().start, path + ": start");
-                scene.checkFreeState(queries.back().goal, path + ": goal");
+                FieldInference::Query q = loadRequest(scene, path);
+                try
+                {
+                    scene.checkFreeState(q.start, path + ": start");
+                    scene.checkFreeState(q.goal, path + ": goal");
+                }
+                catch (const ArgumentError&)
+                {
+                    if (!o.skipInvalidRequests)
+                        throw;
+                    ++set.invalidRequests;
+                    continue;
+                }
+                set.queries.push_back(std::move(q));
             }
-            if (!o.requests.empty())
-                return queries;
-            FreeStateSampler sampler(shared, o.seed, SpeedField(shared).dMin());
-            return feasibleQueries(sampler, loadModel(shared, o.sources.model, roadmapOf(o)).roadmap,
-                                   static_cast<std::size_t>(o.queries), dropped);
+            set.requests = set.queries.size();
+        }
+
+        /** The queries: the --request files, topped up (or, without them, made up) with random ones inside
+            one roadmap component to --queries. */
+        QuerySet benchQueries(const BenchOptions& o, const std::shared_ptr<const Scene>& scene)
+        {
+            QuerySet set;
+            addRequests(o, *scene, set);
+            const std::size_t wanted =
+                o.requests.empty() || o.topUp ? static_cast<std::size_t>(o.queries) : set.queries.size();
+            if (set.queries.size() < wanted)
+            {
+                FreeStateSampler sampler(scene, o.seed, SpeedField(scene).dMin());
+                auto random =
+                    feasibleQueries(sampler, loadModel(scene, o.sources.model, roadmapOf(o)).roadmap,
+                                    wanted - set.queries.size(), &set.dropped);
+                set.queries.insert(set.queries.end(), random.begin(), random.end());
+            }
+            if (set.queries.empty())
+                throw ArgumentError("bench: none of the " + std::to_string(o.requests.size()) +
+                                    " --request files has a free start and goal in this scene");
+            return set;
         }
 
         /** \e x as a run property, every digit kept (std::to_string keeps six decimals). */
@@ -327,8 +367,8 @@ namespace ompl_hnt::cli
             std::vector<ob::PlannerPtr> planners;
             for (const auto& name : names)
                 planners.push_back(makePlanner(name, si, scene, o.sources));
-            std::size_t dropped = 0;
-            const auto queries = benchQueries(o, *scene, scene, &dropped);
+            const QuerySet set = benchQueries(o, scene);
+            const auto& queries = set.queries;
             const PathRecheck recheck(scene, o.scene, o.robot);
             const BenchRuns runs = runPlanners(o, scene, si, names, planners, queries, recheck);
 
@@ -358,7 +398,9 @@ namespace ompl_hnt::cli
                 {"model", o.sources.model},
                 {"queries", queries.size()},
                 {"hard_queries", hard.size()},
-                {"dropped_queries", dropped},
+                {"dropped_queries", set.dropped},
+                {"requests", set.requests},
+                {"invalid_requests", set.invalidRequests},
                 {"time_limit_s", o.timeLimit},
                 {"objective", o.sources.objective},
                 {"motion_check", scene->motionCheck().name()},
@@ -390,14 +432,21 @@ namespace ompl_hnt::cli
             "'untrained' needs none: HNTFields@untrained and the like plan on --model's roadmap with a field "
             "of "
             "its architecture trained for 100 steps (made for the run), the control for what training adds");
-        auto* queries = cmd->add_option("--queries", o->queries, "Random start-goal queries")
-                            ->capture_default_str()
-                            ->check(CLI::Range(1, 100000));
         cmd->add_option(
-               "--request", o->requests,
-               "MoveIt motion-plan request YAML as a query instead of random ones (repeatable; with --robot)")
-            ->excludes(queries)
-            ->needs(cmd->get_option("--robot"));
+               "--queries", o->queries,
+               "Random start-goal queries; with --request, random ones after the requests up to this "
+               "many in all")
+            ->capture_default_str()
+            ->check(CLI::Range(1, 100000));
+        auto* request = cmd->add_option("--request", o->requests,
+                                        "MoveIt motion-plan request YAML as a query instead of random ones "
+                                        "(repeatable; with --robot)")
+                            ->needs(cmd->get_option("--robot"));
+        cmd->add_flag(
+               "--skip-invalid-requests", o->skipInvalidRequests,
+               "Leave out a --request whose start or goal is not free in SCENE (JSON invalid_requests) "
+               "instead of refusing it")
+            ->needs(request);
         cmd->add_option("--planners", o->planners, std::string("Comma-separated: ") + kPlannerNames)
             ->capture_default_str();
         cmd->add_option("--time-limit", o->timeLimit, "Seconds per query and planner")
@@ -424,11 +473,14 @@ namespace ompl_hnt::cli
                       "Print JSON (planners.NAME.success_rate, time_median_s, time_mean_s, time_sd_s, "
                       "length_mean, length_ratio_fmm_mean, cost_mean, cost_ratio_fmm_mean, "
                       "first_solution_median_s, collisions (successful paths that a finer FCL check finds "
-                      "in collision), hard, batched_time_per_query_s; queries, motion_check, recheck)");
+                      "in collision), hard, batched_time_per_query_s; queries, requests, invalid_requests, "
+                      "dropped_queries, "
+                      "motion_check, recheck)");
         cmd->callback(
             [o, cmd]
             {
                 refuseOutputsThatAreInputs(*cmd);
+                o->topUp = cmd->get_option("--queries")->count() > 0;
                 runBench(*o);
             });
     }

@@ -13,6 +13,11 @@ function(add_exit_test name code)
     set_tests_properties(${name} PROPERTIES LABELS bad_input)
   endif()
 endfunction()
+# Passes when the command exits 2 and its output matches the pattern.
+function(add_refusal_test name pattern)
+  add_test(NAME ${name} COMMAND sh -c "out=$(\"$0\" \"$@\" 2>&1); test $? -eq 2 && printf '%s' \"$out\" | grep -q -- \"${pattern}\"" ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS bad_input)
+endfunction()
 
 add_test(NAME cli_help COMMAND ${CLI} --help)
 foreach(cmd info fmm demo plan bench)
@@ -162,6 +167,20 @@ add_test(NAME cli_arm_bench_request COMMAND ${CLI} bench ${ARM} --model ${ARM_MO
                                             --planners HNTFields,RRTConnect --json)
 set_tests_properties(cli_arm_bench_request PROPERTIES FIXTURES_REQUIRED arm_model
   PASS_REGULAR_EXPRESSION "\"HNTFields\": {.*\"success_rate\": 1.0")
+# A workcell's requests, those whose ends are free here, topped up with random queries; or refused, naming the file.
+add_test(NAME cli_arm_bench_requests_topped_up COMMAND ${CLI} bench ${ARM} --model ${ARM_MODEL}
+         --request ${ROBOTS}/planar3_request.yaml --request ${DATA}/planar3_request_in_collision.yaml
+         --skip-invalid-requests --queries 3 --planners HNTFields --json)
+set_tests_properties(cli_arm_bench_requests_topped_up PROPERTIES FIXTURES_REQUIRED arm_model
+  PASS_REGULAR_EXPRESSION "\"invalid_requests\": 1.*\"queries\": 3.*\"requests\": 1")
+add_refusal_test(cli_arm_bench_request_in_collision "planar3_request_in_collision.yaml: start .* is in collision"
+                 ${CLI} bench ${ARM} --model ${ARM_MODEL} --request ${DATA}/planar3_request_in_collision.yaml
+                 --planners HNTFields)
+add_refusal_test(cli_arm_bench_no_valid_request "none of the 1 --request files" ${CLI} bench ${ARM}
+                 --model ${ARM_MODEL} --request ${DATA}/planar3_request_in_collision.yaml --skip-invalid-requests
+                 --planners HNTFields)
+set_tests_properties(cli_arm_bench_request_in_collision cli_arm_bench_no_valid_request PROPERTIES
+                     FIXTURES_REQUIRED arm_model)
 add_exit_test(cli_arm_plan_in_collision 2 ${CLI} plan ${ARM} --model ${ARM_MODEL} --start 1.57,0,0 --goal 0.6,0.4,0.4)
 # Three joints: the picture is a slice of the C-space at the goal's third joint.
 add_exit_test(cli_arm_plan_png 0 ${CLI} plan ${ARM} --model ${ARM_MODEL} --request ${ROBOTS}/planar3_request.yaml
@@ -172,11 +191,6 @@ add_exit_test(cli_arm_request_without_robot 2 ${CLI} plan ${SMALL_SCENE} --model
 add_exit_test(cli_arm_bad_scene 2 ${CLI} info ${ROBOTS}/planar3.urdf --robot ${ROBOTS}/planar3.urdf)
 
 # ---- what people read: suggestions for typos, progress in logs, scene fingerprints -----------------
-# Passes when the command exits 2 and its output matches the pattern.
-function(add_refusal_test name pattern)
-  add_test(NAME ${name} COMMAND sh -c "out=$(\"$0\" \"$@\" 2>&1); test $? -eq 2 && printf '%s' \"$out\" | grep -q -- \"${pattern}\"" ${ARGN})
-  set_tests_properties(${name} PROPERTIES LABELS bad_input)
-endfunction()
 add_refusal_test(cli_mistyped_subcommand "did you mean 'plan'" ${CLI} plna)
 add_refusal_test(cli_mistyped_option "did you mean '--json'" ${CLI} info ${DATA}/empty10.json --jsn)
 add_refusal_test(cli_mistyped_set_name "did you mean 'samples'" ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL}
