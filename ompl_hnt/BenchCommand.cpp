@@ -141,6 +141,7 @@ namespace ompl_hnt::cli
         {
             std::vector<FieldInference::Query> queries;
             std::size_t requests = 0;         ///< from request files
+            std::size_t validRequests = 0;    ///< request files whose start and goal are free here
             std::size_t invalidRequests = 0;  ///< request files left out: start or goal not free here
             std::size_t dropped = 0;          ///< random pairs drawn again: their ends lay in two components
         };
@@ -166,17 +167,22 @@ namespace ompl_hnt::cli
                 }
                 set.queries.push_back(std::move(q));
             }
-            set.requests = set.queries.size();
+            set.requests = set.validRequests = set.queries.size();
         }
 
-        /** The queries: the --request files, topped up (or, without them, made up) with random ones inside
-            one roadmap component to --queries. */
+        /** The queries: the --request files (with --queries the first of them), topped up (or, without
+            them, made up) with random ones inside one roadmap component to --queries. */
         QuerySet benchQueries(const BenchOptions& o, const std::shared_ptr<const Scene>& scene)
         {
             QuerySet set;
             addRequests(o, *scene, set);
             const std::size_t wanted =
                 o.requests.empty() || o.topUp ? static_cast<std::size_t>(o.queries) : set.queries.size();
+            if (set.queries.size() > wanted)
+            {
+                set.queries.resize(wanted);
+                set.requests = wanted;
+            }
             if (set.queries.size() < wanted)
             {
                 FreeStateSampler sampler(scene, o.seed, SpeedField(scene).dMin());
@@ -400,6 +406,7 @@ namespace ompl_hnt::cli
                 {"hard_queries", hard.size()},
                 {"dropped_queries", set.dropped},
                 {"requests", set.requests},
+                {"valid_requests", set.validRequests},
                 {"invalid_requests", set.invalidRequests},
                 {"time_limit_s", o.timeLimit},
                 {"objective", o.sources.objective},

@@ -76,6 +76,9 @@ namespace ompl_hnt::cli
                 // A learned heuristic can overestimate somewhere, and OMPL 1.5.2's BIT* then prunes vertices
                 // of its own best path and crashes publishing it (ompl/ompl#949, #1317): no pruning with it.
                 bit->setPruning(!learned);
+                // Under length bench measures feasibility, as the PRM family stops at its first solution
+                // without an objective; BIT* would improve its path until the limit.
+                bit->setStopOnSolnImprovement(s.objective == "length");
                 planner = bit;
             }
             else if (informed == "AITstar")

@@ -18,6 +18,7 @@ add_executable(ompl_hnt_tests
   scene/PlanningSceneFileTest.cpp
   scene/GeneratorsTest.cpp
   scene/MotionCheckTest.cpp
+  scene/FreeStateSamplerTest.cpp
   field/SpeedFieldTest.cpp
   field/FastMarchingTest.cpp
   roadmap/SphereIndexTest.cpp

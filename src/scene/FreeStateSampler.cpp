@@ -24,11 +24,16 @@ namespace ompl_hnt
 
     Eigen::VectorXd FreeStateSampler::sample(int maxAttempts)
     {
+        bool sawFree = false;
         for (int k = 0; k < maxAttempts; ++k)
         {
             Eigen::VectorXd q = uniform();
-            if (scene_->clearance(q) > minClearance_)
+            const double clearance = scene_->clearance(q);
+            if (clearance > minClearance_)
                 return q;
+            sawFree = sawFree || clearance > 0.0;
+            if (k + 1 == kClearanceAttempts && sawFree && minClearance_ > 0.0)
+                minClearance_ = 0.0;  // no state is that far from contact: any free state will do
         }
         throw ArgumentError("scene '" + scene_->name() + "': no free state with clearance above " +
                             std::to_string(minClearance_) + " in " + std::to_string(maxAttempts) +
