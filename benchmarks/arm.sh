@@ -14,34 +14,19 @@ set -euo pipefail
 robot=${1:-ur5} count=${2:-30} epochs=${3:-20}
 bin=${OMPL_HNT_BUILD:-build}
 data=${OMPL_HNT_DATA:-../shared/data}/vamp_mbm/$robot
-case $robot in
-  ur5) urdf=$data/ur5_spherized.urdf srdf=data/robots/ur5_spherized.srdf name="UR5 + Robotiq gripper" ;;
-  panda) urdf=$data/panda_spherized.urdf srdf=$data/panda.srdf name="Franka Panda" ;;
-  *) echo "arm.sh: unknown robot '$robot' (ur5 or panda)" >&2; exit 2 ;;
-esac
-problems=$bin/arm-data/$robot/problems/box_$robot
-if [ ! -d "$problems" ]; then
-  mkdir -p "$bin/arm-data/$robot"
-  tar xjf "$data/problems.tar.bz2" -C "$bin/arm-data/$robot" "problems/box_$robot"
-fi
+source "$(dirname "$0")/arm_robots.sh"
+problems=$(problems_of box)
 out=$bin/arm-runs/$robot
 results=benchmarks/results/arm/$robot
 cache=$bin/arm-models
 mkdir -p "$out" "$results" "$cache"
-robot_args=(--robot "$urdf" --srdf "$srdf")
 train_args="--nodes 1000 --pairs 10000 --epochs $epochs"
 for i in $(seq -f %04g 1 "$count"); do
   [ -f "$out/problem$i.discrete.json" ] && continue
   model=$cache/$robot$i-$(printf '%s' "$train_args" | sha1sum | cut -c1-8).hnt
-  if [ ! -f "$model" ]; then
-    echo "== $robot problem $i: train" >&2
-    start=$(date +%s.%N)
-    # shellcheck disable=SC2086
-    "$bin/ompl-hnt" train "$problems/scene$i.yaml" "${robot_args[@]}" $train_args --out "$model" --json > "$model.json.tmp"
-    python3 -c "import json,sys; d=json.load(open(sys.argv[1])); d['wall_s']=float(sys.argv[2]); json.dump(d,open(sys.argv[3],'w'),indent=2)" \
-      "$model.json.tmp" "$(echo "$(date +%s.%N) - $start" | bc)" "$model.train.json"
-    rm "$model.json.tmp"
-  fi
+  [ -f "$model" ] || echo "== $robot problem $i: train" >&2
+  # shellcheck disable=SC2086
+  train_cached "$model" "$problems/scene$i.yaml" $train_args
   cp "$model.train.json" "$out/problem$i.train.json"
   for check in exact discrete:0.005; do
     suffix=$([ "$check" = exact ] && echo "" || echo .discrete)

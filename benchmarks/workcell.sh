@@ -20,35 +20,20 @@ bin=${OMPL_HNT_BUILD:-build}
 data=${OMPL_HNT_DATA:-../shared/data}/vamp_mbm/$robot
 limit=${WORKCELL_TIME_LIMIT:-5}
 informed=${INFORMED_QUERIES:-20}
-case $robot in
-  ur5) urdf=$data/ur5_spherized.urdf srdf=data/robots/ur5_spherized.srdf name="UR5 + Robotiq gripper" ;;
-  panda) urdf=$data/panda_spherized.urdf srdf=$data/panda.srdf name="Franka Panda" ;;
-  *) echo "workcell.sh: unknown robot '$robot' (ur5 or panda)" >&2; exit 2 ;;
-esac
+source "$(dirname "$0")/arm_robots.sh"
 results=${WORKCELL_OUT:-benchmarks/results/workcell/$robot}
 cache=$bin/arm-models
 mkdir -p "$results" "$cache"
-robot_args=(--robot "$urdf" --srdf "$srdf")
 train_args="--nodes 1000 --pairs 10000 --epochs $epochs"
 for family in "${families[@]}"; do
-  problems=$bin/arm-data/$robot/problems/${family}_$robot
-  if [ ! -d "$problems" ]; then
-    mkdir -p "$bin/arm-data/$robot"
-    tar xjf "$data/problems.tar.bz2" -C "$bin/arm-data/$robot" "problems/${family}_$robot"
-  fi
+  problems=$(problems_of "$family")
   out=$results/workcell_$family
   [ -f "$out.json" ] && [ -f "$out.informed.json" ] && continue
   scene=$problems/scene0001.yaml
   model=$cache/${robot}_${family}-$(printf '%s' "$train_args" | sha1sum | cut -c1-8).hnt
-  if [ ! -f "$model" ]; then
-    echo "== $robot $family: train on scene 1" >&2
-    start=$(date +%s.%N)
-    # shellcheck disable=SC2086
-    "$bin/ompl-hnt" train "$scene" "${robot_args[@]}" $train_args --out "$model" --json > "$model.json.tmp"
-    python3 -c "import json,sys; d=json.load(open(sys.argv[1])); d['wall_s']=float(sys.argv[2]); json.dump(d,open(sys.argv[3],'w'),indent=2)" \
-      "$model.json.tmp" "$(echo "$(date +%s.%N) - $start" | bc)" "$model.train.json"
-    rm "$model.json.tmp"
-  fi
+  [ -f "$model" ] || echo "== $robot $family: train on scene 1" >&2
+  # shellcheck disable=SC2086
+  train_cached "$model" "$scene" $train_args
   cp "$model.train.json" "$out.train.json"
   requests=()
   for r in "$problems"/request*.yaml; do requests+=(--request "$r"); done
