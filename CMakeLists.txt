@@ -114,7 +114,7 @@ ompl_hnt_layer(ompl BELOW util geometry robot scene field roadmap nn train infer
   src/ompl/FMMPlanner.cpp src/ompl/HNTFields.cpp src/ompl/TimeFieldObjective.cpp
   src/ompl/TravelTimeObjective.cpp src/ompl/RoadmapSphereSampler.cpp)
 ompl_hnt_layer(render BELOW util geometry robot scene field roadmap nn SOURCES
-  src/render/Picture.cpp src/render/FieldPictures.cpp src/render/Charts.cpp)
+  src/render/Picture.cpp src/render/FieldPictures.cpp src/render/Charts.cpp src/render/ArmPictures.cpp)
 
 add_library(ompl_hnt SHARED ${OMPL_HNT_LAYER_OBJECTS})
 add_library(ompl_hnt::ompl_hnt ALIAS ompl_hnt)

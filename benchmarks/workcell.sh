@@ -37,7 +37,7 @@ for family in "${families[@]}"; do
   cp "$model.train.json" "$out.train.json"
   requests=()
   for r in "$problems"/request*.yaml; do requests+=(--request "$r"); done
-  echo "== $robot $family: bench, ${#requests[@]} requests topped up to $queries queries" >&2
+  echo "== $robot $family: bench, $((${#requests[@]} / 2)) requests topped up to $queries queries" >&2
   if ! "$bin/ompl-hnt" bench "$scene" "${robot_args[@]}" --model "$model" "${requests[@]}" --skip-invalid-requests \
       --queries "$queries" --planners HNTFields,HNTFields-mpc,HNTFields@untrained,RRTConnect,LazyPRM,BITstar \
       --time-limit "$limit" --log "$out.log" --json > "$out.json.tmp" 2> "$out.err"; then

@@ -187,7 +187,7 @@ namespace ompl_hnt::cli
 
     void refuseOutputsThatAreInputs(const CLI::App& cmd)
     {
-        const std::vector<std::string> outputs{"--out", "--png", "--log", "--paths-png"},
+        const std::vector<std::string> outputs{"--out", "--png", "--arm-png", "--log", "--paths-png"},
             inputs{"scene", "--model", "--roadmap", "--robot", "--srdf", "--request", "--extra-model"};
         std::vector<std::pair<std::string, std::string>> read;  // (option, file)
         for (const CLI::Option* opt : cmd.get_options())

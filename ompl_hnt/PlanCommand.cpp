@@ -6,6 +6,7 @@
 #include "Cli.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
+#include "ompl_hnt/render/ArmPictures.h"
 #include "ompl_hnt/render/FieldPictures.h"
 #include "ompl_hnt/scene/SceneLoader.h"
 
@@ -17,13 +18,36 @@ namespace ompl_hnt::cli
 
         struct PlanOptions
         {
-            std::string scene, model, roadmap, start, goal, request, png, inference = "guided";
+            std::string scene, model, roadmap, start, goal, request, png, armPng, inference = "guided";
             RobotArguments robot;
             std::string motionCheck = "exact";
             double timeLimit = 10.0;
             std::vector<std::string> settings;
             bool json = false;
         };
+
+        /** The path over the speed field and the roadmap (2D and 3D scenes). */
+        void drawPlanOverField(const std::string& png, const std::shared_ptr<const Scene>& scene,
+                               const HNTFields& planner, const std::vector<Eigen::VectorXd>& path,
+                               const Eigen::VectorXd& goal, const std::string& outcome)
+        {
+            if (scene->dimension() > 3)
+                throw ArgumentError("--png draws 2D and 3D scenes only, not a " +
+                                    std::to_string(scene->dimension()) +
+                                    "-joint arm (--arm-png draws the arm)");
+            const auto& model = planner.timeField()->model();
+            auto picture = drawSpeedField(SpeedField(scene, model.dMin, model.dMax),
+                                          scene->dimension() == 3 ? goal[2] : 0.0);
+            if (planner.roadmap())
+            {
+                drawRoadmap(*picture, *planner.roadmap());
+                picture->legend("roadmap spheres", {0.8, 0.8, 0.8}, 1);
+            }
+            drawPath(*picture, path, {1.0, 0.35, 0.1}, true);
+            picture->legend("HNTFields path", {1.0, 0.35, 0.1}, 0);
+            picture->title("HNTFields (" + outcome + ") on " + scene->name());
+            picture->save(png);
+        }
 
         void runPlan(const PlanOptions& o)
         {
@@ -52,24 +76,15 @@ namespace ompl_hnt::cli
                 for (std::size_t i = 0; i < ss.getSolutionPath().getStateCount(); ++i)
                     path.push_back(stateToVector(ss.getSolutionPath().getState(i), scene->dimension()));
             const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
-            if (!o.png.empty() && scene->dimension() > 3)
-                throw ArgumentError("--png draws 2D and 3D scenes only, not a " +
-                                    std::to_string(scene->dimension()) + "-joint arm");
             if (!o.png.empty())
+                drawPlanOverField(o.png, scene, *planner, path, goal, o.inference + ": " + status.asString());
+            if (!o.armPng.empty())
             {
-                auto picture = drawSpeedField(
-                    SpeedField(scene, planner->timeField()->model().dMin, planner->timeField()->model().dMax),
-                    scene->dimension() == 3 ? goal[2] : 0.0);
-                if (planner->roadmap())
-                {
-                    drawRoadmap(*picture, *planner->roadmap());
-                    picture->legend("roadmap spheres", {0.8, 0.8, 0.8}, 1);
-                }
-                drawPath(*picture, path, {1.0, 0.35, 0.1}, true);
-                picture->legend("HNTFields path", {1.0, 0.35, 0.1}, 0);
-                picture->title("HNTFields (" + o.inference + ") on " + scene->name() + ": " +
-                               status.asString());
-                picture->save(o.png);
+                const auto* arm = dynamic_cast<const UrdfRobot*>(&scene->robot());
+                if (!arm)
+                    throw ArgumentError("--arm-png draws an arm (--robot), not a point robot");
+                drawArmPath(*scene, *arm, path.empty() ? std::vector<Eigen::VectorXd>{start} : path)
+                    ->save(o.armPng);
             }
             ob::PlannerData data(si);
             planner->getPlannerData(data);
@@ -96,8 +111,9 @@ namespace ompl_hnt::cli
                         pathLength(path), data.properties["mpc steps INTEGER"].c_str(),
                         data.properties["fallbacks INTEGER"].c_str(),
                         data.properties["rescues INTEGER"].c_str());
-            if (!o.png.empty())
-                std::printf("picture: %s\n", o.png.c_str());
+            for (const std::string& picture : {o.png, o.armPng})
+                if (!picture.empty())
+                    std::printf("picture: %s\n", picture.c_str());
         }
     }  // namespace
 
@@ -124,7 +140,11 @@ namespace ompl_hnt::cli
                "guided (roadmap + MPC), field (MPC on T, the roadmap where it stalls), mpc or gradient")
             ->capture_default_str();
         cmd->add_option("--time-limit", o->timeLimit, "Seconds")->capture_default_str()->check(seconds());
-        cmd->add_option("--png", o->png, "Draw the path over the speed field and roadmap");
+        cmd->add_option("--png", o->png, "Draw the path over the speed field and roadmap (2D and 3D scenes)");
+        cmd->add_option("--arm-png", o->armPng,
+                        "With --robot: draw the robot at poses along the path among the obstacles (front and "
+                        "top views)")
+            ->needs(cmd->get_option("--robot"));
         cmd->add_option("--set", o->settings,
                         "HNTFields parameter, PARAM=VALUE (repeatable), e.g. samples=32");
         cmd->add_flag("--json", o->json, "Print JSON (keys: solved, exact, time_s, length, path, ...)");

@@ -43,7 +43,8 @@ add_executable(ompl_hnt_tests
   ompl/TravelTimeObjectiveTest.cpp
   ompl/RoadmapSphereSamplerTest.cpp
   render/PictureTest.cpp
-  render/ChartsTest.cpp)
+  render/ChartsTest.cpp
+  render/ArmPicturesTest.cpp)
 target_compile_options(ompl_hnt_tests PRIVATE ${OMPL_HNT_WARNINGS})
 target_include_directories(ompl_hnt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(ompl_hnt_tests PRIVATE OMPL_HNT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/data/robots"

@@ -197,6 +197,36 @@ namespace ompl_hnt
         cairo_stroke(cr);
     }
 
+    void Picture::disc(const Eigen::Vector2d& center, double radius, const Colour& colour, double opacity)
+    {
+        cairo_t* cr = cairo_->context;
+        const Eigen::Vector2d c = toPixel(center);
+        cairo_new_sub_path(cr);
+        cairo_set_source_rgba(cr, colour[0], colour[1], colour[2], opacity);
+        cairo_arc(cr, c.x(), c.y(), radius * scale_, 0, 2 * M_PI);
+        cairo_fill(cr);
+    }
+
+    void Picture::polygon(const std::vector<Eigen::Vector2d>& points, const Colour& fill,
+                          const Colour& outline)
+    {
+        if (points.size() < 3)
+            return;
+        cairo_t* cr = cairo_->context;
+        cairo_new_path(cr);
+        for (const Eigen::Vector2d& world : points)
+        {
+            const Eigen::Vector2d p = toPixel(world);
+            cairo_line_to(cr, p.x(), p.y());
+        }
+        cairo_close_path(cr);
+        cairo_set_source_rgb(cr, fill[0], fill[1], fill[2]);
+        cairo_fill_preserve(cr);
+        cairo_set_source_rgb(cr, outline[0], outline[1], outline[2]);
+        cairo_set_line_width(cr, 1.0);
+        cairo_stroke(cr);
+    }
+
     void Picture::rectangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Colour& colour)
     {
         cairo_t* cr = cairo_->context;

@@ -220,6 +220,22 @@ namespace ompl_hnt
         return model_->forward(q)[i];
     }
 
+    std::vector<UrdfRobot::PosedLink> UrdfRobot::posedLinks(const Eigen::Ref<const Eigen::VectorXd>& q) const
+    {
+        checkConfiguration(q);
+        const std::vector<Eigen::Isometry3d> poses = model_->forward(q);
+        std::vector<PosedLink> links;
+        for (std::size_t b = 0; b < model_->bodies.size(); ++b)
+        {
+            PosedLink link{model_->bodies[b].name, model_->bodies[b].parent, poses[b], {}};
+            if (!model_->spheres.empty())
+                for (std::size_t s = model_->firstSphere[b]; s < model_->firstSphere[b + 1]; ++s)
+                    link.spheres.emplace_back(poses[b] * model_->spheres[s].local, model_->spheres[s].radius);
+            links.push_back(std::move(link));
+        }
+        return links;
+    }
+
     Eigen::VectorXd UrdfRobot::configuration(
         const std::vector<std::pair<std::string, double>>& positions) const
     {

@@ -186,6 +186,12 @@ add_exit_test(cli_arm_plan_in_collision 2 ${CLI} plan ${ARM} --model ${ARM_MODEL
 add_exit_test(cli_arm_plan_png 0 ${CLI} plan ${ARM} --model ${ARM_MODEL} --request ${ROBOTS}/planar3_request.yaml
               --png ${CMAKE_CURRENT_BINARY_DIR}/arm.png)
 set_tests_properties(cli_arm_plan_png PROPERTIES FIXTURES_REQUIRED arm_model)
+add_test(NAME cli_arm_plan_arm_png COMMAND ${CLI} plan ${ARM} --model ${ARM_MODEL} --request ${ROBOTS}/planar3_request.yaml
+         --arm-png ${CMAKE_CURRENT_BINARY_DIR}/arm_poses.png)
+set_tests_properties(cli_arm_plan_arm_png PROPERTIES FIXTURES_REQUIRED arm_model PASS_REGULAR_EXPRESSION "picture: .*arm_poses.png")
+add_refusal_test(cli_plan_arm_png_without_robot "arm-png" ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL}
+                 --start 2,2 --goal 18,18 --arm-png ${CMAKE_CURRENT_BINARY_DIR}/nothing.png)
+set_tests_properties(cli_plan_arm_png_without_robot PROPERTIES FIXTURES_REQUIRED small_model)
 add_exit_test(cli_arm_missing_urdf 2 ${CLI} info ${ROBOTS}/planar3_scene.yaml --robot /nonexistent.urdf)
 add_exit_test(cli_arm_request_without_robot 2 ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL} --request ${ROBOTS}/planar3_request.yaml)
 add_exit_test(cli_arm_bad_scene 2 ${CLI} info ${ROBOTS}/planar3.urdf --robot ${ROBOTS}/planar3.urdf)

@@ -40,6 +40,35 @@ namespace ompl_hnt
         EXPECT_THROW(robot->linkPose("tool", Eigen::Vector2d(0, 0)), ArgumentError);
     }
 
+    TEST(UrdfRobot, PosedLinksGiveEveryLinksPoseParentAndSpheres)
+    {
+        const auto robot = planar();
+        const Eigen::Vector3d q(0.3, -0.5, 1.1);
+        const auto links = robot->posedLinks(q);
+        ASSERT_EQ(links.size(), robot->linkNames().size());
+        EXPECT_EQ(links.front().parent, -1);
+        for (std::size_t i = 0; i < links.size(); ++i)
+        {
+            EXPECT_EQ(links[i].name, robot->linkNames()[i]);
+            EXPECT_LT(links[i].parent, static_cast<int>(i));  // parents first
+            EXPECT_TRUE(links[i].pose.isApprox(robot->linkPose(links[i].name, q), 1e-12));
+            EXPECT_TRUE(links[i].spheres.empty());  // boxes and cylinders: not a sphere model
+        }
+        if (!std::filesystem::exists(kUr5 + "/ur5_spherized.urdf"))
+            GTEST_SKIP() << "no " << kUr5;
+        const UrdfRobot ur5(options(kUr5 + "/ur5_spherized.urdf"));
+        const Eigen::VectorXd home = Eigen::VectorXd::Zero(6);
+        std::size_t spheres = 0;
+        for (const auto& link : ur5.posedLinks(home))
+            for (const auto& [centre, radius] : link.spheres)
+            {
+                ++spheres;
+                EXPECT_GT(radius, 0.0);
+                EXPECT_LE((centre - link.pose.translation()).norm(), 2.0) << link.name;
+            }
+        EXPECT_GT(spheres, 20u);
+    }
+
     TEST(UrdfRobot, ClearanceIsTheLinkObstacleDistance)
     {
         // Straight arm, link 3 ends at x = 3; a ball of radius 0.25 at x = 3.5 leaves 0.25.

@@ -57,6 +57,10 @@ namespace ompl_hnt
         /** \brief A circle of world radius \e radius, outlined. */
         void circle(const Eigen::Vector2d& center, double radius, const Colour& colour,
                     double widthPixels = 1.0);
+        /** \brief A filled disc of world radius \e radius, \e opacity in [0, 1]. */
+        void disc(const Eigen::Vector2d& center, double radius, const Colour& colour, double opacity = 1.0);
+        /** \brief A filled polygon through world \e points, outlined in \e outline. */
+        void polygon(const std::vector<Eigen::Vector2d>& points, const Colour& fill, const Colour& outline);
         /** \brief A filled axis-aligned rectangle between world corners \e a and \e b. */
         void rectangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Colour& colour);
         /** \brief \e text with its baseline starting at world point \e p, \e sizePixels high; turned a

@@ -88,6 +88,17 @@ namespace ompl_hnt
         /** \brief World pose of a link at \e q. Throws ArgumentError for an unknown link or a wrong-sized q.
          */
         Eigen::Isometry3d linkPose(const std::string& link, const Eigen::Ref<const Eigen::VectorXd>& q) const;
+        /** \brief A link at a configuration, for drawing: its world pose, its parent's index in posedLinks()
+            (-1 for the root) and, in a sphere model, its spheres in world coordinates. */
+        struct PosedLink
+        {
+            std::string name;
+            int parent = -1;
+            Eigen::Isometry3d pose;
+            std::vector<std::pair<Eigen::Vector3d, double>> spheres;  ///< centre and radius
+        };
+        /** \brief Every link at \e q, parents before children. */
+        std::vector<PosedLink> posedLinks(const Eigen::Ref<const Eigen::VectorXd>& q) const;
         /** \brief Link pairs checked for self-collision. */
         std::vector<std::pair<std::string, std::string>> selfCollisionPairs() const;
         /** \brief Whether every link shape is a sphere, so that clearance among primitive obstacles takes the
