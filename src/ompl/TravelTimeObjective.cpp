@@ -37,9 +37,10 @@ namespace ompl_hnt
                 "TravelTimeObjective: the field heuristic's scale must be positive and finite");
         description_ = "Travel time under the H-NTFields speed";
         useField_ = field_ != nullptr;
-        // motionCostHeuristic() reads useField_ at each call, so the goal heuristic follows the switch.
-        setCostToGoHeuristic(goalStateHeuristic([this](const ob::State* a, const ob::State* b)
-                                                { return motionCostHeuristic(a, b).value(); }));
+        // Read at each call, so the goal heuristic follows setFieldHeuristic().
+        setCostToGoHeuristic(
+            goalStateHeuristic([this](const ob::State* a, const ob::State* goal)
+                               { return useField_ ? fieldCostToGo(a, goal) : si_->distance(a, goal); }));
     }
 
     ob::Cost TravelTimeObjective::stateCost(const ob::State* s) const
@@ -49,14 +50,32 @@ namespace ompl_hnt
 
     ob::Cost TravelTimeObjective::motionCostHeuristic(const ob::State* s1, const ob::State* s2) const
     {
-        const double distance = si_->distance(s1, s2);
-        if (!useField_)
-            return ob::Cost(distance);
-        // A bound above the motion's own cost would break AIT*'s consistency. The cap costs the motion's
-        // integral of 1 / S* (a speed lookup per validity-resolution step), so it is only paid where the
-        // field rises above the distance, which no motion's cost undercuts.
-        const double bound = timeFieldBound(*field_, scale_, s1, s2);
-        return ob::Cost(bound <= distance ? bound : std::min(bound, motionCost(s1, s2).value()));
+        return ob::Cost(si_->distance(s1, s2));
+    }
+
+    double TravelTimeObjective::fieldCostToGo(const ob::State* a, const ob::State* goal) const
+    {
+        const std::size_t d = si_->getStateDimension();
+        std::vector<double> key(2 * d);
+        for (std::size_t i = 0; i < d; ++i)
+        {
+            key[i] = *si_->getStateSpace()->getValueAddressAtIndex(a, static_cast<unsigned>(i));
+            key[d + i] = *si_->getStateSpace()->getValueAddressAtIndex(goal, static_cast<unsigned>(i));
+        }
+        {
+            std::lock_guard<std::mutex> lock(cacheMutex_);
+            if (const auto hit = costToGo_.find(key); hit != costToGo_.end())
+                return hit->second;
+        }
+        // A bound above the straight motion's cost would not bound the cost-to-go where that motion is free;
+        // the cap costs the motion's integral of 1 / S*, paid only where the field rises above the distance.
+        const double distance = si_->distance(a, goal), bound = timeFieldBound(*field_, scale_, a, goal);
+        const double value = bound <= distance ? bound : std::min(bound, motionCost(a, goal).value());
+        std::lock_guard<std::mutex> lock(cacheMutex_);
+        if (costToGo_.size() >= kCachedStates)
+            costToGo_.clear();
+        costToGo_.emplace(std::move(key), value);
+        return value;
     }
 
     void TravelTimeObjective::setFieldHeuristic(bool on)

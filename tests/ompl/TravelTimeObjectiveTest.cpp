@@ -33,15 +33,19 @@ TEST(TravelTimeObjective, CostIsTimeUnderTheSpeedAndHeuristicsBoundItFromBelow)
     TravelTimeObjective learned(si, t.speed, t.field, 0.5);
     EXPECT_TRUE(learned.fieldHeuristic());
     const double T = t.field->time(Eigen::Vector2d(1.5, 1.5), Eigen::Vector2d(1.5, 6.0));
-    EXPECT_NEAR(learned.motionCostHeuristic(a.get(), b.get()).value(), std::max(4.5, 0.5 * T), 1e-3 * T);
+    EXPECT_NEAR(learned.motionCostHeuristic(a.get(), b.get()).value(), 4.5, 1e-9);  // edges: the distance
+    ob::GoalState goal(si);
+    goal.setState(b);
+    const double toGo = learned.costToGo(a.get(), &goal).value();
+    EXPECT_NEAR(toGo, std::min(std::max(4.5, 0.5 * T), learned.motionCost(a.get(), b.get()).value()),
+                1e-3 * T);
+    EXPECT_EQ(learned.costToGo(a.get(), &goal).value(), toGo);  // from the cache
     // The network's smoothing leaves T(a, a) > 0; the bound must still vanish (BIT* takes the goal's
     // cost-to-go from it and crashed on OMPL 1.5.2 without this).
     EXPECT_GT(t.field->time(Eigen::Vector2d(1.5, 1.5), Eigen::Vector2d(1.5, 1.5)), 0.0);
-    EXPECT_EQ(learned.motionCostHeuristic(a.get(), a.get()).value(), 0.0);
-    ob::GoalState goal(si);
-    goal.setState(b);
-    EXPECT_DOUBLE_EQ(learned.costToGo(a.get(), &goal).value(),
-                     learned.motionCostHeuristic(a.get(), b.get()).value());
+    ob::GoalState atA(si);
+    atA.setState(a);
+    EXPECT_EQ(learned.costToGo(a.get(), &atA).value(), 0.0);
     learned.setFieldHeuristic(false);
     EXPECT_NEAR(learned.costToGo(a.get(), &goal).value(), 4.5, 1e-9);
 
@@ -53,11 +57,10 @@ TEST(TravelTimeObjective, CostIsTimeUnderTheSpeedAndHeuristicsBoundItFromBelow)
     auto si3 = makeSpaceInformation(loadScene("gen:building3d?floors=2&rows=2&cols=2&seed=1"));
     EXPECT_THROW(TravelTimeObjective(si3, t.speed), ArgumentError);
 }
-TEST(TravelTimeObjective, FieldHeuristicNeverExceedsTheMotionsOwnCost)
+TEST(TravelTimeObjective, FieldCostToGoNeverExceedsTheStraightMotionsCost)
 {
-    // A field scaled far past its true times overestimates everywhere; the motion heuristic must still stay
-    // at or below the motion's cost, or AIT*'s forward search loses its consistency (OMPL 1.5.2 aborts:
-    // AITstar-learned on cli_bench_informed_time's scene and model did in 6 of 20 runs before the cap).
+    // A field scaled far past its true times overestimates everywhere; the cost-to-go must still stay at or
+    // below the straight motion's cost, which bounds the optimal cost-to-go wherever that motion is free.
     const Trained& t = Trained::get();
     auto si = makeSpaceInformation(t.scene);
     TravelTimeObjective inflated(si, t.speed, t.field, 5.0);
@@ -67,14 +70,18 @@ TEST(TravelTimeObjective, FieldHeuristicNeverExceedsTheMotionsOwnCost)
     {
         const Eigen::VectorXd qa = sampler.sample(), qb = sampler.sample();
         const auto a = state(si, qa[0], qa[1]), b = state(si, qb[0], qb[1]);
+        ob::GoalState goal(si);
+        goal.setState(b);
         const double motion = inflated.motionCost(a.get(), b.get()).value(),
-                     heuristic = inflated.motionCostHeuristic(a.get(), b.get()).value();
-        EXPECT_LE(heuristic, motion * (1 + 1e-12));
-        EXPECT_GE(heuristic, (qa - qb).norm() * (1 - 1e-9));
-        clamped += heuristic < 5.0 * t.field->time(qa, qb) * (1 - 1e-6);
+                     toGo = inflated.costToGo(a.get(), &goal).value();
+        EXPECT_LE(toGo, motion * (1 + 1e-12));
+        EXPECT_GE(toGo, (qa - qb).norm() * (1 - 1e-9));
+        EXPECT_NEAR(inflated.motionCostHeuristic(a.get(), b.get()).value(), (qa - qb).norm(), 1e-9);
+        clamped += toGo < 5.0 * t.field->time(qa, qb) * (1 - 1e-6);
     }
     EXPECT_GT(clamped, 100);  // the scale does overestimate, so the cap is what held the bound
 }
+
 TEST(TravelTimeObjective, BITstarWithTheLearnedHeuristicSolvesRepeatedQueries)
 {
     const Trained& t = Trained::get();
