@@ -3,7 +3,8 @@
 # MotionBenchMaker's scene families, problem 1's scene is the workcell: the script trains one field on it, then
 # plans, in one `ompl-hnt bench` process, the family's requests whose start and goal are free in that scene,
 # topped up with random free pairs to QUERIES, with guided and pure-field HNTFields (and guided on the untrained
-# control), RRTConnect, LazyPRM and BIT* under the same exact validator; every successful path is checked again
+# control), RRTConnect, LazyPRM and BIT* (to its first solution) under the same exact validator, guided also in one
+# planBatch call; every successful path is checked again
 # with FCL. A second process measures BIT* and AIT* with and without the learned heuristic on the first
 # INFORMED_QUERIES queries, travel time as the objective, 1 s each (time to the first solution, cost at 1 s).
 # A family without a valid request in its first scene is said so and skipped.
@@ -39,7 +40,7 @@ for family in "${families[@]}"; do
   for r in "$problems"/request*.yaml; do requests+=(--request "$r"); done
   echo "== $robot $family: bench, $((${#requests[@]} / 2)) requests topped up to $queries queries" >&2
   if ! "$bin/ompl-hnt" bench "$scene" "${robot_args[@]}" --model "$model" "${requests[@]}" --skip-invalid-requests \
-      --queries "$queries" --planners HNTFields,HNTFields-mpc,HNTFields@untrained,RRTConnect,LazyPRM,BITstar \
+      --queries "$queries" --planners HNTFields,HNTFields-mpc,HNTFields@untrained,RRTConnect,LazyPRM,BITstar --batched HNTFields \
       --time-limit "$limit" --log "$out.log" --json > "$out.json.tmp" 2> "$out.err"; then
     if grep -q "none of the" "$out.err"; then
       echo "workcell.sh: $family: no request has a free start and goal in scene 1; skipped" >&2
@@ -54,7 +55,7 @@ for family in "${families[@]}"; do
   echo "== $robot $family: informed planners, $informed queries, travel time" >&2
   "$bin/ompl-hnt" bench "$scene" "${robot_args[@]}" --model "$model" "${requests[@]}" --skip-invalid-requests \
     --queries "$informed" --objective time --planners BITstar,BITstar-learned,AITstar,AITstar-learned \
-    --time-limit 1 --json > "$out.informed.json.tmp"
+    --time-limit 1 --batched none --json > "$out.informed.json.tmp"
   mv "$out.informed.json.tmp" "$out.informed.json"
 done
 python3 benchmarks/workcell_summary.py "$results" "$name" "benchmarks/workcell.sh $robot $queries $epochs" "$limit"

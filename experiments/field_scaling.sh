@@ -42,7 +42,7 @@ while read -r scene_label rooms scene; do
   planners="$planners,HNTFields-field@untrained"
   echo "== $scene_label: bench $queries queries, $planners" >&2
   "$ompl_hnt" bench "$scene" --model "$first" "${models[@]}" --queries "$queries" --time-limit "$limit" \
-    --planners "$planners" --json > "$work/bench.json"
+    --planners "$planners" --batched none --json > "$work/bench.json"
   python3 - "$work" "$scene_label" "$rooms" "$scene" "$out/$scene_label.json" <<'PY'
 import json, os, sys
 work, label, rooms, scene, out = sys.argv[1:6]

@@ -38,6 +38,7 @@ namespace ompl_hnt::cli
             std::vector<std::string> requests;  // motion-plan request files, before any random queries
             bool topUp = false;                 // --queries given beside --request: random ones up to it
             bool skipInvalidRequests = false;
+            std::vector<std::string> batched;  // HNTFields planners also run in one planBatch (empty: all)
             std::string planners =
                 "HNTFields,HNTFields-field,HNTFields-mpc,HNTFields-gradient,RRTConnect,LazyPRM,FMM";
             int queries = 100;
@@ -369,6 +370,9 @@ namespace ompl_hnt::cli
             if (!o.pathsPng.empty() && scene->dimension() > 3)
                 throw ArgumentError("--paths-png draws 2D and 3D scenes only, not a " +
                                     std::to_string(scene->dimension()) + "-joint arm");
+            for (const std::string& name : o.batched)
+                if (name != "none" && std::find(names.begin(), names.end(), name) == names.end())
+                    throw ArgumentError("--batched '" + name + "' is not one of --planners");
             const ob::SpaceInformationPtr si = makeSpaceInformation(scene);
             std::vector<ob::PlannerPtr> planners;
             for (const auto& name : names)
@@ -395,7 +399,8 @@ namespace ompl_hnt::cli
             {
                 nlohmann::json j = summariseRuns(runs.outcomes[p], fmm);
                 j["hard"] = fmm ? summariseRuns(runs.outcomes[p], hard, fmm) : nlohmann::json();
-                if (const auto hnt = std::dynamic_pointer_cast<HNTFields>(planners[p]))
+                const auto hnt = std::dynamic_pointer_cast<HNTFields>(planners[p]);
+                if (hnt && (o.batched.empty() || std::count(o.batched.begin(), o.batched.end(), names[p])))
                     addBatchedRun(j, *hnt, queries, o.timeLimit);
                 results[names[p]] = j;
             }
@@ -474,6 +479,12 @@ namespace ompl_hnt::cli
         cmd->add_option(
             "--paths-png", o->pathsPng,
             "Draw every planner's path for the first hard query (else query 0) over the speed field");
+        cmd->add_option(
+               "--batched", o->batched,
+               "HNTFields planners that also plan every query in one planBatch call "
+               "(batched_time_per_query_s; comma-separated; default: every HNTFields planner; none: no "
+               "batched runs)")
+            ->delimiter(',');
         cmd->add_option("--set", o->sources.settings,
                         "HNTFields parameter, PARAM=VALUE (repeatable), e.g. samples=32");
         cmd->add_flag("--json", o->json,

@@ -108,6 +108,9 @@ add_test(NAME cli_bench_log_records_each_run
   COMMAND sh -c "for p in 'query INTEGER' 'cost REAL' 'collides BOOLEAN'; do grep -qx \"$p\" \"$0\" || exit 1; done"
           ${CMAKE_CURRENT_BINARY_DIR}/bench.log)
 set_tests_properties(cli_bench_log_records_each_run PROPERTIES DEPENDS cli_bench_json FIXTURES_REQUIRED small_model)
+add_refusal_test(cli_bench_batched_unknown_planner "--batched 'HNTFields-mpc' is not one of --planners" ${CLI} bench
+                 ${SMALL_SCENE} --model ${SMALL_MODEL} --planners HNTFields --batched HNTFields-mpc)
+set_tests_properties(cli_bench_batched_unknown_planner PROPERTIES FIXTURES_REQUIRED small_model)
 add_exit_test(cli_bench_unknown_planner 2 ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL} --planners RRTConnect,Teleport)
 foreach(t cli_plan_start_in_collision cli_plan_other_scene cli_plan_missing_roadmap cli_plan_bad_parameter
           cli_bench_unknown_planner)
