@@ -72,7 +72,8 @@ for mode in "${chosen_modes[@]}"; do
     *) echo "--modes: unknown loss mode '$mode' (full, pde, roadmap or eikonal)" >&2; exit 2 ;;
   esac
 done
-planners="HNTFields,HNTFields-mpc"
+# What training adds: the same planners on the same roadmap with a field trained for 100 steps (bench makes it).
+planners="HNTFields,HNTFields-mpc,HNTFields@untrained,HNTFields-mpc@untrained"
 for mode in "${ablations[@]}"; do planners="$planners,HNTFields-mpc@$mode"; done
 planners="$planners,RRTConnect,LazyPRM,FMM"
 # PRM* optimises until the limit: 10 s for every query, so only the full run has it.
