@@ -111,9 +111,21 @@ namespace ompl_hnt
         const std::size_t n = radii.size();
         if (centers.size() != n * d || n == 0)
             r.fail("node arrays disagree");
+        const Bounds& bounds = field->scene().bounds();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (!(radii[i] >= 0) || !std::isfinite(radii[i]))
+                r.fail("node " + std::to_string(i) + " has radius " + std::to_string(radii[i]) +
+                       " (a sphere needs a finite radius >= 0)");
+            const Eigen::Map<const Eigen::VectorXd> center(centers.data() + i * d,
+                                                           static_cast<Eigen::Index>(d));
+            if (!bounds.contains(center))
+                r.fail("node " + std::to_string(i) + " lies outside the scene's bounds");
+        }
         for (const Edge& e : edges)
-            if (e.a >= n || e.b >= n || !(e.time >= 0))
-                r.fail("edge refers to a missing node or has a bad time");
+            if (e.a >= n || e.b >= n || !(e.time >= 0) || !std::isfinite(e.time))
+                r.fail("edge " + std::to_string(e.a) + "-" + std::to_string(e.b) +
+                       " refers to a missing node or has a time that is not finite and >= 0");
         std::shared_ptr<SphereRoadmap> roadmap(new SphereRoadmap(
             std::move(field), Eigen::Map<Eigen::MatrixXd>(centers.data(), d, static_cast<Eigen::Index>(n)),
             Eigen::Map<Eigen::VectorXd>(radii.data(), static_cast<Eigen::Index>(n))));

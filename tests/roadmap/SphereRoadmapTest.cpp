@@ -1,13 +1,14 @@
 #include <gtest/gtest.h>
-
 #include <unistd.h>
-#include <filesystem>
-#include <fstream>
-#include <random>
 
 #include <algorithm>
-#include "TestUtil.h"
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
 
+#include "TestUtil.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/roadmap/SphereRoadmap.h"
 #include "ompl_hnt/scene/SceneLoader.h"
@@ -396,6 +397,51 @@ TEST(SphereRoadmap, SavesAndLoadsAndRejectsBadFiles)
     EXPECT_EQ(readBytes(path), bytes);
     for (const auto& entry : std::filesystem::directory_iterator(dir.root()))
         EXPECT_EQ(entry.path().string().find(".tmp-"), std::string::npos) << entry.path();
+}
+
+namespace
+{
+    /** \e bytes of a BinaryWriter file with \e value written over the first occurrence of \e old in its
+       payload and the payload's FNV-1a checksum made right again: a file whose checksum holds but whose
+       content lies. */
+    std::vector<char> withValueReplaced(std::vector<char> bytes, double old, double value)
+    {
+        const std::size_t header = 8 + 4 + 8, end = bytes.size() - 8;
+        char from[sizeof(double)], to[sizeof(double)];
+        std::memcpy(from, &old, sizeof old);
+        std::memcpy(to, &value, sizeof value);
+        const auto at = std::search(bytes.begin() + header, bytes.begin() + end, from, from + sizeof from);
+        EXPECT_NE(at, bytes.begin() + end) << old;
+        std::copy(to, to + sizeof to, at);
+        std::uint64_t hash = 1469598103934665603ull;
+        for (std::size_t i = header; i < end; ++i)
+            hash = (hash ^ static_cast<unsigned char>(bytes[i])) * 1099511628211ull;
+        std::memcpy(bytes.data() + end, &hash, sizeof hash);
+        return bytes;
+    }
+}  // namespace
+
+TEST(SphereRoadmap, AFileWhoseChecksumHoldsButWhoseValuesCannotBeIsRefused)
+{
+    test::TempDir dir;
+    const auto rm = roomsRoadmap();
+    const std::string path = dir.path("rooms.hntr");
+    rm->save(path);
+    const std::vector<char> bytes = readBytes(path);
+    const double inf = std::numeric_limits<double>::infinity();
+    const std::vector<std::pair<std::string, std::vector<char>>> lies{
+        {"an infinite edge time", withValueReplaced(bytes, rm->edges().front().time, inf)},
+        {"a NaN radius", withValueReplaced(bytes, rm->radii()[3], std::nan(""))},
+        {"a negative radius", withValueReplaced(bytes, rm->radii()[3], -1.0)},
+        {"a centre outside the bounds", withValueReplaced(bytes, rm->centers()(0, 2), 1e6)}};
+    for (const auto& [what, lie] : lies)
+    {
+        writeBytes(dir.path("lie.hntr"), lie);
+        const std::string message =
+            fileErrorOf([&] { SphereRoadmap::load(dir.path("lie.hntr"), rm->fieldPtr()); });
+        EXPECT_NE(message.find("lie.hntr"), std::string::npos) << what << ": " << message;
+        EXPECT_EQ(message.find("corrupt"), std::string::npos) << what << ": the checksum holds; " << message;
+    }
 }
 
 TEST(SphereRoadmap, BadInputIsRefused)
