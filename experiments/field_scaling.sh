@@ -6,7 +6,7 @@
 # Writes experiments/results/field_scaling/SCENE_LABEL.json per scene and field_scaling.{json,md}.
 #   experiments/field_scaling.sh [QUERIES] [TIME_LIMIT]    (defaults 100 queries, 2 s: mpc's failures cost the limit)
 # Scenes: SCALING_SCENES (one per line: LABEL ROOMS SCENE), trainings: SCALING_TRAININGS (LABEL TRAIN_ARGS...).
-# OMPL_HNT names the binary (default build/ompl-hnt).
+# OMPL_HNT names the binary (default build/ompl-hnt); SCALING_KEEP, a folder, keeps the models (LABEL_TRAINING.hnt).
 set -euo pipefail
 queries=${1:-100}
 limit=${2:-2}
@@ -39,6 +39,7 @@ while read -r scene_label rooms scene; do
     models+=(--extra-model "$label=$model")
     planners="$planners,HNTFields-mpc@$label,HNTFields-field@$label"
   done <<< "$trainings"
+  [ -z "${SCALING_KEEP:-}" ] || { mkdir -p "$SCALING_KEEP"; cp "$work/${scene_label}"_*.hnt* "$SCALING_KEEP"/; }
   planners="$planners,HNTFields-field@untrained"
   echo "== $scene_label: bench $queries queries, $planners" >&2
   "$ompl_hnt" bench "$scene" --model "$first" "${models[@]}" --queries "$queries" --time-limit "$limit" \
