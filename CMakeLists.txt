@@ -36,6 +36,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(sdformat12 REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
@@ -63,7 +64,7 @@ check_cxx_compiler_flag(-march=native OMPL_HNT_HAS_MARCH_NATIVE)
 # One object library per layer (docs/ARCHITECTURE.md), in layer order. Each compiles against an include root
 # that holds only its own headers and those of the layers below it, so including a higher layer fails to build.
 set(OMPL_HNT_PRIVATE_DEPENDENCIES fcl assimp::assimp nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
-    PkgConfig::CAIRO PkgConfig::URDFDOM yaml-cpp)
+    PkgConfig::CAIRO PkgConfig::URDFDOM yaml-cpp sdformat12::sdformat12)
 set(OMPL_HNT_LAYER_OBJECTS "")
 function(ompl_hnt_layer layer)
   cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "BELOW;SOURCES")
@@ -95,7 +96,7 @@ ompl_hnt_layer(robot BELOW util geometry SOURCES
 ompl_hnt_layer(scene BELOW util geometry robot SOURCES
   src/scene/Scene.cpp src/scene/SceneLoader.cpp src/scene/MovingAIMap.cpp src/scene/SceneFile.cpp
   src/scene/PlanningSceneFile.cpp src/scene/Generators.cpp src/scene/SceneStatistics.cpp
-  src/scene/FreeStateSampler.cpp src/scene/MotionCheck.cpp)
+  src/scene/FreeStateSampler.cpp src/scene/MotionCheck.cpp src/scene/SdfWorld.cpp)
 ompl_hnt_layer(field BELOW util geometry robot scene SOURCES
   src/field/SpeedField.cpp src/field/FastMarching.cpp)
 ompl_hnt_layer(roadmap BELOW util geometry robot scene field SOURCES

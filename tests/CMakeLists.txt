@@ -16,6 +16,7 @@ add_executable(ompl_hnt_tests
   scene/MovingAIMapTest.cpp
   scene/SceneFileTest.cpp
   scene/PlanningSceneFileTest.cpp
+  scene/SdfWorldTest.cpp
   scene/GeneratorsTest.cpp
   scene/MotionCheckTest.cpp
   scene/FreeStateSamplerTest.cpp

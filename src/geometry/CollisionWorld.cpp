@@ -44,6 +44,32 @@ namespace ompl_hnt
 
     CollisionWorld::~CollisionWorld() = default;
 
+    void CollisionWorld::boundingBox(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const
+    {
+        lo.setConstant(std::numeric_limits<double>::infinity());
+        hi = -lo;
+        for (const Obstacle& o : obstacles_)
+        {
+            if (o.type == Obstacle::Type::Mesh)
+            {
+                for (const Eigen::Vector3d& v : o.mesh->vertices)
+                {
+                    lo = lo.cwiseMin(v);
+                    hi = hi.cwiseMax(v);
+                }
+                continue;
+            }
+            const Eigen::Vector3d half = o.type == Obstacle::Type::Box ? Eigen::Vector3d(0.5 * o.size)
+                                         : o.type == Obstacle::Type::Sphere
+                                             ? Eigen::Vector3d::Constant(o.radius)
+                                             : Eigen::Vector3d(o.radius, o.radius, 0.5 * o.height);
+            const Eigen::Vector3d extent =
+                o.type == Obstacle::Type::Sphere ? half : Eigen::Vector3d(o.rotation.cwiseAbs() * half);
+            lo = lo.cwiseMin(o.center - extent);
+            hi = hi.cwiseMax(o.center + extent);
+        }
+    }
+
     Eigen::Vector3d CollisionWorld::planar(const Eigen::Vector3d& p) const
     {
         return dimension_ == 2 ? Eigen::Vector3d(p.x(), p.y(), 0.0) : p;

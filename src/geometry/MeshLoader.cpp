@@ -1,6 +1,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <assimp/config.h>
 #include <assimp/Importer.hpp>
 #include <filesystem>
 
@@ -46,6 +47,9 @@ namespace ompl_hnt
         if (!scale.allFinite() || (scale.array() == 0).any())
             throw FileError(path, "mesh scale must be finite and non-zero on every axis");
         Assimp::Importer importer;
+        // A Collada file's coordinates as written, as Gazebo, RViz and MoveIt place them in their link:
+        // assimp would turn a Z_UP file to Y-up.
+        importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
         const aiScene* scene =
             importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
         if (!scene || !scene->mRootNode)

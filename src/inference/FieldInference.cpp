@@ -146,7 +146,7 @@ namespace ompl_hnt
             fronts_.emplace_back(query.start, h, SplitMix64(o_.seed, 2 * index));
             mode_ = o_.inference;
             if (mode_ == Inference::Guided)
-                planRoute(query);
+                planGuided(query);
             if (mode_ != Inference::Guided)
                 fronts_.emplace_back(query.goal, h, SplitMix64(o_.seed, 2 * index + 1));
             rescuable_ = mode_ == Inference::Field;
@@ -232,6 +232,18 @@ namespace ompl_hnt
         bool certainlyValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const
         {
             return (owner_.clearance_ && (b - a).norm() < owner_.clearance_(a)) || valid(a, b);
+        }
+
+        /** Guided: the goal in sight of the start (and no cost but length) is the path; else the route. */
+        void planGuided(const Query& query)
+        {
+            if (!owner_.cost_ && valid(query.start, query.goal))
+            {
+                waypoints_ = {query.start, query.goal};
+                anchor_ = 1;
+                return;
+            }
+            planRoute(query);
         }
 
         void planRoute(const Query& query)

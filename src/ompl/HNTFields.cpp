@@ -4,6 +4,7 @@
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/goals/GoalStates.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
@@ -247,7 +248,9 @@ namespace ompl_hnt
 
     FieldInference::MotionCost HNTFields::motionCost() const
     {
-        if (!pdef_ || !pdef_->hasOptimizationObjective())
+        // Path length is what the planner shortens anyway (MoveIt sets it on every request).
+        if (!pdef_ || !pdef_->hasOptimizationObjective() ||
+            dynamic_cast<const ob::PathLengthOptimizationObjective*>(pdef_->getOptimizationObjective().get()))
             return nullptr;
         return [this, objective = pdef_->getOptimizationObjective()](const Eigen::VectorXd& a,
                                                                      const Eigen::VectorXd& b)

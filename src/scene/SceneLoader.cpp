@@ -4,6 +4,7 @@
 #include "ompl_hnt/robot/UrdfRobot.h"
 #include "ompl_hnt/scene/Generators.h"
 #include "ompl_hnt/scene/PlanningSceneFile.h"
+#include "ompl_hnt/scene/SdfWorld.h"
 
 namespace ompl_hnt
 {
@@ -24,8 +25,10 @@ namespace ompl_hnt
             return loadMovingAIMap(spec);
         if (endsWith(spec, ".json"))
             return loadSceneFile(spec);
+        if (endsWith(spec, ".sdf") || endsWith(spec, ".world"))
+            return loadSdfScene(spec);
         throw ArgumentError("scene '" + spec +
-                            "': expected a .map or .json file, or a gen:... generator string");
+                            "': expected a .map, .json, .sdf or .world file, or a gen:... generator string");
     }
 
     std::shared_ptr<const Scene> loadArmScene(std::shared_ptr<const UrdfRobot> robot,

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 #include <ompl/base/goals/GoalStates.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include "ompl/TrainedBuilding.h"
@@ -27,6 +28,27 @@ TEST(HNTFields, ReportsItsMpcStepsInPlannerDataAndBenchmarkRuns)
     const auto experiment = benchmarkFarQuery(si, {planner(si)}, 2, 5.0);
     for (const auto& run : experiment.planners.at(0).runs)
         EXPECT_TRUE(run.count("mpc steps INTEGER"));
+}
+
+TEST(HNTFields, GuidedTakesTheStraightMotionWhenTheGoalIsInSight)
+{
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    for (const bool lengthObjective : {false, true})
+    {
+        og::SimpleSetup ss(si);
+        auto p = planner(si);
+        ss.setPlanner(p);
+        ss.setStartAndGoalStates(state(si, 1.5, 1.5), state(si, 3.0, 3.0));  // one room, nothing between
+        ASSERT_TRUE(si->checkMotion(state(si, 1.5, 1.5).get(), state(si, 3.0, 3.0).get()));
+        if (lengthObjective)  // as MoveIt sets on every request
+            ss.setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+        ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_EQ(ss.getSolutionPath().getStateCount(), 2u);
+        ob::PlannerData data(si);
+        p->getPlannerData(data);
+        EXPECT_EQ(data.properties["mpc steps INTEGER"], "0");
+    }
 }
 
 TEST(HNTFields, EveryExactPathOverRandomQueriesIsValid)

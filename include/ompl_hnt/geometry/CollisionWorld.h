@@ -31,6 +31,10 @@ namespace ompl_hnt
             point (p itself when inside). */
         double distance(const Eigen::Vector3d& p, Eigen::Vector3d* nearest = nullptr) const;
 
+        /** \brief The smallest axis-aligned box around every obstacle (a rotated box's or cylinder's own box,
+           a mesh's vertices); lo > hi in an empty world. In 2D only x and y mean anything. */
+        void boundingBox(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const;
+
         /** \brief FCL's side of the world, defined in the library-internal src/geometry/FclGeometry.h, for
            the library's own robots. */
         struct Fcl;
