@@ -46,6 +46,8 @@ set(vamp ${OMPL_HNT_FUZZ_SHARED}/vamp_mbm)
 ompl_hnt_fuzz_target(Urdf ${PROJECT_SOURCE_DIR}/data/robots/planar3.urdf ${vamp}/ur5/ur5_spherized.urdf
                      ${vamp}/panda/panda_spherized.urdf)
 ompl_hnt_fuzz_target(Srdf ${PROJECT_SOURCE_DIR}/data/robots/ur5_spherized.srdf ${vamp}/panda/panda.srdf)
+set(house ${OMPL_HNT_FUZZ_SHARED}/turtlebot3_house/turtlebot3_house)
+ompl_hnt_fuzz_target(Sdf ${house}/cafe_table/model.sdf ${house}/mailbox/model.sdf)
 ompl_hnt_fuzz_target(ModelFile)
 ompl_hnt_fuzz_target(RoadmapFile ${PROJECT_SOURCE_DIR}/tests/data/roadmap_format1.hntr)
 ompl_hnt_fuzz_target(PairDataset)

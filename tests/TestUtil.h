@@ -67,6 +67,28 @@ namespace ompl_hnt::test
         return loadSceneFile(dir.file("scene.json", json));
     }
 
+    /** An ASCII STL of the unit square in the plane z = 0 (two triangles). */
+    inline const char* unitPlateStl()
+    {
+        return R"(solid plate
+facet normal 0 0 1
+ outer loop
+  vertex 0 0 0
+  vertex 1 0 0
+  vertex 1 1 0
+ endloop
+endfacet
+facet normal 0 0 1
+ outer loop
+  vertex 0 0 0
+  vertex 1 1 0
+  vertex 0 1 0
+ endloop
+endfacet
+endsolid plate
+)";
+    }
+
     /** Expects \e load to throw a FileError whose message contains every fragment. */
     template <typename F>
     void expectFileError(F&& load, const std::vector<std::string>& fragments)

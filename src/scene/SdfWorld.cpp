@@ -15,6 +15,7 @@
 #include <Eigen/Geometry>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <limits>
 #include <sstream>
 
@@ -22,6 +23,7 @@
 #include "ompl_hnt/geometry/CollisionWorld.h"
 #include "ompl_hnt/geometry/MeshLoader.h"
 #include "ompl_hnt/robot/Robot.h"
+#include "util/Utf8.h"
 
 namespace ompl_hnt
 {
@@ -102,7 +104,7 @@ namespace ompl_hnt
                 sdf::ParserConfig config;
                 config.SetFindCallback([this](const std::string& uri) { return resolveUri(uri, path_); });
                 sdf::Root root;
-                const sdf::Errors errors = root.Load(path_, config);
+                const sdf::Errors errors = withoutOnlineIncludes(root.Load(path_, config));
                 if (!errors.empty())
                     throw FileError(path_, "malformed SDF: " + describe(errors));
                 for (uint64_t w = 0; w < root.WorldCount(); ++w)
@@ -116,6 +118,25 @@ namespace ompl_hnt
             }
 
           private:
+            /** \e errors less the includes of online models (Gazebo Fuel's ground plane and sun, say), which
+                cannot be fetched here: each is said once on stderr and left out. */
+            std::vector<sdf::Error> withoutOnlineIncludes(const sdf::Errors& errors) const
+            {
+                std::vector<sdf::Error> kept;
+                for (const sdf::Error& e : errors)
+                {
+                    const bool online = e.Code() == sdf::ErrorCode::URI_LOOKUP &&
+                                        (e.Message().find("http://") != std::string::npos ||
+                                         e.Message().find("https://") != std::string::npos);
+                    if (!online)
+                        kept.push_back(e);
+                    else
+                        std::cerr << "ompl-hnt: " << path_ << ": left out an online include: " << e.Message()
+                                  << "\n";
+                }
+                return kept;
+            }
+
             Eigen::Isometry3d resolved(const sdf::SemanticPose& pose, const std::string& what) const
             {
                 Pose p;
@@ -234,7 +255,19 @@ namespace ompl_hnt
     {
         if (!fs::is_regular_file(path))
             throw FileError(path, "not a readable file");
-        return Reader(path).read();
+        checkUtf8File(path);  // an XML parser, like URDF's
+        try
+        {
+            return Reader(path).read();
+        }
+        catch (const Error&)
+        {
+            throw;
+        }
+        catch (const std::exception& e)  // SDFormat's own exceptions
+        {
+            throw FileError(path, std::string("SDFormat: ") + e.what());
+        }
     }
 
     std::shared_ptr<const Scene> loadSdfScene(const std::string& path, double robotRadius)

@@ -45,6 +45,14 @@ if(EXISTS ${SHARED}/mapf/room-64-64-16.map)
   add_test(NAME cli_info_room64 COMMAND ${CLI} info ${SHARED}/mapf/room-64-64-16.map --json)
   set_tests_properties(cli_info_room64 PROPERTIES PASS_REGULAR_EXPRESSION "\"free_fraction\": 0\\.89013671875")
 endif()
+set(HOUSE ${PROJECT_SOURCE_DIR}/../shared/data/turtlebot3_house/turtlebot3_house/model.sdf)
+if(EXISTS ${HOUSE})
+  add_test(NAME cli_info_sdf_house COMMAND ${CLI} info ${HOUSE} --json)
+  set_tests_properties(cli_info_sdf_house PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"components\": 1.*\"dimension\": 3.*\"obstacles\": 108")
+endif()
+add_refusal_test(cli_info_sdf_unsupported_geometry "collision 'pill': unsupported geometry" ${CLI} info
+                 ${DATA}/capsule.sdf)
 
 add_exit_test(cli_malformed_json 2 ${CLI} info ${DATA}/malformed.json)
 add_test(NAME cli_roadmap_json COMMAND ${CLI} roadmap "gen:rooms2d?rows=2&cols=2&seed=1" --json

@@ -63,23 +63,7 @@ TEST(SceneFile, LoadsStlMeshRelativeToTheSceneFile)
 {
     TempDir dir;
     // A unit square in the plane z = 0 made of two triangles, moved up to z = 5 and scaled by 4.
-    dir.file("plate.stl", R"(solid plate
-facet normal 0 0 1
- outer loop
-  vertex 0 0 0
-  vertex 1 0 0
-  vertex 1 1 0
- endloop
-endfacet
-facet normal 0 0 1
- outer loop
-  vertex 0 0 0
-  vertex 1 1 0
-  vertex 0 1 0
- endloop
-endfacet
-endsolid plate
-)");
+    dir.file("plate.stl", test::unitPlateStl());
     const auto scene = test::jsonScene(dir, R"({"dimension": 3, "bounds": [[0,10],[0,10],[0,10]],
         "obstacles": [{"type": "mesh", "path": "plate.stl", "scale": 4, "position": [0,0,5]}]})");
     EXPECT_NEAR(scene->clearance(Eigen::Vector3d(2, 2, 8)), 3.0, 1e-6);

@@ -18,17 +18,6 @@ namespace
     const std::string kHouse =
         std::string(OMPL_HNT_SHARED_DATA) + "/turtlebot3_house/turtlebot3_house/model.sdf";
 
-    const char* kPlate = R"(solid plate
-facet normal 0 0 1
- outer loop
-  vertex 0 0 0
-  vertex 1 0 0
-  vertex 1 1 0
- endloop
-endfacet
-endsolid plate
-)";
-
     /** An SDF 1.8 world of one model holding \e collisions in link 'l' (pose \e linkPose) and a nested model.
      */
     std::string world(const std::string& collisions, const std::string& linkPose = "0 0 0 0 0 0")
@@ -99,7 +88,7 @@ TEST(SdfWorld, ResolvesModelUrisOfMeshesAndScalesThem)
 {
     TempDir dir;
     std::filesystem::create_directories(dir.root() / "props" / "meshes");
-    dir.file("props/meshes/plate.stl", kPlate);
+    dir.file("props/meshes/plate.stl", test::unitPlateStl());
     const std::string path = dir.file(
         "w.sdf",
         world("<collision name='m'><pose>0 0 1 0 0 0</pose><geometry><mesh><uri>model://props/meshes/"
@@ -161,4 +150,8 @@ TEST(SdfWorld, TheTurtleBot3HouseLoadsWithItsWallsDoorsAndFurniture)
     EXPECT_NEAR(size.y(), 10.7, 0.05);
     EXPECT_NEAR(size.z(), 2.5, 1e-6);
     EXPECT_EQ(computeSceneStatistics(*house).components, 1);  // rooms joined by door openings
+    // The world that places it includes the house by model:// and Gazebo Fuel's ground plane and sun, which
+    // are left out offline.
+    const auto world = std::filesystem::path(kHouse).parent_path().parent_path() / "turtlebot3_house.world";
+    EXPECT_EQ(loadSdfObstacles(world.string()).obstacles.size(), 108u);
 }
