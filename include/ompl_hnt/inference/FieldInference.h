@@ -12,7 +12,8 @@
 namespace ompl_hnt
 {
     /** \brief How a path is read from a time field.
-        - \c Guided (default): the roadmap's quickest route as a chain of sphere subgoals. The walk goes
+        - \c Guided (default): the straight motion when the goal is in sight of the start and the cost is
+          length; else the roadmap's quickest route as a chain of sphere subgoals. The walk goes
           straight toward the last subgoal in sight (that segment is known free) until within the MPC's
           reach of it, then MPC on T steers toward the first subgoal not yet in sight while the one in
           sight stays visible; when T stops improving it falls back to that subgoal, so the route itself
