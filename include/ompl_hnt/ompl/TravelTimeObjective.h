@@ -25,7 +25,7 @@ namespace ompl_hnt
         orders its search by costToGo(); AIT* builds its heuristic from motionCostHeuristic() alone, so it
         plans as with the Euclidean heuristic. A field in the edge heuristics would cost a network call and a
         motion's cost integral for every candidate edge (for an arm a clearance query per step): measured in
-        docs/RESULTS.md, "Informed planners". */
+        docs/RESULTS.md, "Workcells". */
     class TravelTimeObjective : public ompl::base::StateCostIntegralObjective
     {
       public:
