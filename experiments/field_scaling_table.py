@@ -16,7 +16,7 @@ def main(folder, command):
     runs = [json.load(open(p)) for p in glob.glob(os.path.join(folder, "*.json")) if not p.endswith("field_scaling.json")]
     runs.sort(key=lambda r: (r["rooms"], r["label"]))
     rows = ["| scene | rooms | training | train [s] | direction (straight line) | far direction | median error "
-            "| mpc success | mpc hard | field rescued | untrained rescued | field median [ms] |",
+            "| mpc success | mpc hard (queries) | field rescued | untrained rescued | field median [ms] |",
             "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in runs:
         for t in r["trainings"]:
@@ -25,7 +25,8 @@ def main(folder, command):
                 f"| {r['label']} | {r['rooms']} | {t['training']} | {t['train']['train_time_s']:.0f} | "
                 f"{pct(e['direction_agreement'])} ({pct(e['straight_line_direction_agreement'])}) | "
                 f"{pct(e['far']['direction_agreement'])} | {pct(e['median_rel_error'])} | "
-                f"{pct(t['mpc']['success_rate'])} | {pct(t['mpc']['hard']['success_rate'] if t['mpc'].get('hard') else None)} | "
+                f"{pct(t['mpc']['success_rate'])} | "
+                f"{pct(t['mpc']['hard']['success_rate'] if r['hard_queries'] else None)} ({r['hard_queries']}) | "
                 f"{pct(t['field'].get('rescue_rate'))} | {pct(r['untrained_field'].get('rescue_rate'))} | "
                 f"{1e3 * t['field']['time_median_s']:.1f} |")
     json.dump(runs, open(os.path.join(folder, "field_scaling.json.tmp"), "w"), indent=1)
