@@ -27,6 +27,6 @@ compile(${HIDDEN} code errors)
 if(code EQUAL 0)
   message(FATAL_ERROR "${HIDDEN} compiled under ${ROOT}: the layer sees a layer above it")
 endif()
-if(NOT errors MATCHES "No such file or directory")
+if(NOT errors MATCHES "No such file or directory|file not found")  # GCC's and clang's words
   message(FATAL_ERROR "${HIDDEN} failed under ${ROOT} for another reason than a missing header:\n${errors}")
 endif()
