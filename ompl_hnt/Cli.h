@@ -74,9 +74,9 @@ namespace ompl_hnt::cli
         roadmap). */
     nlohmann::json trainingJson(const TrainedField& trained, const std::string& modelPath);
 
-    /** \brief Throws ArgumentError when an output option (--out, --png, --arm-png, --log, --paths-png) names the same
-        file as an input (the scene, --model, --roadmap, --robot, --srdf, --request, --extra-model), or one of
-        their companions (a model's roadmap beside it): writing it would destroy the input. */
+    /** \brief Throws ArgumentError when an output option (--out, --png, --arm-png, --log, --paths-png) names
+       the same file as an input (the scene, --model, --roadmap, --robot, --srdf, --request, --extra-model),
+       or one of their companions (a model's roadmap beside it): writing it would destroy the input. */
     void refuseOutputsThatAreInputs(const CLI::App& cmd);
 
     /** \brief Straight-line length of a path. */

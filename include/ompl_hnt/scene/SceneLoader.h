@@ -8,8 +8,9 @@
 namespace ompl_hnt
 {
     /** \brief Loads a scene from a spec: a Moving AI map ("*.map"), a JSON scene file ("*.json"), an SDFormat
-        world or model ("*.sdf", "*.world": loadSdfScene()), or a generator string ("gen:rooms2d?rows=3&cols=3&seed=1", see Generators.h).
-        Throws FileError for unreadable or malformed files and ArgumentError for bad values. */
+        world or model ("*.sdf", "*.world": loadSdfScene()), or a generator string
+       ("gen:rooms2d?rows=3&cols=3&seed=1", see Generators.h). Throws FileError for unreadable or malformed
+       files and ArgumentError for bad values. */
     std::shared_ptr<const Scene> loadScene(const std::string& spec);
 
     /** \brief A Moving AI octile map: '.', 'G' and 'S' are free, any other character blocks its unit
