@@ -8,7 +8,8 @@
 # with FCL. A second process measures BIT* and AIT* with and without the learned heuristic on the first
 # INFORMED_QUERIES queries, travel time as the objective, 1 s each (time to the first solution, cost at 1 s).
 # A family without a valid request in its first scene is said so and skipped.
-# Per workcell the bench JSON, OMPL's log and the training JSON go to benchmarks/results/workcell/ROBOT/;
+# Per workcell the bench JSON and the training JSON go to benchmarks/results/workcell/ROBOT/, OMPL's log to
+# $OMPL_HNT_BUILD/workcell-runs/ROBOT/;
 # the summary to benchmarks/results/workcell/ROBOT/workcell.{json,md}.
 # Usage: benchmarks/workcell.sh [ROBOT: ur5 | panda (ur5)] [QUERIES (100)] [EPOCHS (20)] [FAMILIES...]
 #        (from the repository root, after scripts/setup; OMPL_HNT_BUILD: the folder holding ompl-hnt)
@@ -23,6 +24,8 @@ limit=${WORKCELL_TIME_LIMIT:-5}
 informed=${INFORMED_QUERIES:-20}
 source "$(dirname "$0")/arm_robots.sh"
 results=${WORKCELL_OUT:-benchmarks/results/workcell/$robot}
+logs=$bin/workcell-runs/$robot  # OMPL's logs (for ompl_benchmark_statistics) stay in the build folder
+mkdir -p "$logs"
 cache=$bin/arm-models
 mkdir -p "$results" "$cache"
 train_args="--nodes 1000 --pairs 10000 --epochs $epochs"
@@ -41,7 +44,7 @@ for family in "${families[@]}"; do
   echo "== $robot $family: bench, $((${#requests[@]} / 2)) requests topped up to $queries queries" >&2
   if ! "$bin/ompl-hnt" bench "$scene" "${robot_args[@]}" --model "$model" "${requests[@]}" --skip-invalid-requests \
       --queries "$queries" --planners HNTFields,HNTFields-mpc,HNTFields@untrained,RRTConnect,LazyPRM,BITstar --batched HNTFields \
-      --time-limit "$limit" --log "$out.log" --json > "$out.json.tmp" 2> "$out.err"; then
+      --time-limit "$limit" --log "$logs/workcell_$family.log" --json > "$out.json.tmp" 2> "$out.err"; then
     if grep -q "none of the" "$out.err"; then
       echo "workcell.sh: $family: no request has a free start and goal in scene 1; skipped" >&2
       rm -f "$out.json.tmp" "$out.err" "$out.train.json"
