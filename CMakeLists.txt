@@ -92,7 +92,7 @@ ompl_hnt_layer(geometry BELOW util SOURCES
 ompl_hnt_layer(robot BELOW util geometry SOURCES
   src/robot/PointRobot.cpp src/robot/UrdfLinks.cpp src/robot/UrdfKinematics.cpp
   src/robot/UrdfSelfCollision.cpp src/robot/UrdfMotionBound.cpp src/robot/UrdfSphereModel.cpp
-  src/robot/SrdfFile.cpp src/robot/UrdfRobot.cpp)
+  src/robot/UrdfPlanarBase.cpp src/robot/SrdfFile.cpp src/robot/UrdfRobot.cpp)
 ompl_hnt_layer(scene BELOW util geometry robot SOURCES
   src/scene/Scene.cpp src/scene/SceneLoader.cpp src/scene/MovingAIMap.cpp src/scene/SceneFile.cpp
   src/scene/PlanningSceneFile.cpp src/scene/Generators.cpp src/scene/SceneStatistics.cpp

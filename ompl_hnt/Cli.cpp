@@ -58,11 +58,12 @@ namespace ompl_hnt::cli
 
     void addSceneArgument(CLI::App& cmd, std::string& scene)
     {
-        cmd.add_option("scene", scene,
-                       "Scene: a Moving AI .map file, a JSON scene file, or a generator string such as "
-                       "gen:rooms2d?rows=3&cols=3&seed=1 (with --robot: the obstacles, a MoveIt "
-                       "planning-scene YAML, a "
-                       "3D JSON scene or 'none')")
+        cmd.add_option(
+               "scene", scene,
+               "Scene: a Moving AI .map file, a JSON scene file, an SDF world or model (.sdf, "
+               ".world), or a generator string such as gen:rooms2d?rows=3&cols=3&seed=1 (with "
+               "--robot: the obstacles, a MoveIt planning-scene YAML, a 3D JSON scene, an SDF file or "
+               "'none')")
             ->required();
     }
 
@@ -71,9 +72,19 @@ namespace ompl_hnt::cli
         cmd.add_option(
             "--robot", robot.urdf,
             "URDF of an arm to plan for in joint space; SCENE is then a MoveIt planning-scene YAML, a 3D "
-            "JSON scene or 'none'");
-        cmd.add_option("--srdf", robot.srdf, "SRDF whose disable_collisions pairs skip self-collision checks")
+            "JSON scene, an SDF file or 'none'");
+        cmd.add_option(
+               "--srdf", robot.srdf,
+               "SRDF whose disable_collisions pairs skip self-collision checks; a virtual_joint of type "
+               "planar on the root link adds a mobile base (x, y, theta first in the configuration)")
             ->needs(cmd.get_option("--robot"));
+        cmd.add_option(
+               "--robot-radius", robot.pointRadius,
+               "Radius of the point robot in a Moving AI map or an SDF world (a ball; in an SDF world "
+               "its centre stays this far above the floor and below the top); JSON scenes and "
+               "generators give it themselves")
+            ->check(CLI::NonNegativeNumber)
+            ->excludes(cmd.get_option("--robot"));
     }
 
     std::shared_ptr<const Scene> loadCliScene(const std::string& scene, const RobotArguments& robot,
@@ -81,7 +92,7 @@ namespace ompl_hnt::cli
     {
         const MotionCheck check = MotionCheck::parse(motionCheck, "--motion-check");
         if (robot.urdf.empty())
-            return loadScene(scene)->withMotionCheck(check);
+            return loadScene(scene, robot.pointRadius)->withMotionCheck(check);
         UrdfRobotOptions options;
         options.urdf = robot.urdf;
         options.srdf = robot.srdf;

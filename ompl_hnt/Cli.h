@@ -41,9 +41,10 @@ namespace ompl_hnt::cli
     {
         std::string urdf, srdf;
         bool sphereModel = true;  ///< false: FCL distances even for a sphere model (the reference)
+        double pointRadius = 0;   ///< --robot-radius: the point robot's radius in a map or SDF scene
     };
 
-    /** \brief Adds --robot and --srdf. */
+    /** \brief Adds --robot, --srdf and --robot-radius. */
     void addRobotOptions(CLI::App& cmd, RobotArguments& robot);
 
     /** \brief loadScene(scene), or with --robot the arm (UrdfRobot, SRDF pairs and default collisions left

@@ -1,7 +1,8 @@
 #pragma once
 
 // Library-internal: closed-form distances from points to the solid primitives of a 3-D world, for the
-// sphere-model fast path of UrdfRobot (FCL stays the reference, and the path for meshes).
+// sphere-model fast path of UrdfRobot (FCL stays the reference); a mesh among them is asked of FCL, one robot
+// sphere at a time, behind its bounding ball.
 
 #include <Eigen/Core>
 #include <memory>
@@ -9,6 +10,12 @@
 
 #include "ompl_hnt/geometry/CollisionWorld.h"
 #include "ompl_hnt/geometry/Obstacle.h"
+
+namespace fcl
+{
+    template <typename S>
+    class CollisionObject;
+}  // namespace fcl
 
 namespace ompl_hnt
 {
@@ -26,23 +33,34 @@ namespace ompl_hnt
                 Eigen::Vector3d::Zero();  ///< box: half sides; cylinder: (radius, radius, half height)
             double radius = 0;            ///< sphere and cylinder
             double bound = 0;             ///< radius of a ball about center that holds the shape
+            std::shared_ptr<const fcl::CollisionObject<double>> mesh;  ///< a mesh: FCL's, placed
         };
 
-        /** \brief The world's obstacles in closed form, or null when the world is 2-D or holds a mesh. */
+        /** \brief The world's obstacles in closed form (meshes through FCL), or null when the world is 2-D.
+         */
         static std::unique_ptr<const PrimitiveDistance> of(int dimension,
                                                            const std::vector<Obstacle>& obstacles);
 
         std::size_t size() const { return shapes_.size(); }
         const Shape& shape(std::size_t i) const { return shapes_[i]; }
 
-        /** \brief Distance from \e p to shape \e i: 0 inside; \e nearest receives the nearest point of the
-            shape (p itself inside). */
-        double distance(std::size_t i, const Eigen::Vector3d& p, Eigen::Vector3d& nearest) const;
+        /** \brief Distance from the ball of radius \e r about \e p to shape \e i: distance(i, p) - r for a
+            primitive, FCL's sphere-to-mesh distance for a mesh (a surface; what CollisionWorld reports);
+            \e nearest receives the nearest point of the shape. */
+        double ballDistance(std::size_t i, const Eigen::Vector3d& p, double r,
+                            Eigen::Vector3d& nearest) const;
 
-        /** \brief Whether the ball of radius \e r about \e p touches shape \e i (distance(i, p) <= r). */
+        /** \brief Whether the ball of radius \e r about \e p touches shape \e i (ballDistance() <= 0). */
         bool touches(std::size_t i, const Eigen::Vector3d& p, double r) const;
 
       private:
+        /** \brief Distance from \e p to primitive \e i: 0 inside; \e nearest receives the nearest point of
+            the shape (p itself inside). */
+        double distance(std::size_t i, const Eigen::Vector3d& p, Eigen::Vector3d& nearest) const;
+        /** \brief ballDistance() of a mesh: FCL's. */
+        double meshDistance(const Shape& s, const Eigen::Vector3d& p, double r,
+                            Eigen::Vector3d& nearest) const;
+
         std::vector<Shape> shapes_;
     };
 }  // namespace ompl_hnt

@@ -41,7 +41,7 @@ namespace ompl_hnt
         for (std::size_t i = 0; i < bodies.size(); ++i)
         {
             const Body& b = bodies[i];
-            Eigen::Isometry3d t = b.parent < 0 ? Eigen::Isometry3d::Identity() : poses[b.parent] * b.origin;
+            Eigen::Isometry3d t = b.parent < 0 ? b.origin : poses[b.parent] * b.origin;
             const double v = b.active >= 0 ? q[b.active] : b.value;
             if (b.kind == JointKind::Revolute)
                 t.rotate(Eigen::AngleAxisd(v, b.axis));
@@ -104,6 +104,8 @@ namespace ompl_hnt
         std::pair<double, double> jointLimits(const urdf::ModelInterface& urdf, const Body& b,
                                               const std::string& path)
         {
+            if (b.isVirtual)
+                return b.virtualLimits;
             const auto joint = urdf.getJoint(b.joint);
             if (joint->type == urdf::Joint::CONTINUOUS)
                 return {-M_PI, M_PI};

@@ -158,7 +158,9 @@ namespace ompl_hnt::urdf_model
                         b.kind = JointKind::Fixed;
                         break;
                     default:
-                        fail(path, "joint '" + joint->name + "': unsupported type (floating or planar)");
+                        fail(path, "joint '" + joint->name +
+                                       "': unsupported type (floating or planar; a planar base is an SRDF "
+                                       "virtual_joint)");
                 }
                 if (b.kind != JointKind::Fixed && !(b.axis.norm() > 0))
                     fail(path, "joint '" + joint->name + "': zero axis");

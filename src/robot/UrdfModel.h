@@ -53,6 +53,8 @@ namespace ompl_hnt
             double travel = 0.0;       // largest |position| of a prismatic joint
             std::vector<int> movedBy;  // active joints between the root and this link
             std::vector<Geometry> geometry;
+            bool isVirtual = false;                         // an SRDF virtual joint's, not in the URDF
+            std::pair<double, double> virtualLimits{0, 0};  // a virtual joint's limits
         };
 
         /** A link pair checked for self-collision, with the pairs of their geometries (indices into each
@@ -81,6 +83,14 @@ namespace ompl_hnt
             ArgumentError naming \e path. */
         std::vector<Body> readBodies(const urdf::Link& root, const std::string& path);
 
+        /** A planar base above the root link \e bodies[0] (the SRDF's virtual joint \e joint, of type
+            planar): bodies \e joint/x, \e joint/y (prismatic, in [-reach, reach]) and \e joint/theta
+            (revolute about z, in [-pi, pi]), lifting the root so that the lowest point of the links rigidly
+            attached to it is at z = 0: the robot stands on the floor. Throws ArgumentError naming \e path
+            unless the joint's child link is the root. */
+        void addPlanarBase(std::vector<Body>& bodies, const SrdfVirtualJoint& joint, double reach,
+                           const std::string& path);
+
         /** The joint's limits; a continuous joint gets [-pi, pi]. */
         std::pair<double, double> jointLimits(const urdf::ModelInterface& urdf, const Body& b,
                                               const std::string& path);
@@ -108,6 +118,7 @@ namespace ompl_hnt
         std::vector<int> carriers;  // the body each active joint moves
         Bounds bounds;
         std::vector<urdf_model::SelfPair> selfPairs;
+        bool planarBase = false;  // bodies 0, 1, 2 are the base's x, y and theta
 
         int bodyIndex(const std::string& link) const;
         /** Every body's world pose at \e q. */

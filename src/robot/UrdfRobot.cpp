@@ -87,6 +87,23 @@ namespace ompl_hnt
                 throw FileError(path, "a collision element cannot be read (urdfdom: " + said + ")");
             return urdf;
         }
+        /** The SRDF's virtual joints above the root: a planar one adds the base's joints (true); a fixed or
+            floating one changes nothing (the base stays where it is, as in MoveIt's arm groups, which leave a
+            floating joint out); a second planar one is refused. */
+        bool addVirtualJoints(std::vector<Body>& bodies, const UrdfRobotOptions& o)
+        {
+            bool planar = false;
+            for (const SrdfVirtualJoint& j : loadVirtualJoints(o.srdf))
+            {
+                if (j.type != "planar")
+                    continue;
+                if (planar)
+                    throw FileError(o.srdf, "virtual_joint '" + j.name + "': a second planar base", j.line);
+                addPlanarBase(bodies, j, UrdfRobot::kPlanarBaseReach, o.srdf);
+                planar = true;
+            }
+            return planar;
+        }
     }  // namespace
 
     UrdfRobot::UrdfRobot(const UrdfRobotOptions& o) : model_(std::make_unique<Model>())
@@ -97,6 +114,8 @@ namespace ompl_hnt
         Model& m = *model_;
         m.name = urdf->getName();
         m.bodies = readBodies(*urdf->getRoot(), o.urdf);
+        if (!o.srdf.empty())
+            m.planarBase = addVirtualJoints(m.bodies, o);
 
         const std::vector<int> active =
             pickActive(o, m.bodies, [&](const std::string& l) { return m.bodyIndex(l); });
@@ -174,6 +193,11 @@ namespace ompl_hnt
                std::to_string(model_->selfPairs.size()) + " self-collision pairs, " +
                (isSphereModel() ? "sphere model (closed-form distances among primitives)"
                                 : "FCL distances (not every link shape is a sphere)");
+    }
+
+    bool UrdfRobot::hasPlanarBase() const
+    {
+        return model_->planarBase;
     }
 
     bool UrdfRobot::isSphereModel() const

@@ -1,6 +1,7 @@
 // The sphere model of a UrdfRobot: when every link shape is a sphere, clearance among primitive obstacles is
-// computed in closed form (sphere centres from one forward-kinematics pass, point-to-primitive distances, a
-// bounding ball per link and per obstacle to skip pairs that cannot be nearer than the best so far).
+// computed in closed form (meshes among them by FCL, sphere by sphere) (sphere centres from one
+// forward-kinematics pass, point-to-primitive distances, a bounding ball per link and per obstacle to skip
+// pairs that cannot be nearer than the best so far).
 #include <array>
 
 #include "UrdfModel.h"
@@ -108,7 +109,7 @@ namespace ompl_hnt
                     if (apart((c - shape.center).squaredNorm(), r + shape.bound, closest.distance))
                         continue;
                     Eigen::Vector3d nearest;
-                    const double d = world.distance(k, c, nearest) - r;
+                    const double d = world.ballDistance(k, c, r, nearest);
                     if (d < closest.distance)
                     {
                         const Eigen::Vector3d toward = nearest - c;

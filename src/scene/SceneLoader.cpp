@@ -1,5 +1,7 @@
 #include "ompl_hnt/scene/SceneLoader.h"
 
+#include <cmath>
+
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/robot/UrdfRobot.h"
 #include "ompl_hnt/scene/Generators.h"
@@ -15,18 +17,39 @@ namespace ompl_hnt
             return s.size() >= suffix.size() &&
                    s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
         }
+
+        /** The robot's joint limits, a planar base's x and y narrowed to the obstacles' box. */
+        Bounds armBounds(const UrdfRobot& robot, const CollisionWorld& world)
+        {
+            if (!robot.hasPlanarBase() || world.obstacles().empty())
+                return robot.jointBounds();
+            Eigen::Vector3d lo, hi;
+            world.boundingBox(lo, hi);
+            Eigen::VectorXd boundsLo = robot.jointBounds().lo(), boundsHi = robot.jointBounds().hi();
+            boundsLo.head<2>() = boundsLo.head<2>().cwiseMax(lo.head<2>());
+            boundsHi.head<2>() = boundsHi.head<2>().cwiseMin(hi.head<2>());
+            return Bounds(boundsLo, boundsHi);
+        }
     }  // namespace
 
-    std::shared_ptr<const Scene> loadScene(const std::string& spec)
+    std::shared_ptr<const Scene> loadScene(const std::string& spec, double robotRadius)
     {
-        if (spec.rfind("gen:", 0) == 0)
+        if (!std::isfinite(robotRadius) || robotRadius < 0)
+            throw ArgumentError("scene '" + spec + "': the robot radius must be finite and >= 0");
+        const bool generated = spec.rfind("gen:", 0) == 0;
+        if (robotRadius > 0 && (generated || endsWith(spec, ".json")))
+            throw ArgumentError("scene '" + spec + "': " +
+                                (generated ? "a generator takes its robot radius as radius=..."
+                                           : "a JSON scene gives its robot radius in \"robot\"") +
+                                ", not as a separate value");
+        if (generated)
             return generateScene(spec);
         if (endsWith(spec, ".map"))
-            return loadMovingAIMap(spec);
+            return loadMovingAIMap(spec, robotRadius);
         if (endsWith(spec, ".json"))
             return loadSceneFile(spec);
         if (endsWith(spec, ".sdf") || endsWith(spec, ".world"))
-            return loadSdfScene(spec);
+            return loadSdfScene(spec, robotRadius);
         throw ArgumentError("scene '" + spec +
                             "': expected a .map, .json, .sdf or .world file, or a gen:... generator string");
     }
@@ -46,12 +69,14 @@ namespace ompl_hnt
                 throw ArgumentError("arm scene '" + obstacles + "': the JSON scene must be 3D");
             world = scene->world().obstacles();
         }
+        else if (endsWith(obstacles, ".sdf") || endsWith(obstacles, ".world"))
+            world = loadSdfObstacles(obstacles).obstacles;
         else if (!obstacles.empty())
             throw ArgumentError("arm scene '" + obstacles +
-                                "': expected a planning-scene .yaml or a 3D .json file");
+                                "': expected a planning-scene .yaml, a 3D .json or an SDF .sdf/.world file");
         const std::string name =
             (obstacles.empty() ? std::string("empty") : obstacles) + " + " + robot->name();
-        return std::make_shared<Scene>(name, robot->jointBounds(),
-                                       std::make_shared<CollisionWorld>(3, std::move(world)), robot);
+        auto collisionWorld = std::make_shared<CollisionWorld>(3, std::move(world));
+        return std::make_shared<Scene>(name, armBounds(*robot, *collisionWorld), collisionWorld, robot);
     }
 }  // namespace ompl_hnt

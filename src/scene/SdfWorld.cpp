@@ -240,13 +240,22 @@ namespace ompl_hnt
             SdfObstacles result_;
         };
 
-        /** The axis-aligned box around every obstacle (FCL's bounding boxes), from z = 0 when all is above
-         * it. */
-        Bounds boundsAround(const CollisionWorld& world)
+        /** The axis-aligned box around every obstacle (FCL's bounding boxes), from the floor z = 0 when all
+            is above it, less the robot's radius at the bottom and the top: a ball there touches neither the
+            floor nor the ceiling that the highest obstacle stands for. */
+        Bounds boundsAround(const CollisionWorld& world, double robotRadius, const std::string& path)
         {
             Eigen::Vector3d lo, hi;
             world.boundingBox(lo, hi);
-            lo.z() = std::min(lo.z(), 0.0);
+            lo.z() = std::min(lo.z(), 0.0) + robotRadius;
+            hi.z() -= robotRadius;
+            if (!(lo.z() < hi.z()))
+            {
+                std::ostringstream what;
+                what << "scene '" << path << "': a robot of radius " << robotRadius
+                     << " does not fit between its floor and its top";
+                throw ArgumentError(what.str());
+            }
             return Bounds(lo, hi);
         }
     }  // namespace
@@ -273,7 +282,7 @@ namespace ompl_hnt
     std::shared_ptr<const Scene> loadSdfScene(const std::string& path, double robotRadius)
     {
         auto world = std::make_shared<CollisionWorld>(3, loadSdfObstacles(path).obstacles);
-        Bounds bounds = boundsAround(*world);
+        Bounds bounds = boundsAround(*world, robotRadius, path);
         return std::make_shared<Scene>(path, std::move(bounds), std::move(world),
                                        std::make_shared<PointRobot>(3, robotRadius));
     }

@@ -85,6 +85,21 @@ namespace ompl_hnt
         }
     }
 
+    TEST(SphereModel, GivesFclsClearanceAmongMeshes)
+    {
+        const std::string ur5 = kShared + "/vamp_mbm/ur5/ur5_spherized.urdf";
+        if (!std::filesystem::exists(ur5))
+            GTEST_SKIP() << "no " << ur5;
+        const test::TempDir dir;
+        dir.file("plate.stl", test::unitPlateStl());
+        const std::string scene = dir.file("plate.json", R"({"dimension": 3, "bounds": [[-1,1],[-1,1],[-1,1]],
+            "obstacles": [{"type": "mesh", "path": "plate.stl", "scale": 0.6, "position": [0.1,-0.3,0.45]},
+                          {"type": "box", "center": [-0.4,0.3,0.3], "size": [0.2,0.2,0.2]}]})");
+        const Robots arm = robots(ur5, OMPL_HNT_ROBOTS_DIR "/ur5_spherized.srdf");
+        ASSERT_NE(loadArmScene(arm.fast, scene)->world().primitives(), nullptr);
+        expectTheSameClearance(arm, scene, 2000);
+    }
+
     // Two of the Panda's wrist spheres (panda_link5 and panda_link7) lie on the axis of joints 6 and 7, 7.6
     // mm apart in every configuration: kept, that one pair capped every clearance at 3.8 mm, and the roadmap
     // found no ball above its minimum radius.

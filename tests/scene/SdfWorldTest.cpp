@@ -101,6 +101,23 @@ TEST(SdfWorld, ResolvesModelUrisOfMeshesAndScalesThem)
         << sdf.obstacles[0].mesh->vertices[2].transpose();
 }
 
+TEST(SdfWorld, ARobotTallerThanTheWorldIsRefused)
+{
+    const TempDir dir;
+    const std::string path = dir.file("low.sdf", world(box("slab", "0 0 0.5 0 0 0", "2 2 1")));
+    EXPECT_NEAR(loadSdfScene(path, 0.3)->bounds().hi().z(), 0.7, 1e-9);
+    try
+    {
+        loadSdfScene(path, 0.6);
+        ADD_FAILURE() << "a ball of radius 0.6 fits in 1 m";
+    }
+    catch (const ArgumentError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("a robot of radius 0.6 does not fit"), std::string::npos)
+            << e.what();
+    }
+}
+
 TEST(SdfWorld, BadFilesNameTheElementOrTheLine)
 {
     TempDir dir;
@@ -150,6 +167,11 @@ TEST(SdfWorld, TheTurtleBot3HouseLoadsWithItsWallsDoorsAndFurniture)
     EXPECT_NEAR(size.y(), 10.7, 0.05);
     EXPECT_NEAR(size.z(), 2.5, 1e-6);
     EXPECT_EQ(computeSceneStatistics(*house).components, 1);  // rooms joined by door openings
+    // A ball of radius 0.2 flies between the floor and the wall tops, and still passes every door.
+    const auto ball = loadScene(kHouse, 0.2);
+    EXPECT_NEAR(ball->bounds().lo().z(), 0.2, 1e-9);
+    EXPECT_NEAR(ball->bounds().hi().z(), 2.3, 1e-9);
+    EXPECT_EQ(computeSceneStatistics(*ball).components, 1);
     // The world that places it includes the house by model:// and Gazebo Fuel's ground plane and sun, which
     // are left out offline.
     const auto world = std::filesystem::path(kHouse).parent_path().parent_path() / "turtlebot3_house.world";

@@ -40,8 +40,8 @@ namespace ompl_hnt
         struct Fcl;
         const Fcl& fcl() const { return *fcl_; }
 
-        /** \brief The obstacles in closed form (src/geometry/PrimitiveDistance.h), for the library's sphere
-            robots; null in 2D or when an obstacle is a mesh. */
+        /** \brief The obstacles in closed form (src/geometry/PrimitiveDistance.h; meshes through FCL), for
+            the library's sphere robots; null in 2D. */
         const PrimitiveDistance* primitives() const { return primitives_.get(); }
 
       private:

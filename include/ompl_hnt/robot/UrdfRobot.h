@@ -15,7 +15,9 @@ namespace ompl_hnt
     struct UrdfRobotOptions
     {
         std::string urdf;  ///< URDF file path
-        std::string srdf;  ///< optional SRDF: its disable_collisions pairs are left out of self-collision
+        /** Optional SRDF: its disable_collisions pairs are left out of self-collision, and a virtual_joint
+            of type planar on the root link makes the base move (see UrdfRobot). */
+        std::string srdf;
         /** Active joints, in C-space order. Empty: the movable joints of the chain baseLink -> tipLink when
             tipLink is set, else every movable joint of the tree (depth first, in file order). */
         std::vector<std::string> activeJoints;
@@ -29,9 +31,9 @@ namespace ompl_hnt
             design), and pairs of link geometries (a sphere of each, say) whose distance is the same in 32
             sampled configurations: they cannot collide, and would cap every clearance at their gap. */
         bool disableDefaultCollisions = false;
-        /** When every link shape is a sphere (VAMP's spherized robots) and the obstacles are boxes, spheres
-            and cylinders: closed-form distances instead of FCL's (the same values, 20+ times faster). false:
-            FCL always, the reference. */
+        /** When every link shape is a sphere (VAMP's spherized robots): closed-form distances to boxes,
+            spheres and cylinders instead of FCL's (the same values, 20+ times faster), and FCL sphere by
+            sphere to a mesh obstacle near enough to matter. false: FCL always, the reference. */
         bool sphereModel = true;
     };
 
@@ -45,8 +47,15 @@ namespace ompl_hnt
         points' separation direction through the link Jacobians. freeRadius(c) = c / L, with L a Lipschitz
         bound of link-point motion per unit of joint motion: no point of any link moves more than L |dq|;
         freeStep() bounds each joint's share instead, so a motion of the wrist steps farther than one of the
-        shoulder. Distances come from FCL, or, for a sphere model among primitive obstacles, from closed forms
-        (UrdfRobotOptions::sphereModel; description() says which), whose isFree() stops at the first contact.
+        shoulder. Distances come from FCL, or, for a sphere model, from closed forms (meshes sphere by sphere;
+        UrdfRobotOptions::sphereModel; description() says which), whose isFree() stops at the first contact.
+
+        An SRDF virtual_joint of type planar on the root link (MoveIt's mobile bases) adds three joints in
+        front of the others: the base's x and y (in [-kPlanarBaseReach, kPlanarBaseReach] metres) and its
+        heading theta about z (in [-pi, pi], without wrap-around), and lifts the robot so that the lowest
+       point of the links fixed to the root is at z = 0: it stands on the floor. A fixed or floating virtual
+       joint changes nothing: the base stays where the URDF puts it (MoveIt's arm groups leave a floating
+       joint out).
 
         Mesh paths: "package://p/rest" and plain relative paths resolve against the URDF's directory
         ("rest" relative to it, then "p/rest"), "file://" is absolute. Continuous joints get [-pi, pi]
@@ -57,7 +66,8 @@ namespace ompl_hnt
       public:
         /** \brief Throws FileError for an unreadable URDF/SRDF or a missing mesh (naming the link and the
             file), ArgumentError for an unknown or fixed active joint, a chain that does not exist, an
-            unsupported joint type (floating, planar) or inverted joint limits (naming the joint). */
+            unsupported joint type (floating, planar: a planar base comes from the SRDF) or inverted joint
+            limits (naming the joint). */
         explicit UrdfRobot(const UrdfRobotOptions& options);
         ~UrdfRobot() override;
         UrdfRobot(const UrdfRobot&) = delete;
@@ -67,7 +77,7 @@ namespace ompl_hnt
         std::string description() const override;
         double clearance(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q,
                          Eigen::VectorXd* gradient = nullptr) const override;
-        /** \brief For a sphere model among primitives: overlap tests that stop at the first contact. */
+        /** \brief For a sphere model: overlap tests that stop at the first contact. */
         bool isFree(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q) const override;
         double freeRadius(double clearance) const override { return clearance / lipschitz_; }
         /** \brief clearance / (r . |direction|), with r_j the farthest any link point lies from joint j's
@@ -101,8 +111,13 @@ namespace ompl_hnt
         std::vector<PosedLink> posedLinks(const Eigen::Ref<const Eigen::VectorXd>& q) const;
         /** \brief Link pairs checked for self-collision. */
         std::vector<std::pair<std::string, std::string>> selfCollisionPairs() const;
-        /** \brief Whether every link shape is a sphere, so that clearance among primitive obstacles takes the
-            closed-form path. */
+        /** \brief How far from the origin a planar base's x and y reach, in metres, until a scene bounds them
+            (loadArmScene() takes its obstacles' box). */
+        static constexpr double kPlanarBaseReach = 10.0;
+        /** \brief Whether the SRDF makes the base planar: the first three joints are then its x, y and theta
+            (named VIRTUAL_JOINT/x, /y, /theta as in MoveIt). */
+        bool hasPlanarBase() const;
+        /** \brief Whether every link shape is a sphere, so that clearance takes the closed-form path. */
         bool isSphereModel() const;
         /** \brief The bound L of freeRadius(). */
         double lipschitz() const { return lipschitz_; }
@@ -126,4 +141,16 @@ namespace ompl_hnt
     /** \brief The link pairs of an SRDF's disable_collisions elements. Throws FileError when the file is
         unreadable or not XML, or an element lacks link1/link2. */
     std::vector<std::pair<std::string, std::string>> loadDisabledCollisions(const std::string& srdfPath);
+
+    /** \brief An SRDF virtual_joint: how the robot's root link moves relative to a world frame (MoveIt's
+        meaning: fixed, planar x, y, theta, or floating). */
+    struct SrdfVirtualJoint
+    {
+        std::string name, type, parentFrame, childLink;
+        int line = 0;  ///< where the element is in the file
+    };
+
+    /** \brief An SRDF's virtual_joint elements. Throws FileError when the file is unreadable or not XML, or
+        an element lacks an attribute or has a type other than fixed, planar and floating. */
+    std::vector<SrdfVirtualJoint> loadVirtualJoints(const std::string& srdfPath);
 }  // namespace ompl_hnt

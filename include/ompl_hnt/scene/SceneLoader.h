@@ -9,9 +9,11 @@ namespace ompl_hnt
 {
     /** \brief Loads a scene from a spec: a Moving AI map ("*.map"), a JSON scene file ("*.json"), an SDFormat
         world or model ("*.sdf", "*.world": loadSdfScene()), or a generator string
-       ("gen:rooms2d?rows=3&cols=3&seed=1", see Generators.h). Throws FileError for unreadable or malformed
-       files and ArgumentError for bad values. */
-    std::shared_ptr<const Scene> loadScene(const std::string& spec);
+       ("gen:rooms2d?rows=3&cols=3&seed=1", see Generators.h). \e robotRadius is the point robot's radius
+       for maps and SDF files; a JSON scene gives it in its "robot" and a generator as radius=..., so a
+       nonzero value for those is an ArgumentError. Throws FileError for unreadable or malformed files and
+       ArgumentError for bad values. */
+    std::shared_ptr<const Scene> loadScene(const std::string& spec, double robotRadius = 0.0);
 
     /** \brief A Moving AI octile map: '.', 'G' and 'S' are free, any other character blocks its unit
         cell. Bounds are [0, width] x [0, height]; the robot is a point of radius \e robotRadius. */
@@ -26,8 +28,10 @@ namespace ompl_hnt
 
     /** \brief A robot arm among obstacles: the configuration space is the robot's active joints with their
         limits, the obstacles come from \e obstacles: a MoveIt planning-scene YAML (".yaml"/".yml", see
-        loadPlanningScene()), a 3D JSON scene (its obstacles; its robot is ignored), or "" for none.
-        The scene is named "<obstacles> + <robot name>". */
+        loadPlanningScene()), a 3D JSON scene (its obstacles; its robot is ignored), an SDF world or model
+        (loadSdfObstacles()), or "" for none.
+        A planar base (UrdfRobot::hasPlanarBase()) moves within the obstacles' box in x and y. The scene is
+        named "<obstacles> + <robot name>". */
     std::shared_ptr<const Scene> loadArmScene(std::shared_ptr<const UrdfRobot> robot,
                                               const std::string& obstacles);
 }  // namespace ompl_hnt

@@ -27,6 +27,8 @@ namespace ompl_hnt
     SdfObstacles loadSdfObstacles(const std::string& path);
 
     /** \brief An SDF world or model as a 3D scene for a point robot of radius \e robotRadius: its obstacles,
-        within their bounding box (from the floor z = 0 where everything stands above it). */
+        within their bounding box (from the floor z = 0 where everything stands above it), whose heights the
+        robot's centre keeps \e robotRadius away from (it flies between floor and wall tops). Throws
+        ArgumentError when the robot does not fit in that height. */
     std::shared_ptr<const Scene> loadSdfScene(const std::string& path, double robotRadius = 0.0);
 }  // namespace ompl_hnt
