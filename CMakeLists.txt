@@ -156,6 +156,7 @@ add_executable(ompl-hnt
   ompl_hnt/PlannerFactory.cpp
   ompl_hnt/RunSummary.cpp
   ompl_hnt/FirstSolutionClock.cpp
+  ompl_hnt/QueryDetour.cpp
   ompl_hnt/BenchCommand.cpp)
 target_compile_options(ompl-hnt PRIVATE ${OMPL_HNT_WARNINGS})
 target_link_libraries(ompl-hnt PRIVATE ompl_hnt CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -10,6 +10,7 @@
 #include "FirstSolutionClock.h"
 #include "PathRecheck.h"
 #include "PlannerFactory.h"
+#include "QueryDetour.h"
 #include "RunSummary.h"
 #include "UntrainedModel.h"
 #include "ompl_hnt/Error.h"
@@ -42,6 +43,7 @@ namespace ompl_hnt::cli
             std::string planners =
                 "HNTFields,HNTFields-field,HNTFields-mpc,HNTFields-gradient,RRTConnect,LazyPRM,FMM";
             int queries = 100;
+            double minDetour = 1.0;  // random queries' least detour (queryDetour()); 1: any
             double timeLimit = 10.0;
             std::uint64_t seed = 1;
             double heuristicScale = TravelTimeObjective::kDefaultFieldScale;
@@ -108,34 +110,6 @@ namespace ompl_hnt::cli
             return load;
         }
 
-        /** \e count random queries whose ends lie in one component of free space (as the model's roadmap
-            sees it: both join nodes of one component); pairs across components, which no planner can solve,
-            are drawn again and counted in \e dropped. */
-        std::vector<FieldInference::Query> feasibleQueries(
-            FreeStateSampler& sampler, const std::shared_ptr<const SphereRoadmap>& roadmap, std::size_t count,
-            std::size_t* dropped)
-        {
-            auto component = [&](const Eigen::VectorXd& q)
-            {
-                const auto node = roadmap->join(q);
-                return node ? roadmap->components()[*node] : -1;
-            };
-            std::vector<FieldInference::Query> queries;
-            while (queries.size() < count)
-            {
-                FieldInference::Query q{sampler.sample(), sampler.sample()};
-                const int c = component(q.start);
-                if (c >= 0 && c == component(q.goal))
-                    queries.push_back(std::move(q));
-                else if (++*dropped > 100 * count)
-                    throw ArgumentError("bench: in " + std::to_string(*dropped) +
-                                        " random start-goal pairs the roadmap joined few ends in one "
-                                        "component; is the model's roadmap for this scene?");
-            }
-            return queries;
-        }
-
-        /** The queries: the --request files, else random ones inside one roadmap component. */
         /** Which queries a run plans: the --request files first (those valid in the scene, with
             --skip-invalid-requests), then random ones up to --queries. */
         struct QuerySet
@@ -145,7 +119,47 @@ namespace ompl_hnt::cli
             std::size_t validRequests = 0;    ///< request files whose start and goal are free here
             std::size_t invalidRequests = 0;  ///< request files left out: start or goal not free here
             std::size_t dropped = 0;          ///< random pairs drawn again: their ends lay in two components
+            std::size_t tooDirect = 0;        ///< random pairs drawn again: a detour below --min-detour
         };
+
+        /** \e count random queries whose ends lie in one component of free space (as the model's roadmap
+            sees it: both join nodes of one component) and whose detour is at least \e minDetour; pairs across
+            components, which no planner can solve, are drawn again and counted in set.dropped, pairs too
+            direct in set.tooDirect. */
+        void addRandomQueries(const Scene& scene, FreeStateSampler& sampler, const SphereRoadmap& roadmap,
+                              std::size_t count, double minDetour, QuerySet& set)
+        {
+            auto component = [&](const Eigen::VectorXd& q)
+            {
+                const auto node = roadmap.join(q);
+                return node ? roadmap.components()[*node] : -1;
+            };
+            for (std::size_t added = 0; added < count;)
+            {
+                FieldInference::Query q{sampler.sample(), sampler.sample()};
+                const int c = component(q.start);
+                if (c < 0 || c != component(q.goal))
+                {
+                    if (++set.dropped > 100 * count)
+                        throw ArgumentError("bench: in " + std::to_string(set.dropped) +
+                                            " random start-goal pairs the roadmap joined few ends in one "
+                                            "component; is the model's roadmap for this scene?");
+                }
+                else if (minDetour > 1 && queryDetour(scene, roadmap, q) < minDetour)
+                {
+                    if (++set.tooDirect > 1000 * count)
+                        throw ArgumentError(
+                            "bench: " + std::to_string(set.tooDirect) +
+                            " random start-goal pairs, too few with a detour of --min-detour " +
+                            std::to_string(minDetour) + "; lower it");
+                }
+                else
+                {
+                    set.queries.push_back(std::move(q));
+                    ++added;
+                }
+            }
+        }
 
         /** The request files' queries; an invalid one is an error naming it, or, with
             --skip-invalid-requests, left out and counted. */
@@ -187,10 +201,8 @@ namespace ompl_hnt::cli
             if (set.queries.size() < wanted)
             {
                 FreeStateSampler sampler(scene, o.seed, SpeedField(scene).dMin());
-                auto random =
-                    feasibleQueries(sampler, loadModel(scene, o.sources.model, roadmapOf(o)).roadmap,
-                                    wanted - set.queries.size(), &set.dropped);
-                set.queries.insert(set.queries.end(), random.begin(), random.end());
+                addRandomQueries(*scene, sampler, *loadModel(scene, o.sources.model, roadmapOf(o)).roadmap,
+                                 wanted - set.queries.size(), o.minDetour, set);
             }
             if (set.queries.empty())
                 throw ArgumentError("bench: none of the " + std::to_string(o.requests.size()) +
@@ -410,6 +422,8 @@ namespace ompl_hnt::cli
                 {"queries", queries.size()},
                 {"hard_queries", hard.size()},
                 {"dropped_queries", set.dropped},
+                {"min_detour", o.minDetour},
+                {"redrawn_direct_queries", set.tooDirect},
                 {"requests", set.requests},
                 {"valid_requests", set.validRequests},
                 {"invalid_requests", set.invalidRequests},
@@ -450,6 +464,12 @@ namespace ompl_hnt::cli
                "many in all")
             ->capture_default_str()
             ->check(CLI::Range(1, 100000));
+        cmd->add_option("--min-detour", o->minDetour,
+                        "Random queries only whose way round is at least this many times their straight line "
+                        "(the roadmap's route, shortcut by free segments; e.g. 1.5: queries across rooms); "
+                        "1: any")
+            ->capture_default_str()
+            ->check(CLI::Range(1.0, 100.0));
         auto* request = cmd->add_option("--request", o->requests,
                                         "MoveIt motion-plan request YAML as a query instead of random ones "
                                         "(repeatable; with --robot)")
@@ -492,7 +512,7 @@ namespace ompl_hnt::cli
                       "length_mean, length_ratio_fmm_mean, cost_mean, cost_ratio_fmm_mean, "
                       "first_solution_median_s, collisions (successful paths that a finer FCL check finds "
                       "in collision), hard, batched_time_per_query_s; queries, requests, invalid_requests, "
-                      "dropped_queries, "
+                      "dropped_queries, min_detour, redrawn_direct_queries, "
                       "motion_check, recheck)");
         cmd->callback(
             [o, cmd]

@@ -111,6 +111,12 @@ add_test(NAME cli_bench_json COMMAND ${CLI} bench ${SMALL_SCENE} --model ${SMALL
          --planners HNTFields,HNTFields-mpc,RRTConnect,FMM --log ${CMAKE_CURRENT_BINARY_DIR}/bench.log --json)
 set_tests_properties(cli_bench_json PROPERTIES FIXTURES_REQUIRED small_model
   PASS_REGULAR_EXPRESSION "\"planners\".*\"HNTFields\".*\"batched_time_per_query_s\".*\"length_ratio_fmm_mean\".*\"success_rate\": 1\\.0.*\"time_median_s\".*\"queries\": 5")
+# --min-detour keeps random queries whose way round is long: across rooms (FMM finds most of them hard:
+# the shortcut route it measures is a little longer than the geodesic).
+add_test(NAME cli_bench_min_detour COMMAND ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL} --queries 4
+         --min-detour 1.5 --planners RRTConnect,FMM --batched none --json)
+set_tests_properties(cli_bench_min_detour PROPERTIES FIXTURES_REQUIRED small_model
+  PASS_REGULAR_EXPRESSION "\"hard_queries\": [34].*\"min_detour\": 1\\.5.*\"redrawn_direct_queries\": [1-9]")
 # Benchmark's own log carries bench's properties of each run, which the summary is read from.
 add_test(NAME cli_bench_log_records_each_run
   COMMAND sh -c "for p in 'query INTEGER' 'cost REAL' 'collides BOOLEAN'; do grep -qx \"$p\" \"$0\" || exit 1; done"
