@@ -1,6 +1,7 @@
 #include "ompl_hnt/roadmap/SphereRoadmap.h"
 
 #include <algorithm>
+#include <boost/graph/astar_search.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <cmath>
 #include <limits>
@@ -90,6 +91,52 @@ namespace ompl_hnt
         return best;
     }
 
+    namespace
+    {
+        /** The A* search's stop: thrown when the goal leaves the queue, its time final. */
+        struct GoalReached
+        {
+        };
+
+        struct StopAtGoal : boost::default_astar_visitor
+        {
+            std::size_t goal;
+            template <typename Graph>
+            void examine_vertex(std::size_t v, const Graph&) const
+            {
+                if (v == goal)
+                    throw GoalReached{};
+            }
+        };
+    }  // namespace
+
+    std::vector<std::uint32_t> SphereRoadmap::quickestPredecessors(std::uint32_t from, std::uint32_t to) const
+    {
+        // S* <= 1, so an edge takes at least its length: the straight distance to the goal (a little less,
+        // for the quadrature's rounding) never overestimates, and A* stops once the goal is settled.
+        const Eigen::VectorXd goal = centers_.col(to);
+        const auto lowerBound = [&](std::size_t v)
+        { return (1.0 - 1e-9) * (centers_.col(static_cast<Eigen::Index>(v)) - goal).norm(); };
+        std::vector<std::uint32_t> previous(size());
+        std::vector<double> times(size(), kInf), estimates(size(), kInf);
+        const auto index = boost::get(boost::vertex_index, graph_->csr);
+        try
+        {
+            boost::astar_search(
+                graph_->csr, from, lowerBound,
+                boost::weight_map(boost::get(&Graph::Weight::time, graph_->csr))
+                    .predecessor_map(boost::make_iterator_property_map(previous.begin(), index))
+                    .distance_map(boost::make_iterator_property_map(times.begin(), index))
+                    .rank_map(boost::make_iterator_property_map(estimates.begin(), index))
+                    .visitor(StopAtGoal{{}, to})
+                    .distance_inf(kInf));
+        }
+        catch (const GoalReached&)
+        {
+        }
+        return previous;
+    }
+
     std::vector<std::uint32_t> SphereRoadmap::route(const Eigen::Ref<const Eigen::VectorXd>& start,
                                                     const Eigen::Ref<const Eigen::VectorXd>& goal) const
     {
@@ -107,16 +154,7 @@ namespace ompl_hnt
         if (components_[from] != components_[to])
             throw ArgumentError("start (" + formatPoint(start) + ") and goal (" + formatPoint(goal) +
                                 ") lie in different roadmap components");
-        std::vector<std::uint32_t> previous(size());
-        std::vector<double> times(size(), kInf);
-        boost::dijkstra_shortest_paths(
-            graph_->csr, from,
-            boost::weight_map(boost::get(&Graph::Weight::time, graph_->csr))
-                .predecessor_map(boost::make_iterator_property_map(
-                    previous.begin(), boost::get(boost::vertex_index, graph_->csr)))
-                .distance_map(boost::make_iterator_property_map(times.begin(),
-                                                                boost::get(boost::vertex_index, graph_->csr)))
-                .distance_inf(kInf));
+        const std::vector<std::uint32_t> previous = quickestPredecessors(from, to);
         std::vector<std::uint32_t> nodes{to};
         while (nodes.back() != from)
             nodes.push_back(previous[nodes.back()]);

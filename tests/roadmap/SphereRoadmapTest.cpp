@@ -105,6 +105,29 @@ TEST(SphereRoadmap, GraphIsSymmetricWithFreeEdgesAndTravelTimes)
     EXPECT_THROW(rm->shortestTimes(static_cast<std::uint32_t>(rm->size())), ArgumentError);
 }
 
+TEST(SphereRoadmap, RoutesAreAsQuickAsDijkstrasOverTheWholeGraph)
+{
+    const auto rm = roomsRoadmap();
+    std::mt19937_64 random(4);
+    std::uniform_int_distribution<std::uint32_t> node(0, static_cast<std::uint32_t>(rm->size() - 1));
+    for (int k = 0; k < 40; ++k)
+    {
+        const std::uint32_t a = node(random), b = node(random);
+        const auto nodes = rm->route(rm->centers().col(a), rm->centers().col(b));
+        double time = 0;
+        for (std::size_t i = 1; i < nodes.size(); ++i)
+        {
+            const auto& next = rm->neighbours(nodes[i - 1]);
+            const auto edge =
+                std::find_if(next.begin(), next.end(), [&](const auto& e) { return e.first == nodes[i]; });
+            ASSERT_NE(edge, next.end()) << "the route follows edges";
+            time += edge->second;
+        }
+        EXPECT_NEAR(time, rm->shortestTimes(nodes.front())[nodes.back()], 1e-9 * (1 + time))
+            << a << " -> " << b;
+    }
+}
+
 TEST(SphereRoadmap, ComponentsAndCoverageMatchTheScene)
 {
     for (int seed : {1, 2, 3})

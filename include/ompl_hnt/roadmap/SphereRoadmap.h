@@ -127,6 +127,9 @@ namespace ompl_hnt
         void bridge(FreeStateSampler& draws, const SphereRoadmapOptions& options, double minRadius,
                     BuildStats& stats);
         void addNode(const Eigen::VectorXd& center, double radius);
+        /** \brief Each node's predecessor on the quickest route from \e from, final for the nodes of the
+            route to \e to (A* with the straight distance as the bound, stopping at \e to). */
+        std::vector<std::uint32_t> quickestPredecessors(std::uint32_t from, std::uint32_t to) const;
         /** \brief The k nodes with centres nearest to q, nearest first (brute force: called off hot paths).
          */
         std::vector<std::uint32_t> nearest(const Eigen::Ref<const Eigen::VectorXd>& q, std::size_t k) const;
