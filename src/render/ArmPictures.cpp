@@ -10,7 +10,8 @@ namespace ompl_hnt
 {
     namespace
     {
-        const Colour kObstacle{0.78, 0.78, 0.80}, kObstacleEdge{0.45, 0.45, 0.50}, kTrace{0.95, 0.35, 0.10};
+        const Colour kObstacle{0.78, 0.78, 0.80}, kObstacleEdge{0.45, 0.45, 0.50}, kTrace{0.95, 0.35, 0.10},
+            kBase{0.15, 0.45, 0.85};
 
         /** The states at fractions 0, 1/(n-1), ..., 1 of the path's joint-space length. */
         std::vector<Eigen::VectorXd> evenlyAlong(const std::vector<Eigen::VectorXd>& path, std::size_t n)
@@ -91,17 +92,24 @@ namespace ompl_hnt
             return hull;
         }
 
-        /** The two views' placement in the picture: panel 0 front (x, z), panel 1 top (x, y). */
+        /** The views' placement in the picture, side by side: an arm's front (x, z) and top (x, y); a mobile
+            manipulator's top view alone. */
         struct Views
         {
             Eigen::Vector3d lo, hi;  // the workspace window
             double gap;
+            bool topOnly = false;
 
+            int panels() const { return topOnly ? 1 : 2; }
+            bool isTop(int panel) const { return topOnly || panel == 1; }
             double width() const { return hi.x() - lo.x(); }
-            double height() const { return std::max(hi.z() - lo.z(), hi.y() - lo.y()); }
+            double height() const
+            {
+                return topOnly ? hi.y() - lo.y() : std::max(hi.z() - lo.z(), hi.y() - lo.y());
+            }
             Eigen::Vector2d project(const Eigen::Vector3d& p, int panel) const
             {
-                const double up = panel == 0 ? hi.z() - p.z() : hi.y() - p.y();
+                const double up = isTop(panel) ? hi.y() - p.y() : hi.z() - p.z();
                 return {panel * (width() + gap) + p.x() - lo.x(), up};
             }
         };
@@ -125,9 +133,18 @@ namespace ompl_hnt
             return {lo - pad, hi + pad, 0.1 * (hi - lo + 2 * pad).x()};
         }
 
+        /** A mobile manipulator's window: the whole floor its base may cover, from above. */
+        Views floorView(const Scene& scene)
+        {
+            const Bounds& b = scene.bounds();
+            const Eigen::Vector3d pad(0.03 * (b.hi()[0] - b.lo()[0]), 0.03 * (b.hi()[1] - b.lo()[1]), 0);
+            return {Eigen::Vector3d(b.lo()[0], b.lo()[1], 0) - pad,
+                    Eigen::Vector3d(b.hi()[0], b.hi()[1], 0) + pad, 0.0, true};
+        }
+
         void drawObstacles(Picture& picture, const Scene& scene, const Views& views)
         {
-            for (int panel = 0; panel < 2; ++panel)
+            for (int panel = 0; panel < views.panels(); ++panel)
                 for (const Obstacle& o : scene.world().obstacles())
                 {
                     if (o.type == Obstacle::Type::Sphere)
@@ -146,28 +163,30 @@ namespace ompl_hnt
                       const Colour& colour, double opacity)
         {
             const auto links = robot.posedLinks(q);
-            for (int panel = 0; panel < 2; ++panel)
+            for (int panel = 0; panel < views.panels(); ++panel)
                 for (const auto& link : links)
                 {
                     for (const auto& [centre, radius] : link.spheres)
                         picture.disc(views.project(centre, panel), radius, colour, opacity);
-                    if (link.spheres.empty() && link.parent >= 0)
+                    // A planar base's x, y and theta are no links to draw.
+                    const int base = robot.hasPlanarBase() ? 3 : 0;
+                    if (link.spheres.empty() && link.parent >= base)
                         picture.polyline({views.project(links[link.parent].pose.translation(), panel),
                                           views.project(link.pose.translation(), panel)},
                                          colour, 3.0);
                 }
         }
 
-        void drawToolTrace(Picture& picture, const UrdfRobot& robot,
-                           const std::vector<Eigen::VectorXd>& dense, const Views& views)
+        /** The path of \e link in the workspace. */
+        void drawTrace(Picture& picture, const UrdfRobot& robot, const std::string& link,
+                       const std::vector<Eigen::VectorXd>& dense, const Views& views, const Colour& colour)
         {
-            const std::string tool = robot.linkNames().back();
-            for (int panel = 0; panel < 2; ++panel)
+            for (int panel = 0; panel < views.panels(); ++panel)
             {
                 std::vector<Eigen::Vector2d> trace;
                 for (const auto& q : dense)
-                    trace.push_back(views.project(robot.linkPose(tool, q).translation(), panel));
-                picture.polyline(trace, kTrace, 2.0);
+                    trace.push_back(views.project(robot.linkPose(link, q).translation(), panel));
+                picture.polyline(trace, colour, 2.0);
             }
         }
     }  // namespace
@@ -183,10 +202,12 @@ namespace ompl_hnt
                 throw ArgumentError("drawArmPath: a state of " + std::to_string(q.size()) + " values for a " +
                                     std::to_string(robot.dimension()) + "-joint robot");
         const std::vector<Eigen::VectorXd> dense = evenlyAlong(path, 200);
-        const Views views = viewsOf(robot, dense);
+        const Views views = robot.hasPlanarBase() ? floorView(scene) : viewsOf(robot, dense);
         auto picture = std::make_unique<Picture>(
-            Eigen::Vector2d(0, 0), Eigen::Vector2d(2 * views.width() + views.gap, views.height()), maxPixels,
-            mapFigureMargins());
+            Eigen::Vector2d(0, 0),
+            Eigen::Vector2d(views.panels() * views.width() + (views.panels() - 1) * views.gap,
+                            views.height()),
+            maxPixels, mapFigureMargins());
         drawObstacles(*picture, scene, views);
         const std::vector<Eigen::VectorXd> shown = evenlyAlong(path, std::max<std::size_t>(poses, 2));
         for (std::size_t k = 0; k < shown.size(); ++k)
@@ -195,17 +216,24 @@ namespace ompl_hnt
             drawPose(*picture, robot, shown[k], views, viridis(0.9 * double(k) / double(shown.size() - 1)),
                      end ? 0.85 : 0.35);
         }
-        drawToolTrace(*picture, robot, dense, views);
+        const std::vector<std::string> links = robot.linkNames();
+        drawTrace(*picture, robot, links.back(), dense, views, kTrace);
+        if (robot.hasPlanarBase())  // the base's link comes after its x, y and theta
+            drawTrace(*picture, robot, links[3], dense, views, kBase);
         const double label = 0.04 * views.height();
-        picture->text({0.02 * views.width(), 1.2 * label}, "front: x right, z up", {0.1, 0.1, 0.1}, 14);
-        picture->text({views.width() + views.gap + 0.02 * views.width(), 1.2 * label}, "top: x right, y up",
-                      {0.1, 0.1, 0.1}, 14);
+        for (int panel = 0; panel < views.panels(); ++panel)
+            picture->text({panel * (views.width() + views.gap) + 0.02 * views.width(), 1.2 * label},
+                          views.isTop(panel) ? "top: x right, y up" : "front: x right, z up", {0.1, 0.1, 0.1},
+                          14);
         picture->title(scene.name() + ": " + std::to_string(shown.size()) +
                        " poses along the path, start to goal");
-        picture->legend("start", viridis(0.0), 0);
-        picture->legend("goal", viridis(0.9), 1);
-        picture->legend("tool path", kTrace, 2);
-        picture->legend("obstacle", kObstacle, 3);
+        int line = 0;
+        picture->legend("start", viridis(0.0), line++);
+        picture->legend("goal", viridis(0.9), line++);
+        picture->legend("tool path", kTrace, line++);
+        if (robot.hasPlanarBase())
+            picture->legend("base path", kBase, line++);
+        picture->legend("obstacle", kObstacle, line);
         return picture;
     }
 }  // namespace ompl_hnt

@@ -48,3 +48,25 @@ TEST(ArmPictures, DrawsThePosesOfThePathAndOnlyThem)
     EXPECT_THROW(drawArmPath(*scene, *robot, {}), ArgumentError);
     EXPECT_THROW(drawArmPath(*scene, *robot, {Eigen::Vector2d(0, 0)}), ArgumentError);
 }
+
+TEST(ArmPictures, AMobileManipulatorIsDrawnFromAboveOverTheWholeFloor)
+{
+    test::TempDir dir;
+    UrdfRobotOptions o;
+    o.urdf = std::string(OMPL_HNT_ROBOTS_DIR) + "/planar3.urdf";
+    o.srdf = dir.file("base.srdf",
+                      "<robot name=\"planar3\"><virtual_joint name=\"base\" type=\"planar\" "
+                      "parent_frame=\"world\" child_link=\"base_link\"/></robot>");
+    const auto robot = std::make_shared<const UrdfRobot>(o);
+    // A floor 20 x 5 (the walls' box): the picture is its shape, whatever the robot's reach.
+    const std::string walls = dir.file("walls.json", R"({"dimension": 3, "bounds": [[-20,20],[-20,20],[0,3]],
+        "obstacles": [{"type": "box", "center": [0,-2.5,1], "size": [20,0.2,2]},
+                      {"type": "box", "center": [0,2.5,1], "size": [20,0.2,2]}]})");
+    const auto scene = loadArmScene(robot, walls);
+    Eigen::VectorXd from(6), to(6);
+    from << -8, 0, 0, 0.5, 0.2, 0.1;
+    to << 8, 0, 1, -0.5, 0.2, 0.1;
+    auto picture = drawArmPath(*scene, *robot, {from, to}, 4, 800);
+    EXPECT_EQ(picture->width(), 800);
+    EXPECT_NEAR(double(picture->height()) / picture->width(), 5.2 / 20.0, 0.02);
+}

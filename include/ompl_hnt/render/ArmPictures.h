@@ -15,8 +15,9 @@ namespace ompl_hnt
         side, front (x right, z up) and top (x right, y up), in the frame the obstacles are given in (MoveIt's
         planning frame). Poses go from dark (start) to yellow (goal); the tool link's trace is the path in
         the workspace. A sphere model is drawn as its spheres, other robots as segments from each link's
-        origin to its parent's. The robot is drawn over the obstacles. Throws ArgumentError for an empty
-        path or one of the wrong dimension. */
+        origin to its parent's. The robot is drawn over the obstacles. A mobile manipulator
+        (UrdfRobot::hasPlanarBase()) is drawn from above over the whole scene, with its base's path. Throws
+       ArgumentError for an empty path or one of the wrong dimension. */
     std::unique_ptr<Picture> drawArmPath(const Scene& scene, const UrdfRobot& robot,
                                          const std::vector<Eigen::VectorXd>& path, std::size_t poses = 6,
                                          int maxPixels = 1400);
