@@ -1,4 +1,5 @@
-# Sourced by arm.sh and workcell.sh: the spherized arms they know, their problems, and a cached training.
+# Sourced by arm.sh and workcell.sh: the spherized arms they know, their problems, and a cached training
+# (train_cached.sh).
 # Needs: robot, bin, data (the robot's vamp_mbm folder). Sets urdf, srdf, name, robot_args.
 case $robot in
   ur5) urdf=$data/ur5_spherized.urdf srdf=data/robots/ur5_spherized.srdf name="UR5 + Robotiq gripper" ;;
@@ -17,15 +18,4 @@ problems_of() {
   printf '%s' "$dir"
 }
 
-# train_cached MODEL SCENE TRAIN_ARGS...: trains MODEL on SCENE unless it exists; MODEL.train.json holds
-# `train --json` with the wall time (wall_s).
-train_cached() {
-  local model=$1 scene=$2 start
-  shift 2
-  [ -f "$model" ] && return
-  start=$(date +%s.%N)
-  "$bin/ompl-hnt" train "$scene" "${robot_args[@]}" "$@" --out "$model" --json > "$model.json.tmp"
-  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); d['wall_s']=float(sys.argv[2]); json.dump(d,open(sys.argv[3],'w'),indent=2)" \
-    "$model.json.tmp" "$(echo "$(date +%s.%N) - $start" | bc)" "$model.train.json"
-  rm "$model.json.tmp"
-}
+source "$(dirname "${BASH_SOURCE[0]}")/train_cached.sh"
