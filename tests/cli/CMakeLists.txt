@@ -53,6 +53,12 @@ if(EXISTS ${HOUSE})
 endif()
 add_refusal_test(cli_info_sdf_unsupported_geometry "collision 'pill': unsupported geometry" ${CLI} info
                  ${DATA}/capsule.sdf)
+# A ball robot: in a world too low for it, and beside a generator, which sizes its own robot.
+add_refusal_test(cli_info_sdf_robot_too_tall "a robot of radius 5 does not fit between its floor and its top"
+                 ${CLI} info ${DATA}/slab.sdf --robot-radius 5)
+add_refusal_test(cli_info_robot_radius_generator "a generator takes its robot radius as radius=" ${CLI} info
+                 "gen:rooms2d?rows=2&cols=2&seed=1" --robot-radius 0.1)
+add_exit_test(cli_info_robot_radius_negative 2 ${CLI} info "gen:rooms2d?rows=2&cols=2&seed=1" --robot-radius -1)
 
 add_exit_test(cli_malformed_json 2 ${CLI} info ${DATA}/malformed.json)
 add_test(NAME cli_roadmap_json COMMAND ${CLI} roadmap "gen:rooms2d?rows=2&cols=2&seed=1" --json
