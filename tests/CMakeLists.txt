@@ -11,6 +11,7 @@ add_executable(ompl_hnt_tests
   robot/UrdfRobotTest.cpp
   robot/SphereModelTest.cpp
   robot/PlanarBaseTest.cpp
+  robot/FreeStepAtTest.cpp
   robot/PointRobotTest.cpp
   scene/SceneTest.cpp
   scene/SceneLoaderTest.cpp

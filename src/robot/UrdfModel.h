@@ -63,6 +63,9 @@ namespace ompl_hnt
         {
             int a, b;
             std::vector<std::pair<int, int>> geometries;
+            /** The active joints that move one link of the pair and not the other: only they change its
+                distance (the joints above both move the two rigidly together). */
+            std::vector<int> path;
         };
 
         // The nearest points of the closest pair found so far, for the gradient.
@@ -146,6 +149,15 @@ namespace ompl_hnt
         /** Leaves out the self-collision pairs that touch at the default configuration, and the geometry
             pairs (then link pairs left with none) that never change distance. */
         void dropStaticPairs();
+        /** Fills every self pair's path. */
+        void setPairPaths();
+        /** The nearest link-obstacle pair by FCL, the links placed as \e objects. */
+        static urdf_model::Closest closestObstacle(const CollisionWorld& world,
+                                                   std::vector<std::vector<fcl::CollisionObjectd>>& objects,
+                                                   const fcl::DistanceRequestd& request);
+        /** UrdfRobot::freeStepAt() by FCL; \e rates: per joint, how fast its motion moves a link point. */
+        double fclFreeStep(const CollisionWorld& world, const std::vector<Eigen::Isometry3d>& poses,
+                           const Eigen::VectorXd& rates) const;
 
         // The sphere model: every link shape a sphere (UrdfSphereModel.cpp).
         struct Sphere
@@ -164,6 +176,15 @@ namespace ompl_hnt
         /** clearance() in closed form: the same value and gradient as FCL's. */
         double sphereClearance(const PrimitiveDistance& world, const std::vector<Eigen::Isometry3d>& poses,
                                Eigen::VectorXd* gradient) const;
+        /** Every sphere's world centre at \e poses into \e centres. */
+        void placeSpheres(const std::vector<Eigen::Isometry3d>& poses, Eigen::Vector3d* centres) const;
+        /** Into \e closest, the nearest sphere-obstacle pair when nearer than it already holds. */
+        void closestSphereObstacle(const PrimitiveDistance& world,
+                                   const std::vector<Eigen::Isometry3d>& poses,
+                                   const Eigen::Vector3d* centres, urdf_model::Closest& closest) const;
+        /** fclFreeStep() in closed form. */
+        double sphereFreeStep(const PrimitiveDistance& world, const std::vector<Eigen::Isometry3d>& poses,
+                              const Eigen::VectorXd& rates) const;
         /** sphereClearance() > 0, by overlap tests that stop at the first contact. */
         bool spheresFree(const PrimitiveDistance& world, const std::vector<Eigen::Isometry3d>& poses) const;
     };

@@ -156,6 +156,7 @@ namespace ompl_hnt
                                                    : loadDisabledCollisions(o.srdf));
         if (o.disableDefaultCollisions)
             m.dropStaticPairs();
+        m.setPairPaths();
         jointReach_ = urdf_model::jointReach(m.bodies, active.size());
         lipschitz_ = std::max(jointReach_.norm(), 1e-12);
         if (o.sphereModel && !m.buildSphereModel())
@@ -292,29 +293,47 @@ namespace ompl_hnt
             return m.sphereClearance(*world.primitives(), poses, gradient);
         auto objects = m.place(poses);
         const fcl::DistanceRequestd request(gradient != nullptr);
-        Closest closest;
-        auto consider = [&](const Closest& c)
-        {
-            if (c.distance < closest.distance)
-                closest = c;
-        };
-        if (!world.fcl().objects.empty())
-            for (std::size_t i = 0; i < m.bodies.size(); ++i)
-                for (auto& object : objects[i])
-                {
-                    fcl::DefaultDistanceData<double> data;
-                    data.request = request;
-                    world.fcl().manager.distance(&object, &data, fcl::DefaultDistanceFunction);
-                    const auto& r = data.result;
-                    const bool robotFirst = r.o1 == object.collisionGeometry().get();
-                    consider({r.min_distance, static_cast<int>(i), -1, r.nearest_points[robotFirst ? 0 : 1],
-                              r.nearest_points[robotFirst ? 1 : 0]});
-                }
+        Closest closest = m.closestObstacle(world, objects, request);
         for (const auto& p : m.selfPairs)
-            consider(m.pairDistance(objects, p, request));
+            if (const Closest c = m.pairDistance(objects, p, request); c.distance < closest.distance)
+                closest = c;
         if (gradient)
             m.gradientAt(closest, poses, *gradient);
         return closest.distance;
+    }
+
+    Closest UrdfRobot::Model::closestObstacle(const CollisionWorld& world,
+                                              std::vector<std::vector<fcl::CollisionObjectd>>& objects,
+                                              const fcl::DistanceRequestd& request)
+    {
+        Closest closest;
+        if (world.fcl().objects.empty())
+            return closest;
+        for (std::size_t i = 0; i < objects.size(); ++i)
+            for (auto& object : objects[i])
+            {
+                fcl::DefaultDistanceData<double> data;
+                data.request = request;
+                world.fcl().manager.distance(&object, &data, fcl::DefaultDistanceFunction);
+                const auto& r = data.result;
+                const bool robotFirst = r.o1 == object.collisionGeometry().get();
+                if (r.min_distance < closest.distance)
+                    closest = {r.min_distance, static_cast<int>(i), -1, r.nearest_points[robotFirst ? 0 : 1],
+                               r.nearest_points[robotFirst ? 1 : 0]};
+            }
+        return closest;
+    }
+
+    double UrdfRobot::freeStepAt(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                 const Eigen::Ref<const Eigen::VectorXd>& direction) const
+    {
+        checkConfiguration(q);
+        const Model& m = *model_;
+        const Eigen::VectorXd rates = jointReach_.cwiseProduct(direction.cwiseAbs());
+        const std::vector<Eigen::Isometry3d>& poses = m.forwardInThread(q);
+        if (isSphereModel() && world.primitives())
+            return m.sphereFreeStep(*world.primitives(), poses, rates);
+        return m.fclFreeStep(world, poses, rates);
     }
 
 }  // namespace ompl_hnt

@@ -49,50 +49,43 @@ namespace ompl_hnt
         return sphere ? other : -1;
     }
 
-    double UrdfRobot::Model::sphereClearance(const PrimitiveDistance& world,
-                                             const std::vector<Eigen::Isometry3d>& poses,
-                                             Eigen::VectorXd* gradient) const
+    namespace
     {
-        // Every sphere's centre in the world at these poses: on the stack for robots of up to 256 spheres.
-        constexpr std::size_t kOnStack = 256;
-        std::array<Eigen::Vector3d, kOnStack> stack;
-        std::vector<Eigen::Vector3d> heap(spheres.size() > kOnStack ? spheres.size() : 0);
-        Eigen::Vector3d* centres = heap.empty() ? stack.data() : heap.data();
+        /** Room for the spheres' world centres: on the stack for robots of up to 256 spheres. */
+        class CentreBuffer
+        {
+          public:
+            explicit CentreBuffer(std::size_t spheres) : heap_(spheres > kOnStack ? spheres : 0) {}
+            Eigen::Vector3d* data() { return heap_.empty() ? stack_.data() : heap_.data(); }
+
+          private:
+            static constexpr std::size_t kOnStack = 256;
+            std::array<Eigen::Vector3d, kOnStack> stack_;
+            std::vector<Eigen::Vector3d> heap_;
+        };
+
+        /** Whether points sqrt(d) apart with bounding radii summing to r are at least \e gap apart:
+            sqrt(d) - r >= gap without a square root. */
+        bool apart(double d, double r, double gap)
+        {
+            return r + gap >= 0 && d >= (r + gap) * (r + gap);
+        }
+    }  // namespace
+
+    void UrdfRobot::Model::placeSpheres(const std::vector<Eigen::Isometry3d>& poses,
+                                        Eigen::Vector3d* centres) const
+    {
         for (std::size_t i = 0; i < bodies.size(); ++i)
             for (std::size_t s = firstSphere[i]; s < firstSphere[i + 1]; ++s)
                 centres[s] = poses[i] * spheres[s].local;
-        Closest closest;
-        // Whether points |d| apart (d: squared) with bounding radii summing to r are at least \e gap apart:
-        // |d| - r >= gap without a square root.
-        auto apart = [](double d, double r, double gap)
-        { return r + gap >= 0 && d >= (r + gap) * (r + gap); };
-        // Links against links: half the gap (both move).
-        for (const SelfPair& p : selfPairs)
-        {
-            const int a = p.a, b = p.b;
-            if (apart((poses[a].translation() - poses[b].translation()).squaredNorm(),
-                      sphereReach[a] + sphereReach[b], 2 * closest.distance))
-                continue;
-            for (const auto& [ga, gb] : p.geometries)
-            {
-                const std::size_t sa = firstSphere[a] + ga, sb = firstSphere[b] + gb;
-                const Eigen::Vector3d ab = centres[sb] - centres[sa];
-                const double ra = spheres[sa].radius, rb = spheres[sb].radius;
-                const double gap = ab.squaredNorm();
-                if (apart(gap, ra + rb, 2 * closest.distance))  // not nearer than the best
-                    continue;
-                const double length = std::sqrt(gap);
-                const double d = 0.5 * (length - ra - rb);
-                if (d < closest.distance)
-                {
-                    const Eigen::Vector3d u =
-                        length > 0 ? Eigen::Vector3d(ab / length) : Eigen::Vector3d::Zero();
-                    closest = {d, a, b, centres[sa] + ra * u, centres[sb] - rb * u};
-                }
-            }
-        }
-        // Robot against obstacles: a sphere at distance d of its centre is d - r away. After the links,
-        // whose gaps are small in most arms, so the bounding balls cull most spheres.
+    }
+
+    void UrdfRobot::Model::closestSphereObstacle(const PrimitiveDistance& world,
+                                                 const std::vector<Eigen::Isometry3d>& poses,
+                                                 const Eigen::Vector3d* centres, Closest& closest) const
+    {
+        // A sphere at distance d of its centre is d - r away; the bounding balls of links and obstacles cull
+        // the pairs that cannot be nearer than the best so far.
         for (std::size_t i = 0; i < bodies.size(); ++i)
         {
             const Eigen::Vector3d origin = poses[i].translation();
@@ -120,18 +113,92 @@ namespace ompl_hnt
                 }
             }
         }
+    }
+
+    double UrdfRobot::Model::sphereClearance(const PrimitiveDistance& world,
+                                             const std::vector<Eigen::Isometry3d>& poses,
+                                             Eigen::VectorXd* gradient) const
+    {
+        CentreBuffer buffer(spheres.size());
+        Eigen::Vector3d* centres = buffer.data();
+        placeSpheres(poses, centres);
+        Closest closest;
+        // Links against links: half the gap (both move). First: in most arms their gaps are small, so the
+        // bounding balls cull most obstacle spheres after them.
+        for (const SelfPair& p : selfPairs)
+        {
+            const int a = p.a, b = p.b;
+            if (apart((poses[a].translation() - poses[b].translation()).squaredNorm(),
+                      sphereReach[a] + sphereReach[b], 2 * closest.distance))
+                continue;
+            for (const auto& [ga, gb] : p.geometries)
+            {
+                const std::size_t sa = firstSphere[a] + ga, sb = firstSphere[b] + gb;
+                const Eigen::Vector3d ab = centres[sb] - centres[sa];
+                const double ra = spheres[sa].radius, rb = spheres[sb].radius;
+                const double gap = ab.squaredNorm();
+                if (apart(gap, ra + rb, 2 * closest.distance))  // not nearer than the best
+                    continue;
+                const double length = std::sqrt(gap);
+                const double d = 0.5 * (length - ra - rb);
+                if (d < closest.distance)
+                {
+                    const Eigen::Vector3d u =
+                        length > 0 ? Eigen::Vector3d(ab / length) : Eigen::Vector3d::Zero();
+                    closest = {d, a, b, centres[sa] + ra * u, centres[sb] - rb * u};
+                }
+            }
+        }
+        closestSphereObstacle(world, poses, centres, closest);
         if (gradient)
             gradientAt(closest, poses, *gradient);
         return closest.distance;
     }
 
+    double UrdfRobot::Model::sphereFreeStep(const PrimitiveDistance& world,
+                                            const std::vector<Eigen::Isometry3d>& poses,
+                                            const Eigen::VectorXd& rates) const
+    {
+        CentreBuffer buffer(spheres.size());
+        Eigen::Vector3d* centres = buffer.data();
+        placeSpheres(poses, centres);
+        Closest obstacle;
+        closestSphereObstacle(world, poses, centres, obstacle);
+        double step = obstacle.distance / std::max(rates.sum(), 1e-12);
+        // A pair's gap changes at most at the rate of the joints between its links: the whole gap, divided
+        // by that rate, is the pair's step. A pair that this motion does not move only must not touch.
+        for (const SelfPair& p : selfPairs)
+        {
+            double rate = 0;
+            for (int j : p.path)
+                rate += rates[j];
+            const double gapBound = rate > 0 ? step * rate : 0.0;  // pairs this far apart do not matter
+            const int a = p.a, b = p.b;
+            if (apart((poses[a].translation() - poses[b].translation()).squaredNorm(),
+                      sphereReach[a] + sphereReach[b], gapBound))
+                continue;
+            for (const auto& [ga, gb] : p.geometries)
+            {
+                const std::size_t sa = firstSphere[a] + ga, sb = firstSphere[b] + gb;
+                const double gap = (centres[sb] - centres[sa]).squaredNorm();
+                const double r = spheres[sa].radius + spheres[sb].radius;
+                if (apart(gap, r, rate > 0 ? step * rate : 0.0))
+                    continue;
+                const double d = std::sqrt(gap) - r;
+                if (d <= 0)
+                    return d;
+                if (rate > 0)
+                    step = std::min(step, d / rate);
+            }
+        }
+        return step;
+    }
+
     bool UrdfRobot::Model::spheresFree(const PrimitiveDistance& world,
                                        const std::vector<Eigen::Isometry3d>& poses) const
     {
-        constexpr std::size_t kOnStack = 256;
-        std::array<Eigen::Vector3d, kOnStack> stack;
-        std::vector<Eigen::Vector3d> heap(spheres.size() > kOnStack ? spheres.size() : 0);
-        Eigen::Vector3d* centres = heap.empty() ? stack.data() : heap.data();
+        CentreBuffer buffer(spheres.size());
+        Eigen::Vector3d* centres = buffer.data();
         for (std::size_t i = 0; i < bodies.size(); ++i)
         {
             const Eigen::Vector3d origin = poses[i].translation();

@@ -114,8 +114,8 @@ namespace ompl_hnt
                 length > 0 ? Eigen::VectorXd(a + (s / length) * (b - a)) : Eigen::VectorXd(a);
             if (!q.allFinite() || !bounds_.contains(q))
                 return length > 0 ? s / length : 0.0;
-            const double c = clearance(q);
-            const double radius = length > 0 ? robot_->freeStep(c, direction) : robot_->freeRadius(c);
+            const double radius =
+                length > 0 ? robot_->freeStepAt(*world_, q, direction) : robot_->freeRadius(clearance(q));
             if (radius < tolerance)
                 return length > 0 ? s / length : 0.0;
             if (s + radius >= end)

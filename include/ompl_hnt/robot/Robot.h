@@ -48,6 +48,15 @@ namespace ompl_hnt
             return freeRadius(clearance);
         }
 
+        /** \brief How far the robot at \e q can move along the unit C-space \e direction and stay free in
+            \e world (<= 0 in collision): freeStep() of the clearance, unless the robot certifies a longer
+           step (an arm bounds each self-collision pair by the joints between its two links alone). */
+        virtual double freeStepAt(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                  const Eigen::Ref<const Eigen::VectorXd>& direction) const
+        {
+            return freeStep(clearance(world, q), direction);
+        }
+
         /** \brief A hash of everything that makes this robot what it is (its kind, shape and kinematics), so
             a model trained for one robot can tell another apart (see Scene::fingerprint()). */
         virtual std::uint64_t fingerprint() const = 0;

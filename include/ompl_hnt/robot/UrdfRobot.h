@@ -84,6 +84,12 @@ namespace ompl_hnt
            axis (1 for a prismatic joint): no link point moves more than sum_j r_j |dq_j|. At least
            freeRadius(). */
         double freeStep(double clearance, const Eigen::Ref<const Eigen::VectorXd>& direction) const override;
+        /** \brief The least of: the obstacle distance over r . |direction|, and each self-collision pair's
+            whole gap over the share of r . |direction| of the joints between its two links (the joints above
+            both move them together, keeping their distance): self-collision never shortens a step of a
+            mobile base, nor of the joints above both links. At least freeStep(clearance(world, q)). */
+        double freeStepAt(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q,
+                          const Eigen::Ref<const Eigen::VectorXd>& direction) const override;
         /** \brief Hashes the URDF's and SRDF's bytes and the options that choose joints and pairs. */
         std::uint64_t fingerprint() const override { return fingerprint_; }
 

@@ -61,7 +61,7 @@ namespace ompl_hnt
 
         /** \brief How much of the straight segment a -> b is collision-free, as a fraction of its length (1
           when all of it). Exact check: by sphere tracing, the robot's free step along the segment at a point
-          (Robot::freeStep) is free, so the check jumps ahead by it; points whose step is below \e tolerance
+          (Robot::freeStepAt) is free, so the check jumps ahead by it; points whose step is below \e tolerance
           count as collisions. Discrete check: the fraction before the first invalid state of the
           resolution's (MotionCheck); \e tolerance is not used. */
         double segmentValidFraction(const Eigen::Ref<const Eigen::VectorXd>& a,
