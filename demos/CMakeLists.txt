@@ -1,5 +1,6 @@
 # Each demo is built and run by ctest as a smoke test.
-foreach(demo fmm_simple_setup simple_setup benchmark informed_heuristic sphere_sampler arm_trajectory)
+foreach(demo fmm_simple_setup simple_setup benchmark informed_heuristic sphere_sampler arm_trajectory
+        mobile_manipulator)
   add_executable(${demo} ${demo}.cpp)
   target_compile_options(${demo} PRIVATE ${OMPL_HNT_WARNINGS})
   target_link_libraries(${demo} PRIVATE ompl_hnt)
@@ -9,10 +10,13 @@ foreach(demo fmm_simple_setup simple_setup benchmark informed_heuristic sphere_s
 endforeach()
 
 target_compile_definitions(arm_trajectory PRIVATE OMPL_HNT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/data/robots")
+target_compile_definitions(mobile_manipulator PRIVATE OMPL_HNT_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
+                           OMPL_HNT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/data/robots")
 
 if(OMPL_HNT_BUILD_TESTS)
   set_tests_properties(demo_benchmark PROPERTIES FIXTURES_SETUP benchmark_log)
-  set_tests_properties(demo_arm_trajectory demo_informed_heuristic PROPERTIES LABELS slow)
+  set_tests_properties(demo_arm_trajectory demo_informed_heuristic demo_mobile_manipulator PROPERTIES LABELS slow)
+  set_tests_properties(demo_mobile_manipulator PROPERTIES SKIP_RETURN_CODE 77)
   # OMPL's own tool (Debian's ompl-demos) must read the log the benchmark demo wrote.
   find_program(OMPL_BENCHMARK_STATISTICS ompl_benchmark_statistics)
   if(OMPL_BENCHMARK_STATISTICS)

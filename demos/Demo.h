@@ -12,6 +12,7 @@
 #include "ompl_hnt/roadmap/PairGenerator.h"
 #include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/train/ModelFiles.h"
+#include "ompl_hnt/train/Pipeline.h"
 #include "ompl_hnt/train/Trainer.h"
 
 namespace demo
@@ -26,6 +27,31 @@ namespace demo
             goal[i] = scene.bounds().hi()[i] - 2.0;
         }
         ss.setStartAndGoalStates(start, goal);
+    }
+
+    /** \brief argv[i], or \e fallback when it is missing or "-". */
+    inline std::string argument(int argc, char** argv, int i, const std::string& fallback)
+    {
+        return argc > i && std::string(argv[i]) != "-" ? argv[i] : fallback;
+    }
+
+    /** \brief HNTFields with a small field trained on \e scene (a roadmap of \e nodes nodes, 32 Fourier
+        frequencies, two blocks, ten epochs): seconds to a minute, not the minutes `ompl-hnt train` spends. */
+    inline std::shared_ptr<ompl_hnt::HNTFields> smallTrainedPlanner(
+        const ompl::base::SpaceInformationPtr& si, const std::shared_ptr<const ompl_hnt::Scene>& scene,
+        std::size_t nodes, std::size_t pairs)
+    {
+        using namespace ompl_hnt;
+        PipelineOptions o;
+        o.roadmap.maxNodes = nodes;
+        o.pairs.pairs = pairs;
+        o.architecture.frequencies = 32;
+        o.architecture.blocks = 2;
+        o.trainer.epochs = 10;
+        o.trainer.learningRate = 3e-3;
+        const TrainedField trained = trainTimeField(scene, o);
+        return std::make_shared<HNTFields>(si, std::make_shared<const TimeField>(trained.model),
+                                           trained.roadmap);
     }
 
     struct Model

@@ -13,38 +13,18 @@
 #include <iomanip>
 #include <iostream>
 
+#include "Demo.h"
 #include "ompl_hnt/ompl/HNTFields.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
 #include "ompl_hnt/robot/UrdfRobot.h"
 #include "ompl_hnt/scene/PlanningSceneFile.h"
 #include "ompl_hnt/scene/SceneLoader.h"
-#include "ompl_hnt/train/Pipeline.h"
 #include "ompl_hnt/util/AtomicFile.h"
 
 namespace
 {
     using namespace ompl_hnt;
-
-    std::string argument(int argc, char** argv, int i, const std::string& fallback)
-    {
-        return argc > i && std::string(argv[i]) != "-" ? argv[i] : fallback;
-    }
-
-    // A small field for a demo: seconds, not the minutes `ompl-hnt train` spends.
-    std::shared_ptr<HNTFields> trainSmall(const ompl::base::SpaceInformationPtr& si,
-                                          const std::shared_ptr<const Scene>& scene)
-    {
-        PipelineOptions o;
-        o.roadmap.maxNodes = 300;
-        o.pairs.pairs = 5000;
-        o.architecture.frequencies = 32;
-        o.architecture.blocks = 2;
-        o.trainer.epochs = 10;
-        o.trainer.learningRate = 3e-3;
-        const TrainedField trained = trainTimeField(scene, o);
-        return std::make_shared<HNTFields>(si, std::make_shared<const TimeField>(trained.model),
-                                           trained.roadmap);
-    }
+    using demo::argument;
 
     void writeTrajectory(const std::string& path, const UrdfRobot& robot,
                          const ompl::geometric::PathGeometric& p)
@@ -90,7 +70,8 @@ int main(int argc, char** argv)
 
     auto si = makeSpaceInformation(scene);
     ompl::geometric::SimpleSetup ss(si);
-    auto planner = argc > 6 ? std::make_shared<HNTFields>(si) : trainSmall(si, scene);
+    auto planner =
+        argc > 6 ? std::make_shared<HNTFields>(si) : demo::smallTrainedPlanner(si, scene, 300, 5000);
     if (argc > 6)
         planner->params().setParam("model_path", argv[6]);
     ss.setPlanner(planner);
