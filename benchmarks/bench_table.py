@@ -17,13 +17,19 @@ def percent(x):
 def table(bench, train, title, command):
     planners = bench["planners"]
     rrt = planners.get("RRTConnect", {}).get("time_median_s")
+    random = bench["queries"] - bench["requests"]
+    queries = f"{bench['requests']} request{'s' * (bench['requests'] != 1)} and {random} random queries" \
+        if bench["requests"] else f"{random} random queries"
+    hard = f"{bench['hard_queries']} hard: FMM's path at least 1.5 times the straight line" \
+        if "FMM" in planners else "no FMM, so no hard ones named"
+    detour = f"; random queries with a detour below {bench['min_detour']:g} drawn again" \
+        if bench["min_detour"] > 1 else ""
     lines = [f"# {title}", "",
              f"Command: `{command}` (from an installed copy). Training: {train['wall_s']:.0f} s wall "
              f"({train['roadmap_nodes']} roadmap nodes, {train['pairs']} pairs, {train['steps']} steps). One "
-             f"`ompl-hnt bench` process: {bench['queries']} random queries ({bench['hard_queries']} hard: FMM's "
-             f"path at least 1.5 times the straight line; random queries with a detour below "
-             f"{bench['min_detour']} drawn again), every planner on the same queries, {bench['time_limit_s']:g} s "
-             f"limit, the {bench['motion_check']} motion check. Collide: successful paths that "
+             f"`ompl-hnt bench` process: {queries} ({hard}{detour}), every planner on the same queries, "
+             f"{bench['time_limit_s']:g} s limit (a failure counts as the limit in the median), the "
+             f"{bench['motion_check']} motion check. Collide: successful paths that "
              f"{bench['recheck']['collision']}, checking states {bench['recheck']['resolution']} of the extent "
              "apart, finds in collision. Rescued: queries where the roadmap finished the field's path. Batched: "
              "`planBatch` over the same queries, per query. @untrained: the same roadmap with a field trained for "
