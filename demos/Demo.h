@@ -36,7 +36,8 @@ namespace demo
     }
 
     /** \brief HNTFields with a small field trained on \e scene (a roadmap of \e nodes nodes, 32 Fourier
-        frequencies, two blocks, ten epochs): seconds to a minute, not the minutes `ompl-hnt train` spends. */
+        frequencies, two blocks, ten epochs): seconds for a small scene, minutes for a mobile manipulator,
+       where `ompl-hnt train` spends many. */
     inline std::shared_ptr<ompl_hnt::HNTFields> smallTrainedPlanner(
         const ompl::base::SpaceInformationPtr& si, const std::shared_ptr<const ompl_hnt::Scene>& scene,
         std::size_t nodes, std::size_t pairs)
