@@ -11,6 +11,7 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <random>
@@ -52,7 +53,7 @@ namespace
                 0.3 * (2 * unit(random) - 1) * Eigen::Vector2d(-facing.y(), facing.x());
             Eigen::VectorXd q(robot.dimension());
             q.head<2>() = table.centre - reach * facing + lateral;
-            q[2] = side + 0.3 * (2 * unit(random) - 1);
+            q[2] = std::remainder(side + 0.3 * (2 * unit(random) - 1), 2 * M_PI);  // into [-pi, pi]
             for (Eigen::Index k = 3; k < q.size(); ++k)
                 q[k] = bounds.lo()[k] + unit(random) * (bounds.hi()[k] - bounds.lo()[k]);
             const Eigen::Vector3d wrist = robot.linkPose("arm_link_wr1", q).translation();
