@@ -16,7 +16,9 @@ target_compile_definitions(mobile_manipulator PRIVATE OMPL_HNT_SHARED_DATA="${PR
 if(OMPL_HNT_BUILD_TESTS)
   set_tests_properties(demo_benchmark PROPERTIES FIXTURES_SETUP benchmark_log)
   set_tests_properties(demo_arm_trajectory demo_informed_heuristic demo_mobile_manipulator PROPERTIES LABELS slow)
-  set_tests_properties(demo_mobile_manipulator PROPERTIES SKIP_RETURN_CODE 77)
+  # Its training takes both cores for a minute and more: alone, so that the timed demos beside it (AIT* with
+  # one second to solve) keep theirs.
+  set_tests_properties(demo_mobile_manipulator PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
   # OMPL's own tool (Debian's ompl-demos) must read the log the benchmark demo wrote.
   find_program(OMPL_BENCHMARK_STATISTICS ompl_benchmark_statistics)
   if(OMPL_BENCHMARK_STATISTICS)
