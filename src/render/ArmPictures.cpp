@@ -169,7 +169,7 @@ namespace ompl_hnt
                     for (const auto& [centre, radius] : link.spheres)
                         picture.disc(views.project(centre, panel), radius, colour, opacity);
                     // A planar base's x, y and theta are no links to draw.
-                    const int base = robot.hasPlanarBase() ? 3 : 0;
+                    const int base = robot.hasPlanarBase() ? int(UrdfRobot::kPlanarBaseJoints) : 0;
                     if (link.spheres.empty() && link.parent >= base)
                         picture.polyline({views.project(links[link.parent].pose.translation(), panel),
                                           views.project(link.pose.translation(), panel)},
@@ -219,7 +219,7 @@ namespace ompl_hnt
         const std::vector<std::string> links = robot.linkNames();
         drawTrace(*picture, robot, links.back(), dense, views, kTrace);
         if (robot.hasPlanarBase())  // the base's link comes after its x, y and theta
-            drawTrace(*picture, robot, links[3], dense, views, kBase);
+            drawTrace(*picture, robot, links[UrdfRobot::kPlanarBaseJoints], dense, views, kBase);
         const double label = 0.04 * views.height();
         for (int panel = 0; panel < views.panels(); ++panel)
             picture->text({panel * (views.width() + views.gap) + 0.02 * views.width(), 1.2 * label},

@@ -120,6 +120,8 @@ namespace ompl_hnt
         /** \brief How far from the origin a planar base's x and y reach, in metres, until a scene bounds them
             (loadArmScene() takes its obstacles' box). */
         static constexpr double kPlanarBaseReach = 10.0;
+        /** \brief The joints (and virtual links, first in linkNames()) a planar base adds: x, y, theta. */
+        static constexpr std::size_t kPlanarBaseJoints = 3;
         /** \brief Whether the SRDF makes the base planar: the first three joints are then its x, y and theta
             (named VIRTUAL_JOINT/x, /y, /theta as in MoveIt). */
         bool hasPlanarBase() const;
