@@ -109,7 +109,8 @@ ompl_hnt_layer(train BELOW util geometry robot scene field roadmap nn SOURCES
   src/train/Loss.cpp src/train/Trainer.cpp src/train/Pipeline.cpp src/train/ModelFiles.cpp
   src/train/Evaluation.cpp)
 ompl_hnt_layer(inference BELOW util geometry robot scene field roadmap nn SOURCES
-  src/inference/FieldInference.cpp)
+  src/inference/FieldInference.cpp
+  src/inference/PathRelaxation.cpp)
 ompl_hnt_layer(ompl BELOW util geometry robot scene field roadmap nn train inference SOURCES
   src/ompl/SceneValidityChecker.cpp src/ompl/ClearanceMotionValidator.cpp src/ompl/SceneSpace.cpp
   src/ompl/FMMPlanner.cpp src/ompl/HNTFields.cpp src/ompl/TimeFieldObjective.cpp

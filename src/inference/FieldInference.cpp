@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "PathRelaxation.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/util/Random.h"
 
@@ -65,6 +66,7 @@ namespace ompl_hnt
         require(patience >= 1, "patience must be >= 1");
         require(rescuePatience >= 1, "rescue_patience must be >= 1");
         require(maxSteps >= 1, "max_steps must be >= 1");
+        require(relaxSweeps <= 1000, "relax_sweeps must be in [0, 1000]");
     }
 
     /** One end of a query that moves: its position, the path behind it and its MPC state. */
@@ -597,6 +599,23 @@ namespace ompl_hnt
         std::vector<InferenceResult> results;
         for (Run& r : runs)
             results.push_back(r.finish());
+        if (cost_ && options_.relaxSweeps > 0)
+            for (InferenceResult& r : results)
+                if (r.reached)
+                    r.path = relaxed(std::move(r.path), stop);
         return results;
+    }
+
+    std::vector<Eigen::VectorXd> FieldInference::relaxed(std::vector<Eigen::VectorXd> path,
+                                                         const Stop& stop) const
+    {
+        RelaxationOptions relaxation;
+        relaxation.spacing = 2 * step_;
+        relaxation.step = step_;
+        relaxation.sweeps = options_.relaxSweeps;
+        relaxation.seed = options_.seed;
+        auto valid = [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b)
+        { return (clearance_ && (b - a).norm() < clearance_(a)) || motionValid_(a, b); };
+        return relaxPath(std::move(path), valid, cost_, relaxation, stop);
     }
 }  // namespace ompl_hnt

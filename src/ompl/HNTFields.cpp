@@ -77,6 +77,8 @@ namespace ompl_hnt
         declareParam<unsigned>("max_steps", this, &HNTFields::setMaxSteps, &HNTFields::getMaxSteps,
                                "1:1:100000");
         declareParam<bool>("shortcut", this, &HNTFields::setShortcut, &HNTFields::getShortcut, "0,1");
+        declareParam<unsigned>("relax_sweeps", this, &HNTFields::setRelaxSweeps, &HNTFields::getRelaxSweeps,
+                               "0:1:1000");
         declareParam<unsigned>("seed", this, &HNTFields::setSeed, &HNTFields::getSeed);
         declareParam<std::string>("model_path", this, &HNTFields::setModelPath, &HNTFields::getModelPath);
         declareParam<std::string>("roadmap_path", this, &HNTFields::setRoadmapPath,

@@ -1,3 +1,5 @@
+#include <numeric>
+
 #include <gtest/gtest.h>
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -143,28 +145,51 @@ TEST(HNTFields, FieldInferenceIsRescuedByTheRoadmapWhereTheFieldStalls)
     EXPECT_EQ(field, queries.size());
     EXPECT_GT(fieldRescues, 0u);
 }
-TEST(HNTFields, UnderTravelTimeItKeepsShortcutsThatDoNotSlowThePathDown)
+namespace
 {
-    const Trained& t = Trained::get();
-    auto si = makeSpaceInformation(t.scene);
-    auto objective = std::make_shared<TravelTimeObjective>(si, t.speed);
-    FreeStateSampler sampler(t.scene, 5, t.speed->dMin());
-    double withObjective = 0, withoutObjective = 0;
-    for (int i = 0; i < 10; ++i)
+    /** The travel times of guided HNTFields' paths over ten random queries of the trained building, the
+        travel-time objective on the problem when \e aware, \e relaxSweeps passes of its elastic band. */
+    std::vector<double> travelTimes(bool aware, unsigned relaxSweeps)
     {
-        const Eigen::VectorXd a = sampler.sample(), b = sampler.sample();
-        for (const bool aware : {true, false})
+        const Trained& t = Trained::get();
+        auto si = makeSpaceInformation(t.scene);
+        auto objective = std::make_shared<TravelTimeObjective>(si, t.speed);
+        FreeStateSampler sampler(t.scene, 5, t.speed->dMin());
+        std::vector<double> times;
+        for (int i = 0; i < 10; ++i)
         {
+            const Eigen::VectorXd a = sampler.sample(), b = sampler.sample();
             og::SimpleSetup ss(si);
-            ss.setPlanner(planner(si));
+            auto p = planner(si);
+            p->setRelaxSweeps(relaxSweeps);
+            ss.setPlanner(p);
             ss.setStartAndGoalStates(state(si, a[0], a[1]), state(si, b[0], b[1]));
             if (aware)
                 ss.setOptimizationObjective(objective);
-            ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
-            (aware ? withObjective : withoutObjective) += ss.getSolutionPath().cost(objective).value();
+            EXPECT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION) << "query " << i;
+            EXPECT_TRUE(ss.getSolutionPath().check()) << "query " << i;
+            times.push_back(ss.getSolutionPath().cost(objective).value());
         }
+        return times;
     }
-    EXPECT_LT(withObjective, withoutObjective);
+
+    double sum(const std::vector<double>& values)
+    {
+        return std::accumulate(values.begin(), values.end(), 0.0);
+    }
+}  // namespace
+
+TEST(HNTFields, UnderTravelTimeItKeepsShortcutsThatDoNotSlowThePathDown)
+{
+    EXPECT_LT(sum(travelTimes(true, 0)), sum(travelTimes(false, 0)));
+}
+TEST(HNTFields, UnderTravelTimeTheRelaxedPathIsValidAndNeverSlower)
+{
+    const std::vector<double> unrelaxed = travelTimes(true, 0), relaxed = travelTimes(true, 40);
+    for (std::size_t i = 0; i < relaxed.size(); ++i)
+        EXPECT_LE(relaxed[i], unrelaxed[i] * (1 + 1e-9)) << "query " << i;
+    // It pays (0.79 of the time on these queries), not just never loses: returning the input fails here.
+    EXPECT_LT(sum(relaxed), 0.9 * sum(unrelaxed));
 }
 TEST(HNTFields, PlansTowardEveryGoalStateAndKeepsTheShortestPath)
 {

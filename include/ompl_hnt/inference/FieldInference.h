@@ -51,6 +51,9 @@ namespace ompl_hnt
         /// thousands (experiments/: mpc_steps)
         std::size_t maxSteps = 5000;
         bool shortcut = true;  ///< greedy straight-line shortcutting of the final path
+        /// passes of the elastic band that lowers a reached path's cost under an objective other than length
+        /// (relaxPath; 0: off)
+        std::size_t relaxSweeps = 40;
         std::uint64_t seed = 1;
 
         /** \brief Throws ArgumentError on a value out of range. */
@@ -107,6 +110,9 @@ namespace ompl_hnt
       private:
         struct Front;
         class Run;
+
+        /** A reached path after relaxPath() in the objective, its moves as long as an MPC step. */
+        std::vector<Eigen::VectorXd> relaxed(std::vector<Eigen::VectorXd> path, const Stop& stop) const;
 
         std::shared_ptr<const TimeField> field_;
         std::shared_ptr<const SphereRoadmap> roadmap_;

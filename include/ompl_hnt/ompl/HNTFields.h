@@ -35,13 +35,15 @@ namespace ompl_hnt
         path.
 
         With an optimization objective on the problem (TravelTimeObjective, for one), shortcuts are taken only
-        where they do not raise its cost, and the cheapest path in it is kept.
+        where they do not raise its cost, a reached path is then relaxed in it (an elastic band: its states
+        move where that lowers the cost, \c relax_sweeps passes at most, within the time left), and the
+        cheapest path in it is kept.
 
         Parameters (declareParam, so Benchmark and setParams() see them): \c inference (guided, field, mpc,
         gradient), \c samples, \c horizon, \c step (0: 1.5% of the longest side), \c noise, \c temperature,
-        \c patience, \c rescue_patience, \c max_steps, \c shortcut, \c seed, \c model_path and \c roadmap_path
-       (files loaded in setup(); the roadmap needs the space's validity checker to be a SceneValidityChecker),
-       and \c allow_other_scene. */
+        \c patience, \c rescue_patience, \c max_steps, \c shortcut, \c relax_sweeps, \c seed, \c model_path
+       and \c roadmap_path (files loaded in setup(); the roadmap needs the space's validity checker to be a
+       SceneValidityChecker), and \c allow_other_scene. */
     class HNTFields : public ompl::base::Planner
     {
       public:
@@ -127,6 +129,11 @@ namespace ompl_hnt
         void setShortcut(bool shortcut) { options_.shortcut = shortcut; }
         /** \brief Whether the final path is shortcut greedily along straight valid motions. */
         bool getShortcut() const { return options_.shortcut; }
+        /** \brief Sets the passes of the elastic band that lowers a path's cost under an objective other than
+            length (0: off). */
+        void setRelaxSweeps(unsigned sweeps) { options_.relaxSweeps = sweeps; }
+        /** \brief The passes of the elastic band under an objective other than length (0: off). */
+        unsigned getRelaxSweeps() const { return static_cast<unsigned>(options_.relaxSweeps); }
         /** \brief Sets the seed of the MPC's action noise (the same seed, the same paths). */
         void setSeed(unsigned seed) { options_.seed = seed; }
         /** \brief The seed of the MPC's action noise. */
