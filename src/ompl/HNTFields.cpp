@@ -1,5 +1,7 @@
 #include "ompl_hnt/ompl/HNTFields.h"
 
+#include <cmath>
+
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/goals/GoalState.h>
@@ -31,6 +33,16 @@ namespace ompl_hnt
                 if (si.isValid(states->getState(i)))
                     return false;
             return true;
+        }
+
+        /** Whether the objective's costs add up along a path and the lower is the better (length, travel
+           time, any state cost integral, mechanical work): what shortcuts, the relaxation and the choice of
+           path compare. Maximin (clearance) and minimax objectives combine otherwise. */
+        bool costsAddUp(const ob::OptimizationObjective& objective)
+        {
+            const ob::Cost one(1.0), two(2.0);
+            return objective.isCostBetterThan(one, two) &&
+                   std::abs(objective.combineCosts(one, two).value() - 3.0) < 1e-12;
         }
     }  // namespace
 
@@ -250,9 +262,12 @@ namespace ompl_hnt
 
     FieldInference::MotionCost HNTFields::motionCost() const
     {
-        // Path length is what the planner shortens anyway (MoveIt sets it on every request).
+        // Path length is what the planner shortens anyway (MoveIt sets it on every request); an objective
+        // whose costs do not add up is not one a shortcut or a move can be judged by, so length stands in.
         if (!pdef_ || !pdef_->hasOptimizationObjective() ||
-            dynamic_cast<const ob::PathLengthOptimizationObjective*>(pdef_->getOptimizationObjective().get()))
+            dynamic_cast<const ob::PathLengthOptimizationObjective*>(
+                pdef_->getOptimizationObjective().get()) ||
+            !costsAddUp(*pdef_->getOptimizationObjective()))
             return nullptr;
         return [this, objective = pdef_->getOptimizationObjective()](const Eigen::VectorXd& a,
                                                                      const Eigen::VectorXd& b)

@@ -16,7 +16,7 @@ TEST(HNTFieldsSetup, ParametersRoundTripAndRejectNonsense)
     ob::ParamSet& params = p->params();
     for (const char* name :
          {"inference", "samples", "horizon", "step", "noise", "temperature", "patience", "max_steps",
-          "shortcut", "seed", "model_path", "roadmap_path", "allow_other_scene"})
+          "shortcut", "relax_sweeps", "seed", "model_path", "roadmap_path", "allow_other_scene"})
         EXPECT_TRUE(params.hasParam(name)) << name;
     EXPECT_TRUE(params.setParam("samples", "32"));
     EXPECT_EQ(p->getSamples(), 32u);
@@ -29,6 +29,10 @@ TEST(HNTFieldsSetup, ParametersRoundTripAndRejectNonsense)
     p->setup();
     EXPECT_NE(p->setupError().find("samples"), std::string::npos) << p->setupError();
     EXPECT_THROW(p->rethrowSetupError(), ArgumentError);
+    p->setSamples(8);
+    p->setRelaxSweeps(1001);
+    p->setup();
+    EXPECT_NE(p->setupError().find("relax_sweeps"), std::string::npos) << p->setupError();
 }
 TEST(HNTFieldsSetup, SetupSaysWhatDoesNotFitWithoutThrowing)
 {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <ompl/base/goals/GoalStates.h>
+#include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
@@ -190,6 +191,29 @@ TEST(HNTFields, UnderTravelTimeTheRelaxedPathIsValidAndNeverSlower)
         EXPECT_LE(relaxed[i], unrelaxed[i] * (1 + 1e-9)) << "query " << i;
     // It pays (0.79 of the time on these queries), not just never loses: returning the input fails here.
     EXPECT_LT(sum(relaxed), 0.9 * sum(unrelaxed));
+}
+TEST(HNTFields, UnderAnObjectiveWhoseCostsDoNotAddUpItPlansAsForLength)
+{
+    // Maximin clearance: higher is better and a path's cost is its least motion's. Shortcuts or moves judged
+    // as if costs added up, the lower the better, would pull the path toward the walls.
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    std::vector<ob::PathPtr> paths;
+    for (const bool clearance : {false, true})
+    {
+        og::SimpleSetup ss(si);
+        ss.setPlanner(planner(si));
+        setFarQuery(ss, *t.scene);
+        if (clearance)
+            ss.setOptimizationObjective(std::make_shared<ob::MaximizeMinClearanceObjective>(si));
+        ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+        paths.push_back(ss.getProblemDefinition()->getSolutionPath());
+    }
+    const auto& length = static_cast<const og::PathGeometric&>(*paths[0]);
+    const auto& clearance = static_cast<const og::PathGeometric&>(*paths[1]);
+    ASSERT_EQ(clearance.getStateCount(), length.getStateCount());
+    for (std::size_t i = 0; i < length.getStateCount(); ++i)
+        EXPECT_EQ(si->distance(clearance.getState(i), length.getState(i)), 0.0) << "state " << i;
 }
 TEST(HNTFields, PlansTowardEveryGoalStateAndKeepsTheShortestPath)
 {

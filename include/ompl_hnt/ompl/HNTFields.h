@@ -34,10 +34,12 @@ namespace ompl_hnt
         toward every goal state available (up to \c kMaxQueries pairs) in one batch and keeps the cheapest
         path.
 
-        With an optimization objective on the problem (TravelTimeObjective, for one), shortcuts are taken only
-        where they do not raise its cost, a reached path is then relaxed in it (an elastic band: its states
-        move where that lowers the cost, \c relax_sweeps passes at most, within the time left), and the
-        cheapest path in it is kept.
+        With an optimization objective on the problem whose costs add up along a path, the lower the better
+        (TravelTimeObjective, any StateCostIntegralObjective), shortcuts are taken only where they do not
+       raise its cost, a reached path is then relaxed in it (an elastic band: its states move where that
+       lowers the cost, \c relax_sweeps passes at most, within the time left), and the cheapest path in it is
+       kept. Under an objective that combines costs otherwise (maximin clearance, minimax) it plans as for
+       length.
 
         Parameters (declareParam, so Benchmark and setParams() see them): \c inference (guided, field, mpc,
         gradient), \c samples, \c horizon, \c step (0: 1.5% of the longest side), \c noise, \c temperature,
