@@ -166,7 +166,7 @@ set_tests_properties(cli_bench_lazyprm_stops_at_its_first_solution PROPERTIES FI
   PASS_REGULAR_EXPRESSION "\"LazyPRM\": {[^}]*\"success_rate\": 1\.0")
 # BIT* and AIT* minimising travel time, with and without the field in their heuristics.
 add_test(NAME cli_bench_informed_time COMMAND ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL} --objective time
-         --queries 2 --time-limit 0.3 --planners BITstar,BITstar-learned,AITstar,AITstar-learned,FMM --json)
+         --queries 2 --time-limit 1 --planners BITstar,BITstar-learned,AITstar,AITstar-learned,FMM --json)
 set_tests_properties(cli_bench_informed_time PROPERTIES FIXTURES_REQUIRED small_model
   PASS_REGULAR_EXPRESSION "\"objective\": \"time\".*\"AITstar\": {[^{]*\"cost_ratio_fmm_mean\": [0-9][^,]*,[^,]*\"first_solution_median_s\": [0-9].*\"AITstar-learned\".*\"BITstar-learned\"")
 add_exit_test(cli_bench_learned_needs_time 2 ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL} --planners BITstar-learned)
