@@ -1,5 +1,8 @@
 #include "ompl_hnt/ompl/TravelTimeObjective.h"
 
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/samplers/informed/PathLengthDirectInfSampler.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -76,6 +79,16 @@ namespace ompl_hnt
             costToGo_.clear();
         costToGo_.emplace(std::move(key), value);
         return value;
+    }
+
+    ob::InformedSamplerPtr TravelTimeObjective::allocInformedStateSampler(
+        const ob::ProblemDefinitionPtr& probDefn, unsigned int maxNumberCalls) const
+    {
+        const auto& space = si_->getStateSpace();
+        if (space->getType() == ob::STATE_SPACE_REAL_VECTOR && !space->isCompound() &&
+            probDefn->getGoal()->hasType(ob::GOAL_SAMPLEABLE_REGION))
+            return std::make_shared<ob::PathLengthDirectInfSampler>(probDefn, maxNumberCalls);
+        return ob::StateCostIntegralObjective::allocInformedStateSampler(probDefn, maxNumberCalls);
     }
 
     void TravelTimeObjective::setFieldHeuristic(bool on)

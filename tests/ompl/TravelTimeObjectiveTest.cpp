@@ -111,3 +111,28 @@ TEST(TravelTimeObjective, BITstarWithTheLearnedHeuristicSolvesRepeatedQueries)
         EXPECT_LE(time, path.length() * t.speed->dMax() / t.speed->dMin() * (1 + 1e-9));
     }
 }
+
+TEST(TravelTimeObjective, InformedSamplesComeDirectlyFromTheEllipseOfTheSolutionsTime)
+{
+    // A path's time is at least its length, so every state of a path cheaper than c lies in the ellipse of
+    // states whose distances to the start and the goal sum to less than c. Rejection sampling against the
+    // field's tighter cost-to-go spent minutes per BIT* batch in a 6-D workcell: a network call per draw and
+    // a draw in thousands kept.
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    auto problem = std::make_shared<ob::ProblemDefinition>(si);
+    const auto start = state(si, 1.5, 1.5), goal = state(si, 1.5, 6.0);
+    problem->setStartAndGoalStates(start, goal);
+    auto objective = std::make_shared<TravelTimeObjective>(si, t.speed, t.field);
+    problem->setOptimizationObjective(objective);
+    const auto sampler = objective->allocInformedStateSampler(problem, 100);
+    ASSERT_TRUE(sampler->hasInformedMeasure());
+    const double cost = 5.0;  // the foci are 4.5 apart
+    EXPECT_LT(sampler->getInformedMeasure(ob::Cost(cost)), 0.5 * si->getStateSpace()->getMeasure());
+    ob::ScopedState<> s(si);
+    for (int i = 0; i < 200; ++i)
+    {
+        ASSERT_TRUE(sampler->sampleUniform(s.get(), ob::Cost(cost)));
+        EXPECT_LE(si->distance(start.get(), s.get()) + si->distance(s.get(), goal.get()), cost * (1 + 1e-9));
+    }
+}

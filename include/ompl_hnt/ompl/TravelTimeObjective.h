@@ -56,6 +56,13 @@ namespace ompl_hnt
         void setFieldHeuristic(bool on);
         bool fieldHeuristic() const { return useField_; }
 
+        /** \brief In a RealVectorStateSpace with a sampleable goal, OMPL's direct ellipsoid sampler: a path's
+            time is at least its length, so the states of any path cheaper than c lie where the distances to
+            start and goal sum to less than c. Otherwise OMPL's rejection sampler. Rejection against the
+            field's tighter cost-to-go would cost a network call per draw and keep few draws in 6-D. */
+        ompl::base::InformedSamplerPtr allocInformedStateSampler(
+            const ompl::base::ProblemDefinitionPtr& probDefn, unsigned int maxNumberCalls) const override;
+
       private:
         /** max(|a - goal|, scale T(a, goal)) capped at the straight motion's cost, cached per state and goal.
          */
