@@ -36,7 +36,7 @@ namespace ompl_hnt
 
     double SpeedField::speed(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::VectorXd* gradient) const
     {
-        const double d = scene_->clearance(q, gradient);
+        const double d = scene_->obstacleClearance(q, gradient, dMax_);
         if (gradient)
         {
             if (d > dMin_ && d < dMax_)
@@ -81,23 +81,34 @@ namespace ompl_hnt
         const double step = 0.5 * dMin_, tolerance = scene_->segmentTolerance();
         const Robot& robot = scene_->robot();
         const Eigen::VectorXd direction = (b - a) / length;
-        double s = 0.0, time = 0.0;
-        double c = scene_->clearance(a);
+        // c: the clearance that says the robot is free; o: the obstacle distance the speed reads (the same
+        // unless the robot checks its own links).
+        const bool own = robot.checksSelfCollision();
+        auto clearances = [&](const Eigen::VectorXd& q, double& o)
+        {
+            o = scene_->obstacleClearance(q);
+            return own && checkFree ? scene_->clearance(q) : o;
+        };
+        double s = 0.0, time = 0.0, o = 0.0;
+        double c = clearances(a, o);
         while (s < length)
         {
             if (checkFree && robot.freeStep(c, direction) < tolerance)
                 return kInf;
-            // Clearance stays above d_max for freeStep(c - d_max) ahead along the segment (the robot's bound
-            // on how fast clearance changes in this direction): cross that stretch at speed 1 in one go.
-            const double free = c > dMax_ ? robot.freeStep(c - dMax_, direction) : c - dMax_;
+            // The obstacle distance stays above d_max for freeStep(o - d_max) ahead along the segment (the
+            // robot's bound on how fast it changes in this direction): cross that stretch at speed 1 in one
+            // go.
+            const double free = o > dMax_ ? robot.freeStep(o - dMax_, direction) : o - dMax_;
             double ds = std::min(length - s, std::max(step, free));
             if (checkFree)
                 ds = std::min(ds, robot.freeStep(c, direction));
-            const double cNext = scene_->clearance(a + ((s + ds) / length) * (b - a));
+            double oNext = 0.0;
+            const double cNext = clearances(a + ((s + ds) / length) * (b - a), oNext);
             time +=
-                free >= ds ? ds : 0.5 * ds * (1.0 / speedFromClearance(c) + 1.0 / speedFromClearance(cNext));
+                free >= ds ? ds : 0.5 * ds * (1.0 / speedFromClearance(o) + 1.0 / speedFromClearance(oNext));
             s += ds;
             c = cNext;
+            o = oNext;
             if (time + (length - s) > limit)  // S* <= 1: the rest takes at least its length
                 return kInf;
         }
@@ -121,13 +132,15 @@ namespace ompl_hnt
     std::vector<double> SpeedField::sample(const RegularGrid& grid) const
     {
         std::vector<double> speeds(grid.size());
+        const bool own = scene_->robot().checksSelfCollision();
         const auto n = static_cast<std::ptrdiff_t>(grid.size());
 #pragma omp parallel for schedule(dynamic, 1024)
         for (std::ptrdiff_t i = 0; i < n; ++i)
         {
             const Eigen::VectorXd q = grid.position(static_cast<std::size_t>(i));
             const double d = scene_->clearance(q);
-            speeds[static_cast<std::size_t>(i)] = d > 0.0 ? speedFromClearance(d) : 0.0;
+            speeds[static_cast<std::size_t>(i)] =
+                d > 0.0 ? speedFromClearance(own ? scene_->obstacleClearance(q) : d) : 0.0;
         }
         return speeds;
     }

@@ -23,8 +23,7 @@ namespace ompl_hnt
             [&](const Eigen::Vector2d& p)
             {
                 const Eigen::VectorXd q = liftToScene(p, d, z);
-                const double c = scene.clearance(q);
-                return c > 0 ? viridis(field.speedFromClearance(c)) : Colour{0.18, 0.18, 0.2};
+                return scene.isValid(q) ? viridis(field.speed(q)) : Colour{0.18, 0.18, 0.2};
             });
         picture->colourBar("speed S* (share of the top speed)", field.dMin() / field.dMax(), 1.0);
         return picture;

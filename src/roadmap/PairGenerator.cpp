@@ -333,8 +333,7 @@ namespace ompl_hnt
             for (int attempt = 0; attempt < 100000; ++attempt)
             {
                 qs = uniformPoint(box, rng);
-                const double c = scene.clearance(qs);
-                if (c > 0 && (field.speedFromClearance(c) < 1.0 || rng.uniform() < 0.25))
+                if (scene.isValid(qs) && (field.speed(qs) < 1.0 || rng.uniform() < 0.25))
                     break;
             }
             qg = qs;

@@ -73,7 +73,7 @@ namespace ompl_hnt
     {
         g = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joints.size()));
         const Eigen::Vector3d separation = c.pointA - c.pointB;
-        if (!(c.distance > 0) || !std::isfinite(c.distance) || separation.norm() == 0.0)
+        if (c.bodyA < 0 || !(c.distance > 0) || !std::isfinite(c.distance) || separation.norm() == 0.0)
             return;
         const Eigen::Vector3d direction = separation.normalized();
         if (c.bodyB < 0)

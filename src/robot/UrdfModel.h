@@ -173,9 +173,11 @@ namespace ompl_hnt
         /** The first body holding a shape that is not a sphere, when others are spheres (a sphere model
             with a box or mesh left in it); -1 otherwise. */
         int mixedSphereModelBody() const;
-        /** clearance() in closed form: the same value and gradient as FCL's. */
+        /** clearance() in closed form: the same value and gradient as FCL's; without the self-collision
+            pairs unless \e withSelf; exact below \e cap, \e cap above it. */
         double sphereClearance(const PrimitiveDistance& world, const std::vector<Eigen::Isometry3d>& poses,
-                               Eigen::VectorXd* gradient) const;
+                               Eigen::VectorXd* gradient, bool withSelf = true,
+                               double cap = std::numeric_limits<double>::infinity()) const;
         /** Every sphere's world centre at \e poses into \e centres. */
         void placeSpheres(const std::vector<Eigen::Isometry3d>& poses, Eigen::Vector3d* centres) const;
         /** Into \e closest, the nearest sphere-obstacle pair when nearer than it already holds. */

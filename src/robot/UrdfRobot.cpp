@@ -286,15 +286,34 @@ namespace ompl_hnt
     double UrdfRobot::clearance(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q,
                                 Eigen::VectorXd* gradient) const
     {
+        return distance(world, q, gradient, true, std::numeric_limits<double>::infinity());
+    }
+
+    double UrdfRobot::obstacleClearance(const CollisionWorld& world,
+                                        const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::VectorXd* gradient,
+                                        double cap) const
+    {
+        return distance(world, q, gradient, false, cap);
+    }
+
+    bool UrdfRobot::checksSelfCollision() const
+    {
+        return !model_->selfPairs.empty();
+    }
+
+    double UrdfRobot::distance(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q,
+                               Eigen::VectorXd* gradient, bool withSelf, double cap) const
+    {
         checkConfiguration(q);
         const Model& m = *model_;
         const std::vector<Eigen::Isometry3d>& poses = m.forwardInThread(q);
         if (isSphereModel() && world.primitives())
-            return m.sphereClearance(*world.primitives(), poses, gradient);
+            return m.sphereClearance(*world.primitives(), poses, gradient, withSelf, cap);
         auto objects = m.place(poses);
         const fcl::DistanceRequestd request(gradient != nullptr);
         Closest closest = m.closestObstacle(world, objects, request);
-        for (const auto& p : m.selfPairs)
+        static const std::vector<SelfPair> kNone;
+        for (const auto& p : withSelf ? m.selfPairs : kNone)
             if (const Closest c = m.pairDistance(objects, p, request); c.distance < closest.distance)
                 closest = c;
         if (gradient)

@@ -117,15 +117,17 @@ namespace ompl_hnt
 
     double UrdfRobot::Model::sphereClearance(const PrimitiveDistance& world,
                                              const std::vector<Eigen::Isometry3d>& poses,
-                                             Eigen::VectorXd* gradient) const
+                                             Eigen::VectorXd* gradient, bool withSelf, double cap) const
     {
         CentreBuffer buffer(spheres.size());
         Eigen::Vector3d* centres = buffer.data();
         placeSpheres(poses, centres);
         Closest closest;
+        closest.distance = cap;
         // Links against links: half the gap (both move). First: in most arms their gaps are small, so the
         // bounding balls cull most obstacle spheres after them.
-        for (const SelfPair& p : selfPairs)
+        static const std::vector<SelfPair> kNone;
+        for (const SelfPair& p : withSelf ? selfPairs : kNone)
         {
             const int a = p.a, b = p.b;
             if (apart((poses[a].translation() - poses[b].translation()).squaredNorm(),

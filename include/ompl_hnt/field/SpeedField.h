@@ -11,7 +11,10 @@
 namespace ompl_hnt
 {
     /** \brief The target speed S*(q) = clip(d(q) / d_max, d_min / d_max, 1) of the H-NTFields method, where
-        d is the robot's clearance, and its gradient (1/d_max) grad d between the clips (0 outside).
+        d is the robot's distance to the obstacles (Scene::obstacleClearance(): an arm's own links left out,
+        as the method defines it; links that always pass close to each other would hold it at d_min), and
+        its gradient (1/d_max) grad d between the clips (0 outside). Free means clearance() > 0, self-
+        collision included.
 
         Defaults, relative to the scene's longest side L (the isotropic normalisation scale):
         d_max = 0.05 L and d_min = d_max / 10, the middle of the range prior work uses in normalised units

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 namespace ompl_hnt
@@ -27,6 +28,20 @@ namespace ompl_hnt
         virtual double clearance(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q,
                                  Eigen::VectorXd* gradient = nullptr) const = 0;
 
+        /** \brief Distance from the robot at \e q to the nearest obstacle, its own links left out: the d_obs
+            of the speed field (links that always pass close to each other would slow the robot
+            everywhere). Exact below \e cap, some value >= cap above it (a robot may stop looking there);
+            \e gradient as for clearance(). The default: clearance(), for robots without self-collision. */
+        virtual double obstacleClearance(const CollisionWorld& world,
+                                         const Eigen::Ref<const Eigen::VectorXd>& q,
+                                         Eigen::VectorXd* gradient = nullptr,
+                                         double cap = std::numeric_limits<double>::infinity()) const
+        {
+            (void)cap;
+            return clearance(world, q, gradient);
+        }
+        /** \brief Whether clearance() also counts the robot's own links, so obstacleClearance() differs. */
+        virtual bool checksSelfCollision() const { return false; }
         /** \brief Whether clearance(world, q) > 0, answered without distances where a robot can (it may stop
             at the first contact). */
         virtual bool isFree(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q) const

@@ -43,7 +43,8 @@ namespace ompl_hnt
 
         Clearance is the smallest distance between a link and an obstacle, or half the smallest distance
         between two links that can move relative to each other (both move, so half keeps freeRadius()
-        valid), skipping parent/child links and the SRDF's disabled pairs. Its gradient maps the nearest
+        valid), skipping parent/child links and the SRDF's disabled pairs; obstacleClearance(), what the speed
+        field reads, leaves the link pairs out. Its gradient maps the nearest
         points' separation direction through the link Jacobians. freeRadius(c) = c / L, with L a Lipschitz
         bound of link-point motion per unit of joint motion: no point of any link moves more than L |dq|;
         freeStep() bounds each joint's share instead, so a motion of the wrist steps farther than one of the
@@ -77,6 +78,12 @@ namespace ompl_hnt
         std::string description() const override;
         double clearance(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q,
                          Eigen::VectorXd* gradient = nullptr) const override;
+        /** \brief The smallest distance between a link and an obstacle (self-collision pairs left out). */
+        double obstacleClearance(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                 Eigen::VectorXd* gradient = nullptr,
+                                 double cap = std::numeric_limits<double>::infinity()) const override;
+        /** \brief Whether any link pair is checked for self-collision. */
+        bool checksSelfCollision() const override;
         /** \brief For a sphere model: overlap tests that stop at the first contact. */
         bool isFree(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q) const override;
         double freeRadius(double clearance) const override { return clearance / lipschitz_; }
@@ -138,6 +145,9 @@ namespace ompl_hnt
       private:
         /** \brief Throws ArgumentError unless q has dimension() values. */
         void checkConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+        /** \brief clearance(), with the self-collision pairs only when \e withSelf, exact below \e cap. */
+        double distance(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q,
+                        Eigen::VectorXd* gradient, bool withSelf, double cap) const;
 
         struct Model;
         std::unique_ptr<Model> model_;

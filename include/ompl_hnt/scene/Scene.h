@@ -44,6 +44,15 @@ namespace ompl_hnt
             return robot_->clearance(*world_, q, gradient);
         }
 
+        /** \brief The robot's distance to the obstacles at q, its own links left out (see
+            Robot::obstacleClearance): what the speed field reads. */
+        double obstacleClearance(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                 Eigen::VectorXd* gradient = nullptr,
+                                 double cap = std::numeric_limits<double>::infinity()) const
+        {
+            return robot_->obstacleClearance(*world_, q, gradient, cap);
+        }
+
         /** \brief Inside the bounds, finite, and clearance > 0. */
         bool isValid(const Eigen::Ref<const Eigen::VectorXd>& q) const;
 
