@@ -29,6 +29,27 @@ mkdir -p "$logs"
 cache=$bin/arm-models
 mkdir -p "$results" "$cache"
 train_args="--nodes 1000 --pairs 10000 --epochs $epochs"
+# The informed planners PLANNERS (comma-separated) on the first $informed queries into OUT.json, one process.
+# OMPL 1.5.2's AIT* can fail an assertion of its own forward search and abort (table_pick, both arms, travel
+# time), so BIT* and AIT* run apart and such a run is repeated; after three aborts the AIT* rows are left out
+# ("aborted" in the informed JSON names them).
+informed_run() {
+  local out=$1 planners=$2 try
+  for try in 1 2 3; do
+    "$bin/ompl-hnt" bench "$scene" "${robot_args[@]}" --model "$model" "${requests[@]}" --skip-invalid-requests \
+      --queries "$informed" --objective time --planners "$planners" --time-limit 1 --batched none --json \
+      > "$out.json.tmp" 2> "$out.err" && break
+    grep -q "AITstar.cpp.*Assertion" "$out.err" || { cat "$out.err" >&2; exit 1; }
+    echo "workcell.sh: $robot $family: $(grep -o "AITstar.cpp.*Assertion.*failed" "$out.err") (try $try of 3)" >&2
+    if [ "$try" = 3 ]; then
+      echo "workcell.sh: $robot $family: $planners left out of the informed table" >&2
+      printf '{"planners": {}, "aborted": "%s"}\n' "$planners" > "$out.json.tmp"
+    fi
+  done
+  rm -f "$out.err"
+  mv "$out.json.tmp" "$out.json"
+}
+
 for family in "${families[@]}"; do
   problems=$(problems_of "$family")
   out=$results/workcell_$family
@@ -56,9 +77,17 @@ for family in "${families[@]}"; do
   mv "$out.json.tmp" "$out.json"
   rm -f "$out.err"
   echo "== $robot $family: informed planners, $informed queries, travel time" >&2
-  "$bin/ompl-hnt" bench "$scene" "${robot_args[@]}" --model "$model" "${requests[@]}" --skip-invalid-requests \
-    --queries "$informed" --objective time --planners BITstar,BITstar-learned,AITstar,AITstar-learned \
-    --time-limit 1 --batched none --json > "$out.informed.json.tmp"
-  mv "$out.informed.json.tmp" "$out.informed.json"
+  informed_run "$out.informed-bit" BITstar,BITstar-learned
+  informed_run "$out.informed-ait" AITstar,AITstar-learned
+  python3 - "$out.informed-bit.json" "$out.informed-ait.json" "$out.informed.json" <<'PY'
+import json, os, sys
+bit, ait = (json.load(open(p)) for p in sys.argv[1:3])
+bit["planners"].update(ait["planners"])
+if "aborted" in ait:
+    bit["aborted"] = ait["aborted"]
+json.dump(bit, open(sys.argv[3] + ".tmp", "w"), indent=1)
+os.replace(sys.argv[3] + ".tmp", sys.argv[3])
+PY
+  rm -f "$out.informed-bit.json" "$out.informed-ait.json"
 done
 python3 benchmarks/workcell_summary.py "$results" "$name" "benchmarks/workcell.sh $robot $queries $epochs" "$limit"

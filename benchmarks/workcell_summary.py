@@ -58,6 +58,9 @@ def main(folder, name, command, limit):
                 informed.append(f"| {family} | {inf['queries']} | {planner} | {100 * p['success_rate']:.0f} % | "
                                 f"{ms(p.get('first_solution_median_s'))} | {ratio} | "
                                 + ("–" if cost is None else f"{cost:.2f}") + " |")
+            for planner in inf.get("aborted", "").split(",") if inf.get("aborted") else []:
+                informed.append(f"| {family} | {inf['queries']} | {planner} | aborted three times (an assertion of "
+                                "OMPL 1.5.2's AIT*) | – | – | – |")
         summary["workcells"][family] = entry
     json.dump(summary, open(os.path.join(folder, "workcell.json.tmp"), "w"), indent=1)
     os.replace(os.path.join(folder, "workcell.json.tmp"), os.path.join(folder, "workcell.json"))
