@@ -84,7 +84,7 @@ namespace ompl_hnt
         {
             if (!(pairDistance(defaultObjects, p, request).distance > 0))
                 continue;
-            SelfPair moving{p.a, p.b, {}};
+            SelfPair moving{p.a, p.b, {}, {}};
             for (const auto& g : p.geometries)
                 if (changes(p, g))
                     moving.geometries.push_back(g);
@@ -110,7 +110,7 @@ namespace ompl_hnt
                     if (A.geometry.empty() || B.geometry.empty() || A.movedBy == B.movedBy || B.parent == a ||
                         skip.count(std::minmax(A.name, B.name)))
                         continue;
-                    SelfPair p{a, b, {}};
+                    SelfPair p{a, b, {}, {}};
                     for (int ga = 0; ga < static_cast<int>(A.geometry.size()); ++ga)
                         for (int gb = 0; gb < static_cast<int>(B.geometry.size()); ++gb)
                             p.geometries.emplace_back(ga, gb);

@@ -25,7 +25,8 @@ namespace ompl_hnt
         orders its search by costToGo(); AIT* builds its heuristic from motionCostHeuristic() alone, so it
         plans as with the Euclidean heuristic. A field in the edge heuristics would cost a network call and a
         motion's cost integral for every candidate edge (for an arm a clearance query per step): measured in
-        docs/RESULTS.md, "Workcells". */
+        docs/RESULTS.md, "Workcells". OMPL 1.5.2's AIT* can fail an assertion of its own forward search under
+        this objective and abort (an arm workcell, there); BIT* does not. */
     class TravelTimeObjective : public ompl::base::StateCostIntegralObjective
     {
       public:
