@@ -18,4 +18,11 @@ problems_of() {
   printf '%s' "$dir"
 }
 
+# The MotionBenchMaker families of the workcell scripts, and workcell_model FAMILY TRAIN_ARGS: the cached field
+# of one family for those training arguments.
+workcell_families=(box bookshelf_small bookshelf_thin table_pick table_under_pick)
+workcell_model() {
+  printf '%s/arm-models/%s_%s-%s.hnt' "$bin" "$robot" "$1" "$(printf '%s' "$2" | sha1sum | cut -c1-8)"
+}
+
 source "$(dirname "${BASH_SOURCE[0]}")/train_cached.sh"

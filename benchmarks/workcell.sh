@@ -17,12 +17,12 @@ set -euo pipefail
 robot=${1:-ur5} queries=${2:-100} epochs=${3:-20}
 shift $(($# < 3 ? $# : 3))
 families=("$@")
-[ ${#families[@]} -gt 0 ] || families=(box bookshelf_small bookshelf_thin table_pick table_under_pick)
 bin=${OMPL_HNT_BUILD:-build}
 data=${OMPL_HNT_DATA:-../shared/data}/vamp_mbm/$robot
 limit=${WORKCELL_TIME_LIMIT:-5}
 informed=${INFORMED_QUERIES:-20}
 source "$(dirname "$0")/arm_robots.sh"
+[ ${#families[@]} -gt 0 ] || families=("${workcell_families[@]}")
 results=${WORKCELL_OUT:-benchmarks/results/workcell/$robot}
 logs=$bin/workcell-runs/$robot  # OMPL's logs (for ompl_benchmark_statistics) stay in the build folder
 mkdir -p "$logs"
@@ -55,7 +55,7 @@ for family in "${families[@]}"; do
   out=$results/workcell_$family
   [ -f "$out.json" ] && [ -f "$out.informed.json" ] && continue
   scene=$problems/scene0001.yaml
-  model=$cache/${robot}_${family}-$(printf '%s' "$train_args" | sha1sum | cut -c1-8).hnt
+  model=$(workcell_model "$family" "$train_args")
   [ -f "$model" ] || echo "== $robot $family: train on scene 1" >&2
   # shellcheck disable=SC2086
   train_cached "$model" "$scene" $train_args

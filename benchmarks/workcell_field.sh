@@ -13,17 +13,17 @@ set -euo pipefail
 robot=${1:-ur5} queries=${2:-100}
 shift $(($# < 2 ? $# : 2))
 families=("$@")
-[ ${#families[@]} -gt 0 ] || families=(box bookshelf_small bookshelf_thin table_pick table_under_pick)
 bin=${OMPL_HNT_BUILD:-build}
 data=${OMPL_HNT_DATA:-../shared/data}/vamp_mbm/$robot
 limit=${WORKCELL_TIME_LIMIT:-5}
 source "$(dirname "$0")/arm_robots.sh"
+[ ${#families[@]} -gt 0 ] || families=("${workcell_families[@]}")
 results=${WORKCELL_OUT:-benchmarks/results/workcell/$robot}
 train_args=${WORKCELL_TRAIN_ARGS:-"--nodes 1000 --pairs 10000 --epochs 20"}
 mkdir -p "$results" "$bin/arm-models"
 for family in "${families[@]}"; do
   problems=$(problems_of "$family")
-  model=$bin/arm-models/${robot}_${family}-$(printf '%s' "$train_args" | sha1sum | cut -c1-8).hnt
+  model=$(workcell_model "$family" "$train_args")
   [ -f "$model" ] || echo "== $robot $family: train on scene 1 ($train_args)" >&2
   # shellcheck disable=SC2086
   train_cached "$model" "$problems/scene0001.yaml" $train_args
