@@ -1,22 +1,10 @@
 #include "geometry/PrimitiveDistance.h"
 
-#include "geometry/FclGeometry.h"
-
 #include <algorithm>
 #include <cmath>
 
 namespace ompl_hnt
 {
-    namespace
-    {
-        std::shared_ptr<const fcl::CollisionObjectd> placedMesh(const Obstacle& o)
-        {
-            auto object = std::make_shared<fcl::CollisionObjectd>(makeFclGeometry(3, o), fclPose(3, o));
-            object->computeAABB();
-            return object;
-        }
-    }  // namespace
-
     std::unique_ptr<const PrimitiveDistance> PrimitiveDistance::of(int dimension,
                                                                    const std::vector<Obstacle>& obstacles)
     {
@@ -43,9 +31,9 @@ namespace ompl_hnt
                     s.half = Eigen::Vector3d(o.radius, o.radius, 0.5 * o.height);
                     break;
                 case Obstacle::Type::Mesh:
-                    s.mesh = placedMesh(o);
-                    s.center = 0.5 * (s.mesh->getAABB().min_ + s.mesh->getAABB().max_);
-                    s.half = 0.5 * (s.mesh->getAABB().max_ - s.mesh->getAABB().min_);
+                    s.mesh = std::make_shared<const TriangleBvh>(*o.mesh);
+                    s.center = s.mesh->box().center();
+                    s.half = 0.5 * s.mesh->box().sizes();
                     s.toLocal.setIdentity();
                     break;
             }
@@ -62,32 +50,30 @@ namespace ompl_hnt
         if (away.squaredNorm() > (s.bound + r) * (s.bound + r))  // outside the shape's bounding ball
             return false;
         Eigen::Vector3d nearest;
-        return ballDistance(i, p, r, nearest) <= 0;
+        if (s.mesh)  // a search bounded just above r finds a triangle exactly when one is within r
+            return s.mesh->distance(p, nearest, std::nextafter(r, 2 * r + 1)) <= r;
+        return distance(i, p, nearest) <= r;
     }
 
     double PrimitiveDistance::ballDistance(std::size_t i, const Eigen::Vector3d& p, double r,
-                                           Eigen::Vector3d& nearest) const
+                                           Eigen::Vector3d& nearest, double below) const
     {
         const Shape& s = shapes_[i];
-        return s.mesh ? meshDistance(s, p, r, nearest) : distance(i, p, nearest) - r;
+        return s.mesh ? meshDistance(s, p, r, nearest, below) : distance(i, p, nearest) - r;
     }
 
     double PrimitiveDistance::meshDistance(const Shape& s, const Eigen::Vector3d& p, double r,
-                                           Eigen::Vector3d& nearest) const
+                                           Eigen::Vector3d& nearest, double below) const
     {
-        const fcl::CollisionObjectd ball(std::make_shared<fcl::Sphered>(r),
-                                         fcl::Transform3d(Eigen::Translation3d(p)));
-        // FCL's distance between a shape and a mesh it penetrates is not defined: collide first.
-        fcl::CollisionResultd contact;
-        if (fcl::collide(&ball, s.mesh.get(), fcl::CollisionRequestd(), contact) > 0)
+        const double d = s.mesh->distance(p, nearest, below + r);
+        if (d >= below + r)
+            return below;
+        if (d <= r)  // the ball crosses the surface
         {
             nearest = p;
             return 0.0;
         }
-        fcl::DistanceResultd result;
-        fcl::distance(&ball, s.mesh.get(), fcl::DistanceRequestd(true), result);
-        nearest = result.nearest_points[1];
-        return result.min_distance;
+        return d - r;
     }
 
     double PrimitiveDistance::distance(std::size_t i, const Eigen::Vector3d& p,

@@ -102,7 +102,7 @@ namespace ompl_hnt
                     if (apart((c - shape.center).squaredNorm(), r + shape.bound, closest.distance))
                         continue;
                     Eigen::Vector3d nearest;
-                    const double d = world.ballDistance(k, c, r, nearest);
+                    const double d = world.ballDistance(k, c, r, nearest, closest.distance);
                     if (d < closest.distance)
                     {
                         const Eigen::Vector3d toward = nearest - c;

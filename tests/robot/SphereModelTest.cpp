@@ -1,7 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <random>
+
+#include <Eigen/Geometry>
 
 #include "TestUtil.h"
 #include "ompl_hnt/robot/UrdfRobot.h"
@@ -150,6 +154,132 @@ namespace ompl_hnt
             EXPECT_LE((ga - gb).norm(), 1e-6 * std::max(1.0, gb.norm())) << "configuration " << i;
         }
         EXPECT_EQ(compared, 200);
+    }
+
+    namespace
+    {
+        /** Distance from \e p to triangle abc: to its plane where p projects inside it, else to its nearest
+            edge. */
+        double triangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                const Eigen::Vector3d& c)
+        {
+            const auto toSegment = [&p](const Eigen::Vector3d& u, const Eigen::Vector3d& v)
+            {
+                const double t =
+                    std::clamp((p - u).dot(v - u) / std::max((v - u).squaredNorm(), 1e-300), 0.0, 1.0);
+                return (u + t * (v - u) - p).norm();
+            };
+            const Eigen::Vector3d n = (b - a).cross(c - a);
+            if (n.squaredNorm() > 0)
+            {
+                const Eigen::Vector3d projected = p - n * ((p - a).dot(n) / n.squaredNorm());
+                const bool inside = (b - a).cross(projected - a).dot(n) >= 0 &&
+                                    (c - b).cross(projected - b).dot(n) >= 0 &&
+                                    (a - c).cross(projected - c).dot(n) >= 0;
+                if (inside)
+                    return (projected - p).norm();
+            }
+            return std::min({toSegment(a, b), toSegment(b, c), toSegment(c, a)});
+        }
+
+        /** Distance from \e p to obstacle \e o (0 inside a solid; a mesh, triangle by triangle). */
+        double obstacleDistance(const Eigen::Vector3d& p, const Obstacle& o)
+        {
+            const Eigen::Vector3d local = o.rotation.transpose() * (p - o.center);
+            switch (o.type)
+            {
+                case Obstacle::Type::Box:
+                    return (local.cwiseAbs() - 0.5 * o.size).cwiseMax(0.0).norm();
+                case Obstacle::Type::Sphere:
+                    return std::max(local.norm() - o.radius, 0.0);
+                case Obstacle::Type::Cylinder:
+                    return Eigen::Vector2d(std::max(local.head<2>().norm() - o.radius, 0.0),
+                                           std::max(std::abs(local.z()) - 0.5 * o.height, 0.0))
+                        .norm();
+                case Obstacle::Type::Mesh:
+                    break;
+            }
+            double best = std::numeric_limits<double>::infinity();
+            for (const auto& t : o.mesh->triangles)
+                best = std::min(best, triangleDistance(p, o.mesh->vertices[t[0]], o.mesh->vertices[t[1]],
+                                                       o.mesh->vertices[t[2]]));
+            return best;
+        }
+
+        /** The distance from the robot's spheres at \e q to the world's obstacles, one by one. */
+        double bruteForceDistance(const UrdfRobot& robot, const CollisionWorld& world,
+                                  const Eigen::VectorXd& q)
+        {
+            double best = std::numeric_limits<double>::infinity();
+            for (const auto& link : robot.posedLinks(q))
+                for (const auto& [centre, radius] : link.spheres)
+                    for (const Obstacle& o : world.obstacles())
+                        best = std::min(best, obstacleDistance(centre, o) - radius);
+            return std::max(best, 0.0);
+        }
+
+        /** Whether a sphere of the robot at \e q comes within \e gap of a mesh's bounding box. */
+        bool nearAMesh(const UrdfRobot& robot, const CollisionWorld& world, const Eigen::VectorXd& q,
+                       double gap)
+        {
+            for (const Obstacle& o : world.obstacles())
+            {
+                if (!o.mesh)
+                    continue;
+                Eigen::AlignedBox3d box;
+                for (const Eigen::Vector3d& v : o.mesh->vertices)
+                    box.extend(v);
+                for (const auto& link : robot.posedLinks(q))
+                    for (const auto& [centre, radius] : link.spheres)
+                        if (box.exteriorDistance(centre) < radius + gap)
+                            return true;
+            }
+            return false;
+        }
+    }  // namespace
+
+    // Near the house's meshes FCL's sphere-to-mesh distance left its result unset (distances of 1e-320 where
+    // the nearest triangle was 0.1 m away) and gave the sphere's nearest point in the sphere's own frame (the
+    // gradient wrong); the sphere model now searches the triangles itself.
+    TEST(SphereModel, NearMeshesTheObstacleDistanceIsTheTrianglesAndItsGradientIsExact)
+    {
+        const std::string spot = kShared + "/vamp_mbm/spotarm/spotarm_spherized.urdf";
+        const std::string house = kShared + "/turtlebot3_house/turtlebot3_house/model.sdf";
+        if (!std::filesystem::exists(spot) || !std::filesystem::exists(house))
+            GTEST_SKIP() << "no Spot or house in " << kShared;
+        const Robots robot = robots(spot, OMPL_HNT_ROBOTS_DIR "/spotarm_mobile.srdf");
+        const auto scene = loadArmScene(robot.fast, house);
+        ASSERT_TRUE(robot.fast->isSphereModel());
+        const double cap = 0.05;
+        std::mt19937_64 random(1);
+        const Bounds& bounds = scene->bounds();
+        int near = 0;
+        for (int i = 0; i < 3000; ++i)
+        {
+            Eigen::VectorXd q(bounds.dimension());
+            for (Eigen::Index k = 0; k < q.size(); ++k)
+                q[k] = std::uniform_real_distribution<double>(bounds.lo()[k], bounds.hi()[k])(random);
+            if (!scene->isValid(q))
+                continue;
+            Eigen::VectorXd gradient;
+            const double d = scene->obstacleClearance(q, &gradient, cap);
+            if (d >= cap || !nearAMesh(*robot.fast, scene->world(), q, cap))
+                continue;
+            ++near;
+            EXPECT_NEAR(d, std::min(bruteForceDistance(*robot.fast, scene->world(), q), cap), 1e-9)
+                << "configuration " << i;
+            for (Eigen::Index k = 0; k < q.size(); ++k)
+            {
+                Eigen::VectorXd up = q, down = q;
+                up[k] += 1e-6;
+                down[k] -= 1e-6;
+                const double slope = (scene->obstacleClearance(up, nullptr, cap) -
+                                      scene->obstacleClearance(down, nullptr, cap)) /
+                                     2e-6;
+                EXPECT_NEAR(gradient[k], slope, 1e-5) << "configuration " << i << ", joint " << k;
+            }
+        }
+        EXPECT_GE(near, 10);
     }
 
     TEST(SphereModel, ASphereModelWithABoxLeftInItFallsBackToFclAndSaysSoOnce)
