@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# What the trained field adds in an arm workcell: pure-field mpc and guided HNTFields on workcell.sh's field
-# (trained here unless cached; workcell.sh's training is 100 steps, as many as the control's) and on the untrained
-# control (the same roadmap, the network trained for 100 steps), in one `ompl-hnt bench` process per workcell,
-# over workcell.sh's queries (the family's requests free in problem 1's scene, topped up with random free pairs),
-# the exact motion check.
+# What the trained field adds in an arm workcell: guided, field-first and pure-field mpc HNTFields on
+# workcell.sh's field (trained here unless cached; workcell.sh's training is 100 steps, as many as the
+# control's) and on the untrained control (the same roadmap, the network trained for 100 steps), in one
+# `ompl-hnt bench` process per workcell, over workcell.sh's queries (the family's requests free in problem 1's
+# scene, topped up with random free pairs), the exact motion check.
 # Per workcell the bench JSON and a table go to benchmarks/results/workcell/ROBOT/NAME_FAMILY.{json,md}.
 # WORKCELL_TRAIN_ARGS (workcell.sh's "--nodes 1000 --pairs 10000 --epochs 20") trains another field, cached as
 # workcell.sh caches its own; WORKCELL_FIELD_NAME (field) is NAME.
@@ -33,7 +33,8 @@ for family in "${families[@]}"; do
   echo "== $robot $family: trained and untrained field, $queries queries" >&2
   "$bin/ompl-hnt" bench "$problems/scene0001.yaml" "${robot_args[@]}" --model "$model" "${requests[@]}" \
     --skip-invalid-requests --queries "$queries" --time-limit "$limit" --batched none --json \
-    --planners HNTFields,HNTFields@untrained,HNTFields-mpc,HNTFields-mpc@untrained > "$out.json.tmp"
+    --planners HNTFields,HNTFields@untrained,HNTFields-field,HNTFields-field@untrained,HNTFields-mpc,HNTFields-mpc@untrained \
+    > "$out.json.tmp"
   mv "$out.json.tmp" "$out.json"
   python3 benchmarks/bench_table.py "$out.json" "$model.train.json" "$name, $family workcell: the trained field and the untrained control" \
     "WORKCELL_TIME_LIMIT=$limit${WORKCELL_TRAIN_ARGS:+ WORKCELL_TRAIN_ARGS='$train_args' WORKCELL_FIELD_NAME=${WORKCELL_FIELD_NAME:-field}} benchmarks/workcell_field.sh $robot $queries $family" > "$out.md.tmp"
