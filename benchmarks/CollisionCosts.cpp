@@ -1,8 +1,10 @@
 // What one collision query of an arm costs, FCL against the sphere model's closed forms, side by side in one
 // process on the same configurations: a validity check (FCL's path answers it with a clearance), a clearance
-// (what the exact motion check needs), a clearance with its gradient (training), and a certified 0.1 rad
-// motion that starts near an obstacle (the exact motion validator's sphere tracing). VAMP's spherized UR5 and
-// Panda in MotionBenchMaker's box scene.
+// (what the exact motion check needs), a clearance with its gradient, the obstacle distance up to d_max (what
+// the speed field asks, for roadmap edges and training pairs), and a certified 0.1 rad motion that starts
+// near an obstacle (the exact motion validator's sphere tracing). VAMP's spherized UR5 and Panda in
+// MotionBenchMaker's box scene, and Spot with its arm on a planar base among the TurtleBot3 house's boxes and
+// meshes.
 // Usage: ompl_hnt_collision_costs SHARED_DATA [--out PREFIX]   (writes PREFIX.json and PREFIX.md)
 #include <chrono>
 #include <cstdio>
@@ -71,7 +73,7 @@ namespace
     }
 
     nlohmann::json measure(const std::string& name, const std::string& urdf, const std::string& srdf,
-                           const std::string& obstacles)
+                           const std::string& sceneName, const std::string& obstacles)
     {
         UrdfRobotOptions o;
         o.urdf = urdf;
@@ -81,21 +83,22 @@ namespace
         o.sphereModel = false;
         const auto fcl = std::make_shared<const UrdfRobot>(o);
         const auto fastScene = loadArmScene(fast, obstacles), fclScene = loadArmScene(fcl, obstacles);
-        const Workload w = workload(*fclScene, fast->jointBounds());
-        nlohmann::json out{{"robot", name},
-                           {"configurations", kConfigurations},
-                           {"motions", kMotions},
-                           {"motion_rad", kMotion},
-                           {"sphere_model", fast->isSphereModel()}};
-        // Where the default speed field is not flat: the free configurations whose clearance exceeds d_min.
+        const Workload w = workload(*fclScene, fastScene->bounds());
+        nlohmann::json out{
+            {"robot", name},       {"scene", sceneName},    {"configurations", kConfigurations},
+            {"motions", kMotions}, {"motion_rad", kMotion}, {"sphere_model", fast->isSphereModel()}};
+        // Where the default speed field is not flat: the free configurations whose obstacle distance exceeds
+        // d_min.
         const SpeedField speed(fastScene);
         std::size_t free = 0, aboveMin = 0, atMax = 0;
         for (const auto& q : w.configurations)
         {
-            const double c = fastScene->clearance(q);
-            free += c > 0;
-            aboveMin += c > speed.dMin();
-            atMax += c >= speed.dMax();
+            if (!fastScene->isValid(q))
+                continue;
+            const double d = fastScene->obstacleClearance(q, nullptr, speed.dMax());
+            ++free;
+            aboveMin += d > speed.dMin();
+            atMax += d >= speed.dMax();
         }
         out["free_configurations"] = free;
         out["free_above_d_min"] = aboveMin;
@@ -111,6 +114,10 @@ namespace
             out[label]["clearance_gradient_us"] =
                 1e6 *
                 perCall(kConfigurations, [&](int i) { sink += scene->clearance(w.configurations[i], &g); });
+            // What the speed field asks: the distance to the obstacles alone, with its gradient, up to d_max.
+            out[label]["obstacle_distance_us"] =
+                1e6 * perCall(kConfigurations, [&](int i)
+                              { sink += scene->obstacleClearance(w.configurations[i], &g, speed.dMax()); });
             out[label]["motion_us"] =
                 1e6 * perCall(kMotions,
                               [&](int i)
@@ -119,7 +126,8 @@ namespace
                                   sink += scene->segmentValidFraction(a, b, scene->segmentTolerance());
                               });
         }
-        for (const char* cost : {"valid_us", "clearance_us", "clearance_gradient_us", "motion_us"})
+        for (const char* cost :
+             {"valid_us", "clearance_us", "clearance_gradient_us", "obstacle_distance_us", "motion_us"})
             out["speedup"][cost] = out["fcl"][cost].get<double>() / out["spheres"][cost].get<double>();
         out["checksum"] = sink;  // keeps the calls from being optimised away
         return out;
@@ -140,39 +148,47 @@ int main(int argc, char** argv)
     {
         nlohmann::json results = nlohmann::json::array();
         results.push_back(measure("UR5 (VAMP spherized)", shared + "/vamp_mbm/ur5/ur5_spherized.urdf",
-                                  OMPL_HNT_ROBOTS_DIR "/ur5_spherized.srdf", box));
+                                  OMPL_HNT_ROBOTS_DIR "/ur5_spherized.srdf", "box (UR5 problem 1)", box));
         results.push_back(measure("Panda (VAMP spherized)", shared + "/vamp_mbm/panda/panda_spherized.urdf",
-                                  shared + "/vamp_mbm/panda/panda.srdf", box));
-        const nlohmann::json doc{{"benchmark", "collision costs"}, {"scene", box}, {"robots", results}};
+                                  shared + "/vamp_mbm/panda/panda.srdf", "box (UR5 problem 1)", box));
+        results.push_back(measure(
+            "Spot with its arm on a planar base (VAMP spherized)",
+            shared + "/vamp_mbm/spotarm/spotarm_spherized.urdf", OMPL_HNT_ROBOTS_DIR "/spotarm_mobile.srdf",
+            "TurtleBot3 house (boxes, 4 meshes)", shared + "/turtlebot3_house/turtlebot3_house/model.sdf"));
+        const nlohmann::json doc{{"benchmark", "collision costs"}, {"robots", results}};
         writeStreamAtomically(prefix + ".json", [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
         std::ostringstream md;
         md << "# Collision costs: FCL against the sphere model, one core\n\n"
-           << "MotionBenchMaker box scene (UR5 problem 1), " << kConfigurations << " uniform configurations, "
-           << kMotions << " certified motions of " << kMotion
-           << " rad from within 5 cm of contact. Microseconds per call.\n\n"
-           << "| robot | path | valid? | clearance | with gradient | 0.1 rad motion "
-              "|\n|---|---|---:|---:|---:|---:|\n";
+           << kConfigurations << " uniform configurations, " << kMotions << " certified motions of "
+           << kMotion
+           << " rad from within 5 cm of contact. Microseconds per call; the obstacle distance is the speed "
+              "field's query (obstacles alone, with the gradient, up to d_max).\n\n"
+           << "| robot | scene | path | valid? | clearance | with gradient | obstacle distance | 0.1 rad "
+              "motion "
+              "|\n|---|---|---|---:|---:|---:|---:|---:|\n";
         char line[256];
         for (const auto& r : results)
         {
             for (const char* path : {"fcl", "spheres"})
             {
-                std::snprintf(line, sizeof line, "| %s | %s | %.2f | %.2f | %.2f | %.1f |\n",
-                              r["robot"].get<std::string>().c_str(), path, r[path]["valid_us"].get<double>(),
-                              r[path]["clearance_us"].get<double>(),
+                std::snprintf(line, sizeof line, "| %s | %s | %s | %.2f | %.2f | %.2f | %.2f | %.1f |\n",
+                              r["robot"].get<std::string>().c_str(), r["scene"].get<std::string>().c_str(),
+                              path, r[path]["valid_us"].get<double>(), r[path]["clearance_us"].get<double>(),
                               r[path]["clearance_gradient_us"].get<double>(),
+                              r[path]["obstacle_distance_us"].get<double>(),
                               r[path]["motion_us"].get<double>());
                 md << line;
             }
-            std::snprintf(line, sizeof line, "| %s | speed-up | %.1f x | %.1f x | %.1f x | %.1f x |\n",
-                          r["robot"].get<std::string>().c_str(), r["speedup"]["valid_us"].get<double>(),
-                          r["speedup"]["clearance_us"].get<double>(),
-                          r["speedup"]["clearance_gradient_us"].get<double>(),
-                          r["speedup"]["motion_us"].get<double>());
+            std::snprintf(
+                line, sizeof line, "| %s | %s | speed-up | %.1f x | %.1f x | %.1f x | %.1f x | %.1f x |\n",
+                r["robot"].get<std::string>().c_str(), r["scene"].get<std::string>().c_str(),
+                r["speedup"]["valid_us"].get<double>(), r["speedup"]["clearance_us"].get<double>(),
+                r["speedup"]["clearance_gradient_us"].get<double>(),
+                r["speedup"]["obstacle_distance_us"].get<double>(), r["speedup"]["motion_us"].get<double>());
             md << line;
         }
-        md << "\nThe default speed field (d_min = 0.005, d_max = 0.05 of the longest joint range): free "
-              "configurations with clearance above d_min, and at d_max:\n\n";
+        md << "\nThe default speed field (d_min = 0.005, d_max = 0.05 of the space's longest side): free "
+              "configurations whose obstacle distance is above d_min, and at d_max:\n\n";
         for (const auto& r : results)
             md << "- " << r["robot"].get<std::string>() << ": " << r["free_above_d_min"].get<std::size_t>()
                << " and " << r["free_at_d_max"].get<std::size_t>() << " of "
