@@ -255,6 +255,7 @@ namespace ompl_hnt::cli
                 {"stop_reason", r.stopReason},
                 {"rollbacks", r.rollbacks},
                 {"roadmap_nodes", trained.roadmap->size()},
+                {"roadmap_components", trained.roadmap->componentCount()},
                 {"motion_check", trained.roadmap->field().scene().motionCheck().name()},
                 {"roadmap_time_s", trained.roadmap->stats().seconds},
                 {"pairs_time_s", trained.pairSeconds},

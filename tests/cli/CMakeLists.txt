@@ -70,6 +70,11 @@ add_exit_test(cli_roadmap_zero_nodes 2 ${CLI} roadmap ${DATA}/empty10.json --nod
 add_exit_test(cli_roadmap_no_free_space 2 ${CLI} roadmap ${DATA}/solid.json)
 add_exit_test(cli_roadmap_bad_bridge_detour 2 ${CLI} roadmap ${DATA}/empty10.json --bridge-detour 0.5)
 set(TRAIN_ARGS "gen:rooms2d?rows=2&cols=2&seed=1" --pairs 2000 --nodes 2000 --epochs 2 --batch 500 --width 8 --blocks 1)
+# A roadmap split at its budget is said (the field learns nothing between its components).
+add_test(NAME cli_train_warns_of_a_split_roadmap COMMAND ${CLI} train "gen:rooms2d?rows=3&cols=3&seed=1" --nodes 20
+  --pairs 200 --epochs 1 --batch 100 --width 8 --blocks 1 --out ${CMAKE_CURRENT_BINARY_DIR}/split.hnt --json)
+set_tests_properties(cli_train_warns_of_a_split_roadmap PROPERTIES
+  PASS_REGULAR_EXPRESSION "reached its node budget \\(--nodes 20\\) with [2-9] components.*\"roadmap_components\": [2-9]")
 add_test(NAME cli_train_json COMMAND ${CLI} train ${TRAIN_ARGS} --out ${CMAKE_CURRENT_BINARY_DIR}/small.hnt --json)
 set_tests_properties(cli_train_json PROPERTIES FIXTURES_SETUP small_model
   PASS_REGULAR_EXPRESSION "\"epochs\": 2,.*\"final_loss\".*\"mode\": \"full\".*\"pairs\": 2000.*\"step_ms\".*\"train_time_s\"")
