@@ -49,12 +49,12 @@ namespace ompl_hnt::cli
             // Between the components of a roadmap the field learns no travel-time bounds: on Moving AI's
             // 32room_000 the default 5,000 nodes left 33 and the times were 56 % off, 20,000 joined them.
             if (trained.roadmap->stats().budgetReached && trained.roadmap->componentCount() > 1)
-                std::fprintf(stderr,
-                             "ompl-hnt: warning: the roadmap reached its node budget (--nodes %zu) with %d "
-                             "components; "
-                             "the field learns no travel times between them: if the free space is connected, "
-                             "a larger --nodes joins them\n",
-                             p.roadmap.maxNodes, trained.roadmap->componentCount());
+                std::fprintf(
+                    stderr,
+                    "ompl-hnt: warning: the roadmap reached its node budget (--nodes %zu) with %d "
+                    "components; the field learns no travel times between them: if the free space is "
+                    "connected, a larger --nodes joins them\n",
+                    p.roadmap.maxNodes, trained.roadmap->componentCount());
             if (o.json)
             {
                 std::cout << jsonText(trainingJson(trained, o.out)) << "\n";
