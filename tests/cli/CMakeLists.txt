@@ -72,7 +72,7 @@ add_exit_test(cli_roadmap_bad_bridge_detour 2 ${CLI} roadmap ${DATA}/empty10.jso
 set(TRAIN_ARGS "gen:rooms2d?rows=2&cols=2&seed=1" --pairs 2000 --nodes 2000 --epochs 2 --batch 500 --width 8 --blocks 1)
 # A roadmap split at its budget is said (the field learns nothing between its components).
 add_test(NAME cli_train_warns_of_a_split_roadmap COMMAND ${CLI} train "gen:rooms2d?rows=3&cols=3&seed=1" --nodes 20
-  --pairs 200 --epochs 1 --batch 100 --width 8 --blocks 1 --out ${CMAKE_CURRENT_BINARY_DIR}/split.hnt --json)
+  --pairs 200 --epochs 1 --batch 100 --width 8 --blocks 1 --out ${CMAKE_CURRENT_BINARY_DIR}/few_nodes.hnt --json)
 set_tests_properties(cli_train_warns_of_a_split_roadmap PROPERTIES
   PASS_REGULAR_EXPRESSION "reached its node budget \\(--nodes 20\\) with [2-9] components.*\"roadmap_components\": [2-9]")
 add_test(NAME cli_train_json COMMAND ${CLI} train ${TRAIN_ARGS} --out ${CMAKE_CURRENT_BINARY_DIR}/small.hnt --json)
