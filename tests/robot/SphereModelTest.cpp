@@ -38,6 +38,15 @@ namespace ompl_hnt
             return r;
         }
 
+        /** A uniform configuration in \e bounds. */
+        Eigen::VectorXd uniform(const Bounds& bounds, std::mt19937_64& random)
+        {
+            Eigen::VectorXd q(bounds.dimension());
+            for (Eigen::Index k = 0; k < q.size(); ++k)
+                q[k] = std::uniform_real_distribution<double>(bounds.lo()[k], bounds.hi()[k])(random);
+            return q;
+        }
+
         /** Compares both paths on \e count uniform configurations of \e robots among \e obstacles. */
         void expectTheSameClearance(const Robots& robots, const std::string& obstacles, int count)
         {
@@ -49,9 +58,7 @@ namespace ompl_hnt
             double worst = 0;
             for (int i = 0; i < count; ++i)
             {
-                Eigen::VectorXd q(bounds.dimension());
-                for (Eigen::Index k = 0; k < q.size(); ++k)
-                    q[k] = std::uniform_real_distribution<double>(bounds.lo()[k], bounds.hi()[k])(random);
+                const Eigen::VectorXd q = uniform(bounds, random);
                 const double a = fast->clearance(q), b = reference->clearance(q);
                 EXPECT_EQ(fast->isValid(q), a > 0) << "the overlap test and the distance disagree at " << i;
                 if (!(b > 0))
@@ -119,9 +126,7 @@ namespace ompl_hnt
         int free = 0, above = 0;
         for (int i = 0; i < 400; ++i)
         {
-            Eigen::VectorXd q(bounds.dimension());
-            for (Eigen::Index k = 0; k < q.size(); ++k)
-                q[k] = std::uniform_real_distribution<double>(bounds.lo()[k], bounds.hi()[k])(random);
+            const Eigen::VectorXd q = uniform(bounds, random);
             const double c = alone->clearance(q);
             free += c > 0;
             above += c > 0.01;
@@ -143,9 +148,7 @@ namespace ompl_hnt
         int compared = 0;
         for (int i = 0; i < 2000 && compared < 200; ++i)
         {
-            Eigen::VectorXd q(bounds.dimension());
-            for (Eigen::Index k = 0; k < q.size(); ++k)
-                q[k] = std::uniform_real_distribution<double>(bounds.lo()[k], bounds.hi()[k])(random);
+            const Eigen::VectorXd q = uniform(bounds, random);
             Eigen::VectorXd ga, gb;
             if (!(reference->clearance(q, &gb) > 0))
                 continue;
@@ -256,9 +259,7 @@ namespace ompl_hnt
         int near = 0;
         for (int i = 0; i < 3000; ++i)
         {
-            Eigen::VectorXd q(bounds.dimension());
-            for (Eigen::Index k = 0; k < q.size(); ++k)
-                q[k] = std::uniform_real_distribution<double>(bounds.lo()[k], bounds.hi()[k])(random);
+            const Eigen::VectorXd q = uniform(bounds, random);
             if (!scene->isValid(q))
                 continue;
             Eigen::VectorXd gradient;
