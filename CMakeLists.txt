@@ -88,7 +88,8 @@ ompl_hnt_layer(util SOURCES
 ompl_hnt_layer(geometry BELOW util SOURCES
   src/geometry/Bounds.cpp src/geometry/Obstacle.cpp src/geometry/CollisionWorld.cpp src/geometry/FclGeometry.cpp
   src/geometry/MeshLoader.cpp src/geometry/OccupancyGrid.cpp src/geometry/RegularGrid.cpp
-  src/geometry/Components.cpp src/geometry/PrimitiveDistance.cpp src/geometry/TriangleBvh.cpp)
+  src/geometry/Components.cpp src/geometry/PrimitiveDistance.cpp src/geometry/TriangleBvh.cpp
+  src/geometry/BoxHierarchy.cpp)
 ompl_hnt_layer(robot BELOW util geometry SOURCES
   src/robot/PointRobot.cpp src/robot/UrdfLinks.cpp src/robot/UrdfKinematics.cpp
   src/robot/UrdfSelfCollision.cpp src/robot/UrdfMotionBound.cpp src/robot/UrdfSphereModel.cpp

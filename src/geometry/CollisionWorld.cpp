@@ -8,12 +8,6 @@
 
 namespace ompl_hnt
 {
-    namespace
-    {
-        // FCL distances need a shape on both sides; a vanishing sphere stands in for a query point.
-        constexpr double kPointRadius = 1e-9;
-    }  // namespace
-
     CollisionWorld::CollisionWorld(int dimension, std::vector<Obstacle> obstacles)
         : dimension_(dimension), obstacles_(std::move(obstacles)), fcl_(std::make_unique<Fcl>())
     {
@@ -39,7 +33,7 @@ namespace ompl_hnt
         }
         fcl_->manager.registerObjects(raw);
         fcl_->manager.setup();
-        primitives_ = PrimitiveDistance::of(dimension, obstacles_);
+        primitives_ = std::make_unique<const PrimitiveDistance>(dimension, obstacles_);
     }
 
     CollisionWorld::~CollisionWorld() = default;
@@ -77,26 +71,6 @@ namespace ompl_hnt
 
     double CollisionWorld::distance(const Eigen::Vector3d& p, Eigen::Vector3d* nearest) const
     {
-        if (fcl_->objects.empty())
-            return std::numeric_limits<double>::infinity();
-        static const auto point = std::make_shared<fcl::Sphered>(kPointRadius);
-        fcl::CollisionObjectd query(point);
-        const Eigen::Vector3d q = planar(p);
-        query.setTranslation(q);
-        query.computeAABB();
-        fcl::DefaultDistanceData<double> data;
-        data.request.enable_nearest_points = nearest != nullptr;
-        fcl_->manager.distance(&query, &data, fcl::DefaultDistanceFunction);
-        const double d = data.result.min_distance;
-        if (d <= 0.0)
-        {
-            if (nearest)
-                *nearest = q;
-            return 0.0;
-        }
-        if (nearest)
-            *nearest =
-                data.result.o1 == point.get() ? data.result.nearest_points[1] : data.result.nearest_points[0];
-        return d + kPointRadius;
+        return primitives_->nearest(planar(p), nearest);
     }
 }  // namespace ompl_hnt

@@ -5,15 +5,24 @@
 
 namespace ompl_hnt
 {
-    std::unique_ptr<const PrimitiveDistance> PrimitiveDistance::of(int dimension,
-                                                                   const std::vector<Obstacle>& obstacles)
+    namespace
     {
-        if (dimension != 3)
-            return nullptr;
-        auto out = std::make_unique<PrimitiveDistance>();
-        for (const Obstacle& o : obstacles)
+        /** The axis-aligned box around shape \e s (a rotated box's or cylinder's own box turned). */
+        Eigen::AlignedBox3d boxAround(const PrimitiveDistance::Shape& s)
         {
-            Shape s;
+            if (s.mesh)
+                return s.mesh->box();
+            const Eigen::Vector3d extent = s.type == Obstacle::Type::Sphere
+                                               ? s.half
+                                               : Eigen::Vector3d(s.toLocal.transpose().cwiseAbs() * s.half);
+            return Eigen::AlignedBox3d(s.center - extent, s.center + extent);
+        }
+
+        /** Shape \e o in closed form; in 2D a flat one in the z = 0 plane (no rotation, a sphere a disc),
+            whose distances to points of that plane are the planar ones. */
+        PrimitiveDistance::Shape shapeOf(int dimension, const Obstacle& o)
+        {
+            PrimitiveDistance::Shape s;
             s.type = o.type;
             s.center = o.center;
             s.toLocal = o.rotation.transpose();
@@ -37,10 +46,65 @@ namespace ompl_hnt
                     s.toLocal.setIdentity();
                     break;
             }
+            if (dimension == 2)
+            {
+                s.type = s.type == Obstacle::Type::Box ? Obstacle::Type::Box : Obstacle::Type::Cylinder;
+                s.center.z() = 0;
+                s.half.z() = 0;
+                s.toLocal.setIdentity();
+            }
             s.bound = s.half.norm();
-            out->shapes_.push_back(s);
+            return s;
         }
-        return out;
+
+        std::vector<PrimitiveDistance::Shape> shapesOf(int dimension, const std::vector<Obstacle>& obstacles)
+        {
+            std::vector<PrimitiveDistance::Shape> out;
+            out.reserve(obstacles.size());
+            for (const Obstacle& o : obstacles)
+                out.push_back(shapeOf(dimension, o));
+            return out;
+        }
+
+        std::vector<Eigen::AlignedBox3d> boxesAround(const std::vector<PrimitiveDistance::Shape>& shapes)
+        {
+            std::vector<Eigen::AlignedBox3d> out;
+            out.reserve(shapes.size());
+            for (const auto& s : shapes)
+                out.push_back(boxAround(s));
+            return out;
+        }
+    }  // namespace
+
+    PrimitiveDistance::PrimitiveDistance(int dimension, const std::vector<Obstacle>& obstacles)
+        : shapes_(shapesOf(dimension, obstacles)), hierarchy_(boxesAround(shapes_))
+    {
+    }
+
+    double PrimitiveDistance::nearest(const Eigen::Vector3d& p, Eigen::Vector3d* nearest) const
+    {
+        Eigen::Vector3d point;
+        double best2 = std::numeric_limits<double>::infinity();
+        const int found = hierarchy_.nearest(p, best2,
+                                             [&](int i, double bound2)
+                                             {
+                                                 const Shape& s = shapes_[static_cast<std::size_t>(i)];
+                                                 const double d =
+                                                     s.mesh ? s.mesh->distance(p, point, std::sqrt(bound2))
+                                                            : distance(static_cast<std::size_t>(i), p, point);
+                                                 return d * d;
+                                             });
+        if (found < 0)
+            return std::numeric_limits<double>::infinity();
+        if (nearest)
+        {
+            const Shape& s = shapes_[static_cast<std::size_t>(found)];
+            if (s.mesh)
+                s.mesh->distance(p, *nearest);
+            else
+                distance(static_cast<std::size_t>(found), p, *nearest);
+        }
+        return std::sqrt(best2);
     }
 
     bool PrimitiveDistance::touches(std::size_t i, const Eigen::Vector3d& p, double r) const

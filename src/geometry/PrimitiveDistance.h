@@ -1,14 +1,16 @@
 #pragma once
 
-// Library-internal: closed-form distances from points to the solid primitives of a 3-D world, for the
-// sphere-model fast path of UrdfRobot (FCL stays the reference); a mesh among them is searched through its
-// own bounding-volume hierarchy (TriangleBvh), one robot sphere at a time, behind its bounding ball.
+// Library-internal: closed-form distances from points to the solid primitives of a world, for the nearest
+// obstacle of a point (CollisionWorld::distance, through a box hierarchy of the shapes) and the sphere-model
+// fast path of UrdfRobot (FCL stays the reference); a mesh among them is searched through its own hierarchy
+// of triangles (TriangleBvh).
 
 #include <Eigen/Core>
 #include <limits>
 #include <memory>
 #include <vector>
 
+#include "geometry/BoxHierarchy.h"
 #include "geometry/TriangleBvh.h"
 #include "ompl_hnt/geometry/CollisionWorld.h"
 #include "ompl_hnt/geometry/Obstacle.h"
@@ -32,10 +34,13 @@ namespace ompl_hnt
             std::shared_ptr<const TriangleBvh> mesh;  ///< a mesh (its triangles in world coordinates)
         };
 
-        /** \brief The world's obstacles in closed form (meshes through FCL), or null when the world is 2-D.
-         */
-        static std::unique_ptr<const PrimitiveDistance> of(int dimension,
-                                                           const std::vector<Obstacle>& obstacles);
+        /** \brief The world's obstacles in closed form; in a 2-D world (\e dimension 2) flat shapes in the
+            z = 0 plane, whose distances to points of that plane are the planar ones. */
+        PrimitiveDistance(int dimension, const std::vector<Obstacle>& obstacles);
+
+        /** \brief Distance from \e p to the nearest shape: 0 inside a solid one (a mesh is a surface), +inf
+            without shapes; \e nearest, when given, receives the nearest point of that shape (p inside). */
+        double nearest(const Eigen::Vector3d& p, Eigen::Vector3d* nearest = nullptr) const;
 
         std::size_t size() const { return shapes_.size(); }
         const Shape& shape(std::size_t i) const { return shapes_[i]; }
@@ -59,5 +64,6 @@ namespace ompl_hnt
                             double below) const;
 
         std::vector<Shape> shapes_;
+        BoxHierarchy hierarchy_;  ///< over the shapes' boxes
     };
 }  // namespace ompl_hnt

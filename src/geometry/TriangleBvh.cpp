@@ -58,85 +58,46 @@ namespace ompl_hnt
         }
     }  // namespace
 
-    TriangleBvh::TriangleBvh(const TriangleMesh& mesh)
+    namespace
     {
-        triangles_.reserve(mesh.triangles.size());
-        for (const auto& t : mesh.triangles)
-            triangles_.push_back({mesh.vertices.at(t[0]), mesh.vertices.at(t[1]), mesh.vertices.at(t[2])});
-        nodes_.reserve(2 * triangles_.size() / kLeafTriangles + 1);
-        build(0, static_cast<int>(triangles_.size()));
-    }
+        std::vector<std::array<Vector, 3>> trianglesOf(const TriangleMesh& mesh)
+        {
+            std::vector<std::array<Vector, 3>> out;
+            out.reserve(mesh.triangles.size());
+            for (const auto& t : mesh.triangles)
+                out.push_back({mesh.vertices.at(t[0]), mesh.vertices.at(t[1]), mesh.vertices.at(t[2])});
+            return out;
+        }
 
-    int TriangleBvh::build(int first, int count)
+        std::vector<Eigen::AlignedBox3d> boxesOf(const std::vector<std::array<Vector, 3>>& triangles)
+        {
+            std::vector<Eigen::AlignedBox3d> out;
+            out.reserve(triangles.size());
+            for (const auto& t : triangles)
+                out.push_back(Eigen::AlignedBox3d(t[0]).extend(t[1]).extend(t[2]));
+            return out;
+        }
+    }  // namespace
+
+    TriangleBvh::TriangleBvh(const TriangleMesh& mesh)
+        : triangles_(trianglesOf(mesh)), hierarchy_(boxesOf(triangles_), kLeafTriangles)
     {
-        const int index = static_cast<int>(nodes_.size());
-        nodes_.emplace_back();
-        Eigen::AlignedBox3d box, centres;
-        for (int i = first; i < first + count; ++i)
-        {
-            for (const Vector& v : triangles_[i])
-                box.extend(v);
-            centres.extend((triangles_[i][0] + triangles_[i][1] + triangles_[i][2]) / 3);
-        }
-        nodes_[index].box = box;
-        if (count <= kLeafTriangles)
-        {
-            nodes_[index].first = first;
-            nodes_[index].count = count;
-            return index;
-        }
-        // Halve the triangles at the median centre along the longest side of the centres' box.
-        Eigen::Index axis;
-        centres.sizes().maxCoeff(&axis);
-        const int half = count / 2;
-        std::nth_element(
-            triangles_.begin() + first, triangles_.begin() + first + half, triangles_.begin() + first + count,
-            [axis](const Triangle& u, const Triangle& v)
-            { return u[0][axis] + u[1][axis] + u[2][axis] < v[0][axis] + v[1][axis] + v[2][axis]; });
-        build(first, half);
-        const int right = build(first + half, count - half);
-        nodes_[index].right = right;
-        return index;
     }
 
     double TriangleBvh::distance(const Eigen::Vector3d& p, Eigen::Vector3d& nearest, double below) const
     {
-        double best = below * below;
-        if (triangles_.empty() || !(nodes_.front().box.squaredExteriorDistance(p) < best))
+        double best2 = below * below;
+        const int found =
+            hierarchy_.nearest(p, best2,
+                               [&](int i, double)
+                               {
+                                   const Triangle& t = triangles_[static_cast<std::size_t>(i)];
+                                   return (nearestOnTriangle(p, t[0], t[1], t[2]) - p).squaredNorm();
+                               });
+        if (found < 0)
             return below;
-        bool found = false;
-        std::array<int, 64> stack;  // depth of a median split: log2 of the triangles, far below 64
-        int top = 0;
-        stack[top++] = 0;
-        while (top > 0)
-        {
-            const Node& node = nodes_[static_cast<std::size_t>(stack[--top])];
-            if (!(node.box.squaredExteriorDistance(p) < best))
-                continue;
-            if (node.right < 0)
-            {
-                for (int i = node.first; i < node.first + node.count; ++i)
-                {
-                    const Triangle& t = triangles_[static_cast<std::size_t>(i)];
-                    const Vector q = nearestOnTriangle(p, t[0], t[1], t[2]);
-                    const double d = (q - p).squaredNorm();
-                    if (d < best)
-                    {
-                        best = d;
-                        nearest = q;
-                        found = true;
-                    }
-                }
-                continue;
-            }
-            // The nearer child last, so that it is searched first.
-            const int left = static_cast<int>(&node - nodes_.data()) + 1;
-            const bool leftNearer =
-                nodes_[static_cast<std::size_t>(left)].box.squaredExteriorDistance(p) <
-                nodes_[static_cast<std::size_t>(node.right)].box.squaredExteriorDistance(p);
-            stack[top++] = leftNearer ? node.right : left;
-            stack[top++] = leftNearer ? left : node.right;
-        }
-        return found ? std::sqrt(best) : below;
+        const Triangle& t = triangles_[static_cast<std::size_t>(found)];
+        nearest = nearestOnTriangle(p, t[0], t[1], t[2]);
+        return std::sqrt(best2);
     }
 }  // namespace ompl_hnt

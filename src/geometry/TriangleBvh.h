@@ -10,6 +10,7 @@
 #include <limits>
 #include <vector>
 
+#include "geometry/BoxHierarchy.h"
 #include "ompl_hnt/geometry/Obstacle.h"
 
 namespace ompl_hnt
@@ -27,20 +28,12 @@ namespace ompl_hnt
                         double below = std::numeric_limits<double>::infinity()) const;
 
         /** \brief The box that holds every triangle (empty for a mesh without triangles). */
-        const Eigen::AlignedBox3d& box() const { return nodes_.front().box; }
+        const Eigen::AlignedBox3d& box() const { return hierarchy_.box(); }
 
       private:
         using Triangle = std::array<Eigen::Vector3d, 3>;
-        struct Node
-        {
-            Eigen::AlignedBox3d box;
-            int first = 0, count = 0;  ///< a leaf's triangles
-            int right = -1;            ///< an inner node: its second child (the first follows it)
-        };
-
-        int build(int first, int count);
 
         std::vector<Triangle> triangles_;
-        std::vector<Node> nodes_;
+        BoxHierarchy hierarchy_;
     };
 }  // namespace ompl_hnt

@@ -10,9 +10,10 @@ namespace ompl_hnt
 {
     class PrimitiveDistance;
 
-    /** \brief The obstacles of a scene as FCL geometry in a dynamic AABB tree, for distance and collision
-        queries. 2D scenes live in the z = 0 plane with every obstacle extruded far along z, so FCL's 3D
-        distances equal the planar ones. Immutable once built; all queries are const and thread-safe. */
+    /** \brief The obstacles of a scene: in closed form behind a box hierarchy, for point distances and the
+        library's sphere robots, and as FCL geometry in a dynamic AABB tree, for robots checked with FCL. 2D
+        scenes live in the z = 0 plane (FCL's obstacles extruded far along z, so that its 3D distances equal
+        the planar ones). Immutable once built; all queries are const and thread-safe. */
     class CollisionWorld
     {
       public:
@@ -40,8 +41,8 @@ namespace ompl_hnt
         struct Fcl;
         const Fcl& fcl() const { return *fcl_; }
 
-        /** \brief The obstacles in closed form (src/geometry/PrimitiveDistance.h; meshes through FCL), for
-            the library's sphere robots; null in 2D. */
+        /** \brief The obstacles in closed form (src/geometry/PrimitiveDistance.h), behind distance() and the
+            library's sphere robots. */
         const PrimitiveDistance* primitives() const { return primitives_.get(); }
 
       private:
