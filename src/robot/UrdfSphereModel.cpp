@@ -1,7 +1,7 @@
 // The sphere model of a UrdfRobot: when every link shape is a sphere, clearance among primitive obstacles is
-// computed in closed form (meshes among them by FCL, sphere by sphere) (sphere centres from one
-// forward-kinematics pass, point-to-primitive distances, a bounding ball per link and per obstacle to skip
-// pairs that cannot be nearer than the best so far).
+// computed in closed form (meshes among them through their triangle hierarchies, sphere by sphere) (sphere
+// centres from one forward-kinematics pass, point-to-primitive distances, a bounding ball per link and per
+// obstacle to skip pairs that cannot be nearer than the best so far).
 #include <array>
 
 #include "UrdfModel.h"
