@@ -71,6 +71,6 @@ namespace ompl_hnt
 
     double CollisionWorld::distance(const Eigen::Vector3d& p, Eigen::Vector3d* nearest) const
     {
-        return primitives_->nearest(planar(p), nearest);
+        return primitives_->pointDistance(planar(p), nearest);
     }
 }  // namespace ompl_hnt

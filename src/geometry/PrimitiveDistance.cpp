@@ -81,7 +81,7 @@ namespace ompl_hnt
     {
     }
 
-    double PrimitiveDistance::nearest(const Eigen::Vector3d& p, Eigen::Vector3d* nearest) const
+    double PrimitiveDistance::pointDistance(const Eigen::Vector3d& p, Eigen::Vector3d* nearest) const
     {
         Eigen::Vector3d point;
         double best2 = std::numeric_limits<double>::infinity();

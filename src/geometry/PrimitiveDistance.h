@@ -40,7 +40,7 @@ namespace ompl_hnt
 
         /** \brief Distance from \e p to the nearest shape: 0 inside a solid one (a mesh is a surface), +inf
             without shapes; \e nearest, when given, receives the nearest point of that shape (p inside). */
-        double nearest(const Eigen::Vector3d& p, Eigen::Vector3d* nearest = nullptr) const;
+        double pointDistance(const Eigen::Vector3d& p, Eigen::Vector3d* nearest = nullptr) const;
 
         std::size_t size() const { return shapes_.size(); }
         const Shape& shape(std::size_t i) const { return shapes_[i]; }
