@@ -218,6 +218,7 @@ namespace ompl_hnt
             anchor_ = 0;
             result_.rescues = 1;
             result_.rescuedAt = a.x;
+            result_.rescuedTo = b.x;
             fronts_.pop_back();
             fronts_.front().reset();
             mode_ = Inference::Guided;

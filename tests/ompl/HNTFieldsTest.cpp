@@ -136,6 +136,12 @@ TEST(HNTFields, FieldInferenceIsRescuedByTheRoadmapWhereTheFieldStalls)
                 EXPECT_TRUE(results[i].path.back().isApprox(queries[i].goal));
             }
             EXPECT_EQ(results[i].rescues > 0, results[i].rescuedAt.size() > 0);
+            EXPECT_EQ(results[i].rescues > 0, results[i].rescuedTo.size() > 0);
+            if (results[i].rescues)  // where the two ends stood: free states the roadmap's route joined
+            {
+                EXPECT_TRUE(t.scene->isValid(results[i].rescuedAt));
+                EXPECT_TRUE(t.scene->isValid(results[i].rescuedTo));
+            }
         }
         return reached;
     };

@@ -70,6 +70,7 @@ namespace ompl_hnt
         std::size_t fallbacks = 0;  ///< guided: times a subgoal was taken straight instead of by MPC
         std::size_t rescues = 0;    ///< field: 1 when the roadmap's route finished what the field began
         Eigen::VectorXd rescuedAt;  ///< field: where the start's end stood when rescued (empty: never)
+        Eigen::VectorXd rescuedTo;  ///< field: where the goal's end stood then (the route's other end)
         std::size_t rejected = 0;   ///< rollouts (or gradient steps) that left free space
         std::string note;           ///< why a guided query ran without its roadmap, or empty
     };
