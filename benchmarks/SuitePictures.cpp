@@ -1,7 +1,7 @@
 // The suite's charts from its results: a bar chart of success rates (results.json) and box plots of the
 // per-run planning times read back from the OMPL Benchmark logs (SCENE.log), pooled over the suite and per
 // scene. Usage: ompl_hnt_suite_pictures RESULTS_DIR OUT_PREFIX
-//   e.g. build/benchmarks/ompl_hnt_suite_pictures benchmarks/results/suite benchmarks/results/suite
+//   e.g. build/benchmarks/ompl_hnt_suite_pictures benchmarks/results/suite benchmarks/results/suite/suite
 #include <fstream>
 #include <iostream>
 #include <map>
