@@ -40,7 +40,6 @@ namespace
     struct Rescue
     {
         Eigen::VectorXd at, to;  // where the start's end and the goal's end stood
-        double carried;          // share of the query's FMM time the two ends had covered
     };
 
     /** \e count free pairs that \e roadmap joins (one component), seed 11. */
@@ -105,7 +104,7 @@ namespace
             const double share = std::isfinite(whole) && std::isfinite(left) && whole > 0
                                      ? std::clamp(1.0 - left / whole, 0.0, 1.0)
                                      : 0.0;
-            rescues.push_back({a, b, share});
+            rescues.push_back({a, b});
             carried.push_back(share);
             for (const Eigen::VectorXd* p : {&a, &b})
                 clearance.push_back(speed.scene().clearance(*p));
