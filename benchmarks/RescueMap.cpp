@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
-#include <numeric>
 #include <sstream>
 
 #include "UntrainedModel.h"
@@ -26,11 +25,6 @@ using namespace ompl_hnt;
 
 namespace
 {
-    double mean(const std::vector<double>& v)
-    {
-        return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
-    }
-
     /** \e value, or null when it is a statistic of no \e values. */
     nlohmann::json orNull(const std::vector<double>& values, double value)
     {
@@ -70,18 +64,11 @@ namespace
         const Scene& scene = *model.scene;
         InferenceOptions options;
         options.inference = Inference::Field;
-        // As HNTFields: the free ball about a state, inside the bounds, certifies short motions.
-        auto freeBall = [&scene](const Eigen::VectorXd& q)
-        {
-            const double inside =
-                std::min((q - scene.bounds().lo()).minCoeff(), (scene.bounds().hi() - q).minCoeff());
-            return std::min(inside, scene.robot().freeRadius(scene.clearance(q)));
-        };
         const FieldInference inference(
             model.field, model.roadmap,
             [&scene](const Eigen::VectorXd& a, const Eigen::VectorXd& b)
             { return scene.isSegmentValid(a, b); },
-            options, freeBall);
+            options, [&scene](const Eigen::VectorXd& q) { return scene.freeBall(q); });
         return inference.plan(queries, [] { return false; });
     }
 

@@ -1,7 +1,6 @@
 #include "RunSummary.h"
 
 #include <cmath>
-#include <numeric>
 
 #include "PlannerFactory.h"
 #include "ompl_hnt/util/Statistics.h"
@@ -36,11 +35,6 @@ namespace ompl_hnt::cli
 
     namespace
     {
-        double mean(const std::vector<double>& v)
-        {
-            return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-        }
-
         double standardDeviation(const std::vector<double>& v)
         {
             const double m = mean(v);

@@ -247,12 +247,7 @@ namespace ompl_hnt
         // With a scene the free C-space ball (inside the bounds) certifies short motions at once.
         FieldInference::Clearance clearance;
         if (const Scene* s = scene())
-            clearance = [s](const Eigen::VectorXd& q)
-            {
-                const Bounds& b = s->bounds();
-                const double inside = std::min((q - b.lo()).minCoeff(), (b.hi() - q).minCoeff());
-                return std::min(inside, s->robot().freeRadius(s->clearance(q)));
-            };
+            clearance = [s](const Eigen::VectorXd& q) { return s->freeBall(q); };
         const FieldInference inference(
             field_, roadmap_,
             [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return motionValid(a, b); },

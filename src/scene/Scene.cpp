@@ -55,6 +55,12 @@ namespace ompl_hnt
         fingerprint_ = sceneFingerprint(bounds_, *world_, *robot_);
     }
 
+    double Scene::freeBall(const Eigen::Ref<const Eigen::VectorXd>& q) const
+    {
+        const double inside = std::min((q - bounds_.lo()).minCoeff(), (bounds_.hi() - q).minCoeff());
+        return std::min(inside, robot_->freeRadius(clearance(q)));
+    }
+
     bool Scene::isValid(const Eigen::Ref<const Eigen::VectorXd>& q) const
     {
         return q.allFinite() && bounds_.contains(q) && robot_->isFree(*world_, q);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace ompl_hnt
 {
@@ -19,5 +20,12 @@ namespace ompl_hnt
     double median(std::vector<double> values)
     {
         return quantile(std::move(values), 0.5);
+    }
+
+    double mean(const std::vector<double>& values)
+    {
+        return values.empty()
+                   ? 0.0
+                   : std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
     }
 }  // namespace ompl_hnt

@@ -13,3 +13,9 @@ TEST(Statistics, QuantilesInterpolateBetweenOrderStatistics)
     EXPECT_EQ(quantile({10, 0}, 1.0), 10.0);
     EXPECT_DOUBLE_EQ(quantile({0, 10, 20}, 0.9), 18.0);
 }
+
+TEST(Statistics, MeanOfNoValuesIsZero)
+{
+    EXPECT_DOUBLE_EQ(mean({1.0, 2.0, 6.0}), 3.0);
+    EXPECT_EQ(mean({}), 0.0);
+}

@@ -53,6 +53,11 @@ namespace ompl_hnt
             return robot_->obstacleClearance(*world_, q, gradient, cap);
         }
 
+        /** \brief Radius of the ball about q, inside the bounds, every straight motion from q within which is
+            free (the robot's free radius at its clearance; <= 0 in collision or outside the bounds): short
+           motions need no check. */
+        double freeBall(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+
         /** \brief Inside the bounds, finite, and clearance > 0. */
         bool isValid(const Eigen::Ref<const Eigen::VectorXd>& q) const;
 

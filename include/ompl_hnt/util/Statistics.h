@@ -10,4 +10,7 @@ namespace ompl_hnt
 
     /** \brief quantile(values, 0.5). */
     double median(std::vector<double> values);
+
+    /** \brief The arithmetic mean of \e values; 0 for no values. */
+    double mean(const std::vector<double>& values);
 }  // namespace ompl_hnt
