@@ -23,7 +23,8 @@ namespace ompl_hnt
 
         /** \brief The item nearest to \e p by \e distance2(item, best2), the item's squared distance to \e p
             (any value of at least \e best2 when it is not nearer than that), which must be no less than the
-            squared distance of its box. \e best2 enters as the squared bound and leaves as the nearest
+            squared distance of its box; the item is taken exactly when that value is below the \e best2
+            passed with it. \e best2 enters as the squared bound and leaves as the nearest
             item's squared distance; returns that item, or -1 when none is nearer than the bound. */
         template <typename SquaredDistance>
         int nearest(const Eigen::Vector3d& p, double& best2, const SquaredDistance& distance2) const

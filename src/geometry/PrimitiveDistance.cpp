@@ -83,28 +83,22 @@ namespace ompl_hnt
 
     double PrimitiveDistance::pointDistance(const Eigen::Vector3d& p, Eigen::Vector3d* nearest) const
     {
-        Eigen::Vector3d point;
         double best2 = std::numeric_limits<double>::infinity();
+        // The search takes an item exactly when its distance beats the bound it was given: keep its point
+        // then.
         const int found = hierarchy_.nearest(p, best2,
                                              [&](int i, double bound2)
                                              {
                                                  const Shape& s = shapes_[static_cast<std::size_t>(i)];
+                                                 Eigen::Vector3d point;
                                                  const double d =
                                                      s.mesh ? s.mesh->distance(p, point, std::sqrt(bound2))
                                                             : distance(static_cast<std::size_t>(i), p, point);
+                                                 if (nearest && d * d < bound2)
+                                                     *nearest = point;
                                                  return d * d;
                                              });
-        if (found < 0)
-            return std::numeric_limits<double>::infinity();
-        if (nearest)
-        {
-            const Shape& s = shapes_[static_cast<std::size_t>(found)];
-            if (s.mesh)
-                s.mesh->distance(p, *nearest);
-            else
-                distance(static_cast<std::size_t>(found), p, *nearest);
-        }
-        return std::sqrt(best2);
+        return found < 0 ? std::numeric_limits<double>::infinity() : std::sqrt(best2);
     }
 
     bool PrimitiveDistance::touches(std::size_t i, const Eigen::Vector3d& p, double r) const

@@ -87,17 +87,17 @@ namespace ompl_hnt
     double TriangleBvh::distance(const Eigen::Vector3d& p, Eigen::Vector3d& nearest, double below) const
     {
         double best2 = below * below;
-        const int found =
-            hierarchy_.nearest(p, best2,
-                               [&](int i, double)
-                               {
-                                   const Triangle& t = triangles_[static_cast<std::size_t>(i)];
-                                   return (nearestOnTriangle(p, t[0], t[1], t[2]) - p).squaredNorm();
-                               });
-        if (found < 0)
-            return below;
-        const Triangle& t = triangles_[static_cast<std::size_t>(found)];
-        nearest = nearestOnTriangle(p, t[0], t[1], t[2]);
-        return std::sqrt(best2);
+        // The search takes a triangle exactly when it beats the bound it was given: keep its point then.
+        const int found = hierarchy_.nearest(p, best2,
+                                             [&](int i, double bound2)
+                                             {
+                                                 const Triangle& t = triangles_[static_cast<std::size_t>(i)];
+                                                 const Vector q = nearestOnTriangle(p, t[0], t[1], t[2]);
+                                                 const double d2 = (q - p).squaredNorm();
+                                                 if (d2 < bound2)
+                                                     nearest = q;
+                                                 return d2;
+                                             });
+        return found < 0 ? below : std::sqrt(best2);
     }
 }  // namespace ompl_hnt
