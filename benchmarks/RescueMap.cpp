@@ -72,8 +72,18 @@ namespace
         return inference.plan(queries, [] { return false; });
     }
 
+    /** The median clearance of 2,000 uniform free states of \e scene (seed 5). */
+    double freeClearanceMedian(const std::shared_ptr<const Scene>& scene)
+    {
+        FreeStateSampler uniform(scene, 5);
+        std::vector<double> clearance;
+        for (int k = 0; k < 2000; ++k)
+            clearance.push_back(scene->clearance(uniform.sample()));
+        return median(clearance);
+    }
+
     nlohmann::json summarise(const std::string& label, const LoadedModel& model, const FastMarching& fmm,
-                             const std::vector<FieldInference::Query>& queries,
+                             double freeClearance, const std::vector<FieldInference::Query>& queries,
                              const std::vector<InferenceResult>& results, std::vector<Rescue>& rescues)
     {
         const SpeedField& speed = *model.speed;
@@ -96,10 +106,6 @@ namespace
             for (const Eigen::VectorXd* p : {&a, &b})
                 clearance.push_back(speed.scene().clearance(*p));
         }
-        FreeStateSampler uniform(model.scene, 5);
-        std::vector<double> freeClearance;
-        for (int k = 0; k < 2000; ++k)
-            freeClearance.push_back(speed.scene().clearance(uniform.sample()));
         return {{"label", label},
                 {"queries", queries.size()},
                 {"reached", reached},
@@ -108,7 +114,7 @@ namespace
                 {"carried_median", orNull(carried, median(carried))},
                 {"carried_mean", orNull(carried, mean(carried))},
                 {"rescue_clearance_median", orNull(clearance, median(clearance))},
-                {"free_clearance_median", median(freeClearance)}};
+                {"free_clearance_median", freeClearance}};
     }
 
     void drawRescues(const SpeedField& speed, const std::vector<Rescue>& rescues, const std::string& title,
@@ -181,6 +187,7 @@ int main(int argc, char** argv)
     {
         const auto scene = loadScene(argv[first]);
         command += std::string(" '") + argv[first] + "'";
+        const double freeClearance = freeClearanceMedian(scene);
         std::vector<FieldInference::Query> drawn;
         std::string firstModel;
         for (int i = first + 1; i < argc; ++i)
@@ -202,7 +209,8 @@ int main(int argc, char** argv)
             std::fprintf(stderr, "planning %d queries on %s\n", queries, label.c_str());
             const FastMarching fmm(*model.speed, defaultFmmResolution(*scene));
             std::vector<Rescue> rescues;
-            rows.push_back(summarise(label, model, fmm, drawn, planFieldFirst(model, drawn), rescues));
+            rows.push_back(
+                summarise(label, model, fmm, freeClearance, drawn, planFieldFirst(model, drawn), rescues));
             drawRescues(*model.speed, rescues,
                         "Where field-first stalled, " + label + ": " + std::to_string(rescues.size()) +
                             " of " + std::to_string(queries) + " queries rescued",
