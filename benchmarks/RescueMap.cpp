@@ -3,8 +3,9 @@
 // stood when the field stalled: how much of the query's FMM travel time the field had covered by then, how
 // far those points are from the obstacles beside the free space at large, and a picture of them over S*.
 // Usage: ompl_hnt_rescue_map [--queries N] [--out PREFIX] SCENE LABEL=MODEL [LABEL=MODEL | untrained ...]
-//        (2D and 3D scenes: FMM is the reference; PREFIX.json, PREFIX.md and PREFIX_LABEL.png; `untrained`:
-//        bench's control, the first model's roadmap with its network trained for 100 steps)
+//        (2D and 3D scenes: FMM is the reference; PREFIX.json, PREFIX.md and, for a model with rescues,
+//        PREFIX_LABEL.png; `untrained`: bench's control, the first model's roadmap with its network trained
+//        for 100 steps)
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -211,10 +212,11 @@ int main(int argc, char** argv)
             std::vector<Rescue> rescues;
             rows.push_back(
                 summarise(label, model, fmm, freeClearance, drawn, planFieldFirst(model, drawn), rescues));
-            drawRescues(*model.speed, rescues,
-                        "Where field-first stalled, " + label + ": " + std::to_string(rescues.size()) +
-                            " of " + std::to_string(queries) + " queries rescued",
-                        out + "_" + label + ".png");
+            if (!rescues.empty())  // nothing to show where nothing stalled
+                drawRescues(*model.speed, rescues,
+                            "Where field-first stalled, " + label + ": " + std::to_string(rescues.size()) +
+                                " of " + std::to_string(queries) + " queries rescued",
+                            out + "_" + label + ".png");
             command += " " + arg;
         }
     }
