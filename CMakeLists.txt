@@ -106,13 +106,15 @@ ompl_hnt_layer(roadmap BELOW util geometry robot scene field SOURCES
   src/roadmap/PairGenerator.cpp)
 ompl_hnt_layer(nn BELOW util geometry robot scene SOURCES
   src/nn/NativeProducts.cpp src/nn/TimeNetwork.cpp src/nn/TimeFieldModel.cpp src/nn/TimeField.cpp)
-ompl_hnt_layer(train BELOW util geometry robot scene field roadmap nn SOURCES
+ompl_hnt_layer(model BELOW util geometry robot scene field roadmap nn SOURCES
+  src/model/ModelLoader.cpp)
+ompl_hnt_layer(train BELOW util geometry robot scene field roadmap nn model SOURCES
   src/train/Loss.cpp src/train/Trainer.cpp src/train/Pipeline.cpp src/train/ModelFiles.cpp
   src/train/Evaluation.cpp)
 ompl_hnt_layer(inference BELOW util geometry robot scene field roadmap nn SOURCES
-  src/inference/FieldInference.cpp
-  src/inference/PathRelaxation.cpp)
-ompl_hnt_layer(ompl BELOW util geometry robot scene field roadmap nn train inference SOURCES
+  src/inference/InferenceOptions.cpp src/inference/Mppi.cpp src/inference/QueryRun.cpp
+  src/inference/FieldInference.cpp src/inference/PathRelaxation.cpp src/inference/PathShortcut.cpp)
+ompl_hnt_layer(ompl BELOW util geometry robot scene field roadmap nn model inference SOURCES
   src/ompl/SceneValidityChecker.cpp src/ompl/ClearanceMotionValidator.cpp src/ompl/SceneSpace.cpp
   src/ompl/FMMPlanner.cpp src/ompl/HNTFields.cpp src/ompl/TimeFieldObjective.cpp
   src/ompl/TravelTimeObjective.cpp src/ompl/RoadmapSphereSampler.cpp)
@@ -142,24 +144,14 @@ target_link_libraries(ompl_hnt
 # ---- the ompl-hnt program ---------------------------------------------------------------------
 find_package(CLI11 REQUIRED)
 add_executable(ompl-hnt
-  ompl_hnt/main.cpp
-  ompl_hnt/Cli.cpp
-  ompl_hnt/Suggestions.cpp
-  ompl_hnt/UntrainedModel.cpp
-  ompl_hnt/PathRecheck.cpp
-  ompl_hnt/InfoCommand.cpp
-  ompl_hnt/FmmCommand.cpp
-  ompl_hnt/RoadmapCommand.cpp
-  ompl_hnt/TrainCommand.cpp
-  ompl_hnt/EvalCommand.cpp
-  ompl_hnt/RenderCommand.cpp
-  ompl_hnt/DemoCommand.cpp
-  ompl_hnt/PlanCommand.cpp
-  ompl_hnt/PlannerFactory.cpp
-  ompl_hnt/RunSummary.cpp
-  ompl_hnt/FirstSolutionClock.cpp
-  ompl_hnt/QueryDetour.cpp
-  ompl_hnt/BenchCommand.cpp)
+  cli/main.cpp cli/CommonOptions.cpp cli/JsonOutput.cpp cli/OutputFiles.cpp cli/HNTFieldsFromOptions.cpp
+  cli/Measures.cpp cli/NumberChecks.cpp cli/Suggestions.cpp
+  cli/InfoCommand.cpp cli/FmmCommand.cpp cli/RoadmapCommand.cpp cli/TrainCommand.cpp cli/EvalCommand.cpp
+  cli/RenderCommand.cpp cli/DemoCommand.cpp cli/PlanCommand.cpp
+  cli/bench/BenchCommand.cpp cli/bench/BenchQueries.cpp cli/bench/BenchRun.cpp cli/bench/BenchReport.cpp
+  cli/bench/PlannerFactory.cpp cli/bench/RunSummary.cpp cli/bench/FirstSolutionClock.cpp
+  cli/bench/QueryDetour.cpp cli/bench/PathRecheck.cpp cli/bench/UntrainedModel.cpp)
+target_include_directories(ompl-hnt PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 target_compile_options(ompl-hnt PRIVATE ${OMPL_HNT_WARNINGS})
 target_link_libraries(ompl-hnt PRIVATE ompl_hnt CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The installed program finds the installed library beside it (bin/../lib), wherever the prefix is.

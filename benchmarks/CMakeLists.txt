@@ -13,5 +13,5 @@ target_sources(ompl_hnt_direction_failures PRIVATE DirectionFailures.cpp)
 target_sources(ompl_hnt_collision_costs PRIVATE CollisionCosts.cpp)
 target_compile_definitions(ompl_hnt_collision_costs PRIVATE OMPL_HNT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/data/robots")
 # The rescue map plans on bench's untrained control too, so it builds the CLI's UntrainedModel.
-target_sources(ompl_hnt_rescue_map PRIVATE RescueMap.cpp ${PROJECT_SOURCE_DIR}/ompl_hnt/UntrainedModel.cpp)
-target_include_directories(ompl_hnt_rescue_map PRIVATE ${PROJECT_SOURCE_DIR}/ompl_hnt)
+target_sources(ompl_hnt_rescue_map PRIVATE RescueMap.cpp ${PROJECT_SOURCE_DIR}/cli/bench/UntrainedModel.cpp)
+target_include_directories(ompl_hnt_rescue_map PRIVATE ${PROJECT_SOURCE_DIR}/cli/bench)

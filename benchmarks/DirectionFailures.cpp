@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "ompl_hnt/field/FastMarching.h"
+#include "ompl_hnt/model/ModelLoader.h"
 #include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/train/Evaluation.h"
 #include "ompl_hnt/util/AtomicFile.h"
@@ -47,8 +48,11 @@ namespace
 
     std::vector<PairRecord> records(const std::string& spec, const std::string& model)
     {
-        const SpeedField speed(loadScene(spec));
-        const auto field = TimeField::load(model);
+        const auto scene = loadScene(spec);
+        const SpeedField speed(scene);
+        ModelLoadOptions fieldOnly;
+        fieldOnly.loadRoadmap = false;
+        const auto field = loadModel(scene, model, fieldOnly).field;
         const FastMarching fm(speed, defaultFmmResolution(speed.scene()));
         const double r = 0.01 * speed.scene().bounds().maxExtent();
         std::vector<PairRecord> out;

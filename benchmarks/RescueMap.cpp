@@ -15,10 +15,10 @@
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/field/FastMarching.h"
 #include "ompl_hnt/inference/FieldInference.h"
+#include "ompl_hnt/model/ModelLoader.h"
 #include "ompl_hnt/render/FieldPictures.h"
 #include "ompl_hnt/scene/FreeStateSampler.h"
 #include "ompl_hnt/scene/SceneLoader.h"
-#include "ompl_hnt/train/ModelFiles.h"
 #include "ompl_hnt/util/AtomicFile.h"
 #include "ompl_hnt/util/Statistics.h"
 
@@ -38,14 +38,14 @@ namespace
     };
 
     /** \e count free pairs that \e roadmap joins (one component), seed 11. */
-    std::vector<FieldInference::Query> drawQueries(const std::shared_ptr<const Scene>& scene,
-                                                   const SphereRoadmap& roadmap, int count)
+    std::vector<Query> drawQueries(const std::shared_ptr<const Scene>& scene, const SphereRoadmap& roadmap,
+                                   int count)
     {
         FreeStateSampler sampler(scene, 11);
-        std::vector<FieldInference::Query> out;
+        std::vector<Query> out;
         while (static_cast<int>(out.size()) < count)
         {
-            FieldInference::Query q{sampler.sample(), sampler.sample()};
+            Query q{sampler.sample(), sampler.sample()};
             try
             {
                 roadmap.route(q.start, q.goal);
@@ -59,8 +59,7 @@ namespace
         return out;
     }
 
-    std::vector<InferenceResult> planFieldFirst(const LoadedModel& model,
-                                                const std::vector<FieldInference::Query>& queries)
+    std::vector<InferenceResult> planFieldFirst(const LoadedModel& model, const std::vector<Query>& queries)
     {
         const Scene& scene = *model.scene;
         InferenceOptions options;
@@ -84,7 +83,7 @@ namespace
     }
 
     nlohmann::json summarise(const std::string& label, const LoadedModel& model, const FastMarching& fmm,
-                             double freeClearance, const std::vector<FieldInference::Query>& queries,
+                             double freeClearance, const std::vector<Query>& queries,
                              const std::vector<InferenceResult>& results, std::vector<Rescue>& rescues)
     {
         const SpeedField& speed = *model.speed;
@@ -189,7 +188,7 @@ int main(int argc, char** argv)
         const auto scene = loadScene(argv[first]);
         command += std::string(" '") + argv[first] + "'";
         const double freeClearance = freeClearanceMedian(scene);
-        std::vector<FieldInference::Query> drawn;
+        std::vector<Query> drawn;
         std::string firstModel;
         for (int i = first + 1; i < argc; ++i)
         {

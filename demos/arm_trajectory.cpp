@@ -64,7 +64,7 @@ int main(int argc, char** argv)
     options.disableDefaultCollisions = true;
     const auto robot = std::make_shared<const UrdfRobot>(options);
     const auto scene = loadArmScene(robot, argument(argc, argv, 3, robots + "/planar3_scene.yaml"));
-    const JointQuery query =
+    const Query query =
         loadMotionPlanRequest(argument(argc, argv, 4, robots + "/planar3_request.yaml"), *robot);
     const std::string csv = argument(argc, argv, 5, "arm_trajectory.csv");
 

@@ -37,7 +37,11 @@ add_executable(ompl_hnt_tests
   train/EvaluationTest.cpp
   train/TimeFieldModelTest.cpp
   train/PipelineTest.cpp
-  train/ModelFilesTest.cpp
+  model/ModelLoaderTest.cpp
+  inference/InferenceParametersTest.cpp
+  inference/PathShortcutTest.cpp
+  inference/PathRelaxationTest.cpp
+  inference/FieldInferenceTest.cpp
   ompl/FMMPlannerTest.cpp
   ompl/ClearanceMotionValidatorTest.cpp
   ompl/PlannerConformanceTest.cpp
@@ -50,10 +54,12 @@ add_executable(ompl_hnt_tests
   render/ChartsTest.cpp
   render/ArmPicturesTest.cpp)
 target_compile_options(ompl_hnt_tests PRIVATE ${OMPL_HNT_WARNINGS})
-target_include_directories(ompl_hnt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# src/ for the tests of library-internal pieces (inference/PathRelaxation.h).
+target_include_directories(ompl_hnt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(ompl_hnt_tests PRIVATE OMPL_HNT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/data/robots"
                                                   OMPL_HNT_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
-                                                  OMPL_HNT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+                                                  OMPL_HNT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                  OMPL_HNT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(ompl_hnt_tests PRIVATE ompl_hnt GTest::gtest_main OpenMP::OpenMP_CXX fcl)
 # Tests over 5 s carry the label `slow`, so `ctest -LE slow` is a quick loop.
 set(OMPL_HNT_SLOW_UNIT_TESTS "SphereRoadmap.BridgesEveryOneCellDoorOfAMovingAIRoomsMap")
@@ -72,7 +78,9 @@ set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 900 LABELS slow
 set(OMPL_HNT_LAYER_CHECKS
   "geometry ompl_hnt/geometry/Bounds.h ompl_hnt/scene/Scene.h"
   "nn ompl_hnt/nn/TimeField.h ompl_hnt/field/SpeedField.h"
+  "model ompl_hnt/model/ModelLoader.h ompl_hnt/train/Pipeline.h"
   "inference ompl_hnt/inference/FieldInference.h ompl_hnt/ompl/HNTFields.h"
+  "ompl ompl_hnt/ompl/HNTFields.h ompl_hnt/train/Trainer.h"
   "render ompl_hnt/render/FieldPictures.h ompl_hnt/train/Trainer.h")
 foreach(check ${OMPL_HNT_LAYER_CHECKS})
   separate_arguments(check)

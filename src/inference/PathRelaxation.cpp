@@ -84,29 +84,6 @@ namespace ompl_hnt
             segment[k] = bestOut;
             return here - best;
         }
-
-        /** \brief Greedy: drops each state the straight motion from the last kept one past it makes
-            redundant (valid and no costlier), so the cost never rises. */
-        std::vector<Eigen::VectorXd> withoutRedundantStates(const std::vector<Eigen::VectorXd>& path,
-                                                            const std::vector<double>& segment,
-                                                            const Valid& valid, const Cost& cost)
-        {
-            std::vector<Eigen::VectorXd> out{path.front()};
-            double toHere = segment.front();  // the kept motion's cost from out.back() to path[j]
-            for (std::size_t j = 1; j + 1 < path.size(); ++j)
-            {
-                const double past = cost(out.back(), path[j + 1]);
-                if (past <= toHere + segment[j] && valid(out.back(), path[j + 1]))
-                    toHere = past;
-                else
-                {
-                    out.push_back(path[j]);
-                    toHere = segment[j];
-                }
-            }
-            out.push_back(path.back());
-            return out;
-        }
     }  // namespace
 
     std::vector<Eigen::VectorXd> relaxPath(std::vector<Eigen::VectorXd> path, const Valid& valid,
@@ -133,6 +110,6 @@ namespace ompl_hnt
             if (before - total < options.tolerance * before)
                 break;
         }
-        return withoutRedundantStates(path, segment, valid, cost);
+        return path;
     }
 }  // namespace ompl_hnt

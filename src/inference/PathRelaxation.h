@@ -22,8 +22,8 @@ namespace ompl_hnt
         in turn tries small moves (toward the middle of its neighbours, and both ways along a random
         direction across the path) and keeps the one that lowers the cost of its two motions, both motions
         valid. A state whose moves stop paying takes smaller ones until they are below a sixteenth of the
-        first. Finally states are dropped wherever the straight motion past them is valid and costs no
-        more. The ends never move; every motion of the result is valid; its cost never exceeds the input's
+        first. The result keeps every split state (shortcutPath() drops the redundant ones). The ends never
+        move; every motion of the result is valid; its cost never exceeds the input's
         (up to the cost function's own integration error on the split segments).
         \e stop() is polled between states. */
     std::vector<Eigen::VectorXd> relaxPath(

@@ -9,9 +9,9 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 
 #include "ompl_hnt/Error.h"
+#include "ompl_hnt/model/ModelLoader.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
 #include "ompl_hnt/ompl/SceneValidityChecker.h"
-#include "ompl_hnt/train/ModelFiles.h"
 
 namespace ompl_hnt
 {
@@ -67,6 +67,15 @@ namespace ompl_hnt
             si_->freeState(from_);
         if (to_)
             si_->freeState(to_);
+        freeRoadmapStates();
+    }
+
+    void HNTFields::freeRoadmapStates() const
+    {
+        for (ob::State* s : roadmapStates_)
+            si_->freeState(s);
+        roadmapStates_.clear();
+        statesOfRoadmap_ = nullptr;
     }
 
     void HNTFields::declareParams()
@@ -76,21 +85,25 @@ namespace ompl_hnt
         specs_.multithreaded = false;
         specs_.optimizingPaths = false;
         declareParam<std::string>("inference", this, &HNTFields::setInference, &HNTFields::getInference);
-        declareParam<unsigned>("samples", this, &HNTFields::setSamples, &HNTFields::getSamples, "2:1:4096");
-        declareParam<unsigned>("horizon", this, &HNTFields::setHorizon, &HNTFields::getHorizon, "1:1:64");
-        declareParam<double>("step", this, &HNTFields::setStep, &HNTFields::getStep, "0.:0.001:1000.");
-        declareParam<double>("noise", this, &HNTFields::setNoise, &HNTFields::getNoise, "0.01:0.01:10.");
+        auto range = [](const char* name) { return inferenceParameter(name).range(); };
+        declareParam<unsigned>("samples", this, &HNTFields::setSamples, &HNTFields::getSamples,
+                               range("samples"));
+        declareParam<unsigned>("horizon", this, &HNTFields::setHorizon, &HNTFields::getHorizon,
+                               range("horizon"));
+        declareParam<double>("step", this, &HNTFields::setStep, &HNTFields::getStep, range("step"));
+        declareParam<double>("noise", this, &HNTFields::setNoise, &HNTFields::getNoise, range("noise"));
         declareParam<double>("temperature", this, &HNTFields::setTemperature, &HNTFields::getTemperature,
-                             "0.001:0.01:100.");
+                             range("temperature"));
         declareParam<unsigned>("patience", this, &HNTFields::setPatience, &HNTFields::getPatience,
-                               "1:1:1000");
+                               range("patience"));
         declareParam<unsigned>("rescue_patience", this, &HNTFields::setRescuePatience,
-                               &HNTFields::getRescuePatience, "1:1:1000");
+                               &HNTFields::getRescuePatience, range("rescue_patience"));
         declareParam<unsigned>("max_steps", this, &HNTFields::setMaxSteps, &HNTFields::getMaxSteps,
-                               "1:1:100000");
-        declareParam<bool>("shortcut", this, &HNTFields::setShortcut, &HNTFields::getShortcut, "0,1");
+                               range("max_steps"));
+        declareParam<bool>("shortcut", this, &HNTFields::setShortcut, &HNTFields::getShortcut,
+                           range("shortcut"));
         declareParam<unsigned>("relax_sweeps", this, &HNTFields::setRelaxSweeps, &HNTFields::getRelaxSweeps,
-                               "0:1:1000");
+                               range("relax_sweeps"));
         declareParam<unsigned>("seed", this, &HNTFields::setSeed, &HNTFields::getSeed);
         declareParam<std::string>("model_path", this, &HNTFields::setModelPath, &HNTFields::getModelPath);
         declareParam<std::string>("roadmap_path", this, &HNTFields::setRoadmapPath,
@@ -131,61 +144,81 @@ namespace ompl_hnt
         return checker ? &checker->scene() : nullptr;
     }
 
-    void HNTFields::loadField()
+    bool HNTFields::needsRoadmap() const
     {
-        if (field_)
-            return;
-        if (modelPath_.empty())
-            throw ArgumentError(getName() +
-                                ": no time field (set model_path or pass one to the constructor)");
-        field_ = TimeField::load(modelPath_);
+        return options_.inference == Inference::Guided || options_.inference == Inference::Field;
     }
 
-    void HNTFields::loadRoadmap()
+    std::shared_ptr<const Scene> HNTFields::sceneOfChecker(const std::string& why) const
     {
-        if (roadmap_ || (options_.inference != Inference::Guided && options_.inference != Inference::Field))
+        const Scene* s = scene();
+        if (!s)
+            throw ArgumentError(getName() + ": " + why +
+                                " needs a SceneValidityChecker (see makeSpaceInformation); otherwise pass "
+                                "the field and roadmap to the constructor");
+        return {si_->getStateValidityChecker(), s};  // shares the checker's ownership
+    }
+
+    void HNTFields::loadModelFiles()
+    {
+        roadmap_.reset();
+        if (!scene() && !needsRoadmap())
+        {
+            field_ = TimeField::load(modelPath_);  // nothing to check the model against but the bounds
             return;
-        std::string path = roadmapPath_;
-        if (path.empty() && !modelPath_.empty())
-            path = TimeFieldModel::roadmapPathFor(modelPath_);
-        if (path.empty())
+        }
+        ModelLoadOptions load;
+        load.roadmapPath = roadmapPath_;
+        load.loadRoadmap = needsRoadmap();
+        load.allowOtherScene = allowOtherScene_;
+        const LoadedModel model = loadModel(sceneOfChecker("loading model_path"), modelPath_, load);
+        field_ = model.field;
+        roadmap_ = needsRoadmap() ? model.roadmap : nullptr;  // only the roadmap it plans with
+        if (!model.sceneMatches)
+            OMPL_WARN(
+                "%s: %s or its roadmap was built for scene '%s', not this one (allow_other_scene is set)",
+                getName().c_str(), modelPath_.c_str(), field_->model().scene.c_str());
+    }
+
+    void HNTFields::checkGivenModel()
+    {
+        if (!field_)
+            throw ArgumentError(getName() +
+                                ": no time field (set model_path or pass one to the constructor)");
+        const TimeFieldModel& m = field_->model();
+        checkSpaceBounds(*si_->getStateSpace(), m.bounds, getName(), "model");
+        if (const Scene* s = scene(); s && !m.fitsScene(*s))
+        {
+            if (!allowOtherScene_)
+                checkModelFitsScene(m, *s, "the model given to " + getName());
+            OMPL_WARN(
+                "%s: the model given to it was trained on scene '%s', not this one (allow_other_scene "
+                "is set)",
+                getName().c_str(), m.scene.c_str());
+        }
+        if (roadmap_ || !needsRoadmap())
+            return;
+        if (roadmapPath_.empty())
             throw ArgumentError(getName() +
                                 ": guided and field inference need a roadmap (set roadmap_path or pass one "
                                 "to the constructor)");
-        if (!scene())
-            throw ArgumentError(
-                getName() +
-                ": loading roadmap_path needs a SceneValidityChecker (see makeSpaceInformation); "
-                "otherwise pass the roadmap to the constructor");
-        const TimeFieldModel& m = field_->model();
-        auto speed = std::make_shared<const SpeedField>(
-            std::shared_ptr<const Scene>(si_->getStateValidityChecker(), scene()), m.dMin, m.dMax);
-        roadmap_ = SphereRoadmap::load(path, speed);
-        if (roadmapPath_.empty())
-            checkRoadmapBelongsToModel(m, modelPath_, *roadmap_, path);
-    }
-
-    void HNTFields::checkModelMatchesSpace() const
-    {
-        const TimeFieldModel& m = field_->model();
-        checkSpaceBounds(*si_->getStateSpace(), m.bounds, getName(), "model");
-        const Scene* s = scene();
-        if (!s || m.fitsScene(*s))
-            return;
-        const std::string file = modelPath_.empty() ? "the model given to " + getName() : modelPath_;
-        if (!allowOtherScene_)
-            checkModelFitsScene(m, *s, file);
-        OMPL_WARN("%s: %s was trained on scene '%s', not this one (allow_other_scene is set)",
-                  getName().c_str(), file.c_str(), m.scene.c_str());
+        roadmap_ = SphereRoadmap::load(
+            roadmapPath_,
+            std::make_shared<const SpeedField>(sceneOfChecker("loading roadmap_path"), m.dMin, m.dMax),
+            allowOtherScene_);
     }
 
     void HNTFields::configure()
     {
         options_.check();
         realVectorBounds(*si_->getStateSpace(), getName());  // the space's type, before any file is read
-        loadField();
-        checkModelMatchesSpace();
-        loadRoadmap();
+        if (modelPath_.empty())
+            checkGivenModel();
+        else
+        {
+            loadModelFiles();
+            checkSpaceBounds(*si_->getStateSpace(), field_->model().bounds, getName(), "model");
+        }
         if (roadmap_ && roadmap_->dimension() != field_->dimension())
             throw ArgumentError(getName() + ": the roadmap is " + std::to_string(roadmap_->dimension()) +
                                 "-D, the model " + std::to_string(field_->dimension()) + "-D");
@@ -237,7 +270,7 @@ namespace ompl_hnt
         return si_->checkMotion(from_, to_);
     }
 
-    std::vector<InferenceResult> HNTFields::planBatch(const std::vector<FieldInference::Query>& queries,
+    std::vector<InferenceResult> HNTFields::planBatch(const std::vector<Query>& queries,
                                                       const ob::PlannerTerminationCondition& ptc) const
     {
         if (!setup_)
@@ -301,8 +334,8 @@ namespace ompl_hnt
         return out;
     }
 
-    std::vector<FieldInference::Query> HNTFields::queriesOfProblem(const ob::PlannerTerminationCondition& ptc,
-                                                                   ob::PlannerStatus* status)
+    std::vector<Query> HNTFields::queriesOfProblem(const ob::PlannerTerminationCondition& ptc,
+                                                   ob::PlannerStatus* status)
     {
         const ob::StateSpace& space = *si_->getStateSpace();
         std::vector<Eigen::VectorXd> starts, goals;
@@ -335,7 +368,7 @@ namespace ompl_hnt
             *status = ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::INVALID_GOAL;
             return {};
         }
-        std::vector<FieldInference::Query> queries;
+        std::vector<Query> queries;
         for (std::size_t i = 0; i < starts.size() && queries.size() < kMaxQueries; ++i)
             for (const Eigen::VectorXd& goal : goals)
                 queries.push_back({starts[i], goal});
@@ -360,7 +393,7 @@ namespace ompl_hnt
         }
         pis_.restart();  // every solve plans afresh from all starts toward all goals
         ob::PlannerStatus status = ob::PlannerStatus::UNKNOWN;
-        const std::vector<FieldInference::Query> queries = queriesOfProblem(ptc, &status);
+        const std::vector<Query> queries = queriesOfProblem(ptc, &status);
         if (queries.empty())
             return status;
 
@@ -392,6 +425,29 @@ namespace ompl_hnt
         data.properties["rejected rollouts INTEGER"] = std::to_string(lastResult_.rejected);
         if (lastPath_)
             addPathToPlannerData(*lastPath_, data);
+        addRoadmapToPlannerData(data);
+    }
+
+    void HNTFields::addRoadmapToPlannerData(ob::PlannerData& data) const
+    {
+        if (!roadmap_)
+            return;
+        if (statesOfRoadmap_ != roadmap_.get())  // the node states live until the roadmap changes
+        {
+            freeRoadmapStates();
+            for (std::size_t i = 0; i < roadmap_->size(); ++i)
+            {
+                roadmapStates_.push_back(si_->allocState());
+                vectorToState(*si_->getStateSpace(), roadmap_->centers().col(static_cast<Eigen::Index>(i)),
+                              roadmapStates_.back());
+            }
+            statesOfRoadmap_ = roadmap_.get();
+        }
+        std::vector<unsigned> index(roadmapStates_.size());
+        for (std::size_t i = 0; i < index.size(); ++i)
+            index[i] = data.addVertex(ob::PlannerDataVertex(roadmapStates_[i], kRoadmapVertexTag));
+        for (const SphereRoadmap::Edge& e : roadmap_->edges())
+            data.addEdge(index[e.a], index[e.b], ob::PlannerDataEdge(), ob::Cost(e.time));
     }
 
     ob::PlannerAllocator hntFieldsAllocator(const std::string& modelPath, const std::string& roadmapPath)

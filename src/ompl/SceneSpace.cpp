@@ -134,17 +134,16 @@ namespace ompl_hnt
     void addPathToPlannerData(const ompl::geometric::PathGeometric& path, ob::PlannerData& data)
     {
         const std::size_t n = path.getStateCount();
+        unsigned previous = 0;
         for (std::size_t i = 0; i < n; ++i)
         {
             const ob::PlannerDataVertex vertex(path.getState(i));
-            if (i == 0)
-                data.addStartVertex(vertex);
-            else if (i + 1 == n)
-                data.addGoalVertex(vertex);
-            else
-                data.addVertex(vertex);
+            const unsigned index = i == 0       ? data.addStartVertex(vertex)
+                                   : i + 1 == n ? data.addGoalVertex(vertex)
+                                                : data.addVertex(vertex);
             if (i > 0)
-                data.addEdge(static_cast<unsigned>(i - 1), static_cast<unsigned>(i));
+                data.addEdge(previous, index);
+            previous = index;
         }
     }
 

@@ -23,7 +23,8 @@ namespace ompl_hnt
         : field_(std::move(field)),
           centers_(std::move(centers)),
           radii_(std::move(radii)),
-          index_(field_->scene().bounds(), sphereIndexCells(field_->scene().dimension()))
+          index_(field_->scene().bounds(), sphereIndexCells(field_->scene().dimension())),
+          sceneFingerprint_(field_->scene().fingerprint())
     {
         for (Eigen::Index i = 0; i < radii_.size(); ++i)
             index_.insert(static_cast<std::uint32_t>(i), centers_.col(i), radii_[i]);
@@ -171,6 +172,11 @@ namespace ompl_hnt
         for (const Edge& e : edges_)
             f.add(e.a).add(e.b).add(e.time);
         return f.value();
+    }
+
+    bool SphereRoadmap::fitsScene(const Scene& scene) const
+    {
+        return sceneFingerprint_ == 0 || sceneFingerprint_ == scene.fingerprint();
     }
 
     double SphereRoadmap::coverage(std::size_t samples, std::uint64_t seed) const

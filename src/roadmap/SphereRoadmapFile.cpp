@@ -12,7 +12,8 @@ namespace ompl_hnt
     namespace
     {
         constexpr char kMagic[9] = "HNTRMAP1";
-        constexpr std::uint32_t kVersion = 2;  // 2: statistics field by field, the bridge phase's included
+        // 2: statistics field by field, the bridge phase's included; 3: the scene's fingerprint
+        constexpr std::uint32_t kVersion = 3;
 
         SphereRoadmap::BuildStats readStats(BinaryReader& r)
         {
@@ -52,6 +53,7 @@ namespace ompl_hnt
         const Scene& scene = field_->scene();
         BinaryWriter w;
         w.putString(scene.name());
+        w.put<std::uint64_t>(sceneFingerprint_);
         w.put<std::uint32_t>(static_cast<std::uint32_t>(dimension()));
         w.putArray(scene.bounds().lo().data(), dimension());
         w.putArray(scene.bounds().hi().data(), dimension());
@@ -71,11 +73,13 @@ namespace ompl_hnt
     }
 
     std::shared_ptr<const SphereRoadmap> SphereRoadmap::load(const std::string& path,
-                                                             std::shared_ptr<const SpeedField> field)
+                                                             std::shared_ptr<const SpeedField> field,
+                                                             bool allowOtherScene)
     {
         BinaryReader r(path, kMagic, kVersion, "roadmap", 1);
         const Scene& scene = field->scene();
         const std::string name = r.getString();
+        const std::uint64_t sceneFingerprint = r.version() >= 3 ? r.get<std::uint64_t>() : 0;
         const auto d = r.get<std::uint32_t>();
         if (d != scene.dimension())
             r.fail("built for a " + std::to_string(d) + "D scene ('" + name + "'), this scene is " +
@@ -99,6 +103,10 @@ namespace ompl_hnt
         }();
         if (!sameBounds)
             r.fail("built for scene '" + name + "' whose bounds differ from this scene's");
+        if (!allowOtherScene && sceneFingerprint != 0 && sceneFingerprint != scene.fingerprint())
+            r.fail("built for scene '" + name + "', which is not '" + scene.name() +
+                   "' (their obstacles or robot differ): build a roadmap for this scene, or allow another "
+                   "scene's explicitly");
         const double dMin = r.get<double>(), dMax = r.get<double>();
         if (std::abs(dMin - field->dMin()) > 1e-12 * dMax || std::abs(dMax - field->dMax()) > 1e-12 * dMax)
             r.fail("built with speed parameters d_min " + std::to_string(dMin) + ", d_max " +
@@ -131,6 +139,7 @@ namespace ompl_hnt
             Eigen::Map<Eigen::VectorXd>(radii.data(), static_cast<Eigen::Index>(n))));
         roadmap->edges_ = std::move(edges);
         roadmap->stats_ = stats;
+        roadmap->sceneFingerprint_ = sceneFingerprint;
         roadmap->finish();
         return roadmap;
     }

@@ -115,24 +115,18 @@ namespace ompl_hnt
         {
             const std::string type = r.text(shape["type"], "object '" + id + "' primitive type");
             const std::string what = "object '" + id + "' " + type + " dimensions";
-            Obstacle o;
-            if (type == "box")
-            {
-                const auto d = r.numbers(shape["dimensions"], 3, what);
-                o = Obstacle::box(Eigen::Vector3d::Zero(), Eigen::Vector3d(d[0], d[1], d[2]));
-            }
-            else if (type == "cylinder")
-            {
-                const auto d = r.numbers(shape["dimensions"], 2, what);
-                o = Obstacle::cylinder(Eigen::Vector3d::Zero(), d[1], d[0]);
-            }
-            else if (type == "sphere")
-                o = Obstacle::sphere(Eigen::Vector3d::Zero(), r.numbers(shape["dimensions"], 1, what)[0]);
-            else
+            const std::size_t count = type == "box" ? 3 : type == "cylinder" ? 2 : type == "sphere" ? 1 : 0;
+            if (count == 0)
                 r.fail(shape,
                        "object '" + id + "': unknown shape type '" + type + "' (box, cylinder or sphere)");
-            if (!(o.size.minCoeff() > 0 || o.radius > 0))
-                r.fail(shape, what + " must be positive");
+            const auto d = r.numbers(shape["dimensions"], count, what);
+            for (const double v : d)
+                if (!(v > 0))  // every one: a cylinder's radius alone would let a negative height through
+                    r.fail(shape, what + " must be positive");
+            Obstacle o = count == 3
+                             ? Obstacle::box(Eigen::Vector3d::Zero(), Eigen::Vector3d(d[0], d[1], d[2]))
+                         : count == 2 ? Obstacle::cylinder(Eigen::Vector3d::Zero(), d[1], d[0])
+                                      : Obstacle::sphere(Eigen::Vector3d::Zero(), d[0]);
             o.center = pose.translation();
             o.rotation = pose.linear();
             return o;
@@ -206,7 +200,7 @@ namespace ompl_hnt
             return obstacles;
         }
 
-        JointQuery readMotionPlanRequest(const std::string& path, const UrdfRobot& robot)
+        Query readMotionPlanRequest(const std::string& path, const UrdfRobot& robot)
         {
             const YAML::Node root = loadYaml(path);
             const Reader r(path);
@@ -235,7 +229,7 @@ namespace ompl_hnt
         return readingYaml(path, [&] { return readPlanningScene(path); });
     }
 
-    JointQuery loadMotionPlanRequest(const std::string& path, const UrdfRobot& robot)
+    Query loadMotionPlanRequest(const std::string& path, const UrdfRobot& robot)
     {
         return readingYaml(path, [&] { return readMotionPlanRequest(path, robot); });
     }

@@ -224,6 +224,63 @@ add_exit_test(cli_arm_missing_urdf 2 ${CLI} info ${ROBOTS}/planar3_scene.yaml --
 add_exit_test(cli_arm_request_without_robot 2 ${CLI} plan ${SMALL_SCENE} --model ${SMALL_MODEL} --request ${ROBOTS}/planar3_request.yaml)
 add_exit_test(cli_arm_bad_scene 2 ${CLI} info ${ROBOTS}/planar3.urdf --robot ${ROBOTS}/planar3.urdf)
 
+# ---- a model beside a roadmap that is not its own (an interrupted save, a file copied over) --------------
+# A roadmap of the same scene built with another seed stands beside a copy of each model: the files a kill
+# between training's two renames leaves (the roadmap is written first). Every command refuses the pair; a
+# roadmap named explicitly is the user's choice.
+set(SWAPPED ${CMAKE_CURRENT_BINARY_DIR}/swapped.hnt)
+set(ARM_SWAPPED ${CMAKE_CURRENT_BINARY_DIR}/arm_swapped.hnt)
+add_test(NAME cli_swapped_roadmap_files COMMAND sh -c "cp \"$1\" \"$2\" && cp \"$3\" \"$4\" && \"$0\" roadmap \"$7\" --seed 9 --out \"$2\"r && \"$0\" roadmap \"$5\" --robot \"$6\" --nodes 300 --seed 9 --out \"$4\"r"
+         ${CLI} ${SMALL_MODEL} ${SWAPPED} ${ARM_MODEL} ${ARM_SWAPPED} ${ROBOTS}/planar3_scene.yaml ${ROBOTS}/planar3.urdf
+         ${SMALL_SCENE})
+set_tests_properties(cli_swapped_roadmap_files PROPERTIES FIXTURES_REQUIRED "small_model;arm_model"
+                     FIXTURES_SETUP swapped_roadmap)
+set(NOT_ITS_ROADMAP "swapped.hntr: is not the roadmap saved with model")
+add_refusal_test(cli_plan_refuses_another_models_roadmap "${NOT_ITS_ROADMAP}" ${CLI} plan ${SMALL_SCENE}
+                 --model ${SWAPPED} --start 2,2 --goal 18,18)
+add_refusal_test(cli_plan_mpc_refuses_another_models_roadmap "${NOT_ITS_ROADMAP}" ${CLI} plan ${SMALL_SCENE}
+                 --model ${SWAPPED} --start 2,2 --goal 18,18 --inference mpc)
+add_refusal_test(cli_bench_requests_refuse_another_models_roadmap "arm_${NOT_ITS_ROADMAP}" ${CLI} bench ${ARM}
+                 --model ${ARM_SWAPPED} --request ${ROBOTS}/planar3_request.yaml --planners HNTFields,RRTConnect)
+add_refusal_test(cli_eval_refuses_another_models_roadmap "${NOT_ITS_ROADMAP}" ${CLI} eval ${SMALL_SCENE}
+                 --model ${SWAPPED} --pairs 20 --goals 2)
+add_refusal_test(cli_render_refuses_another_models_roadmap "${NOT_ITS_ROADMAP}" ${CLI} render ${SMALL_SCENE}
+                 --model ${SWAPPED} --goal 3,3 --png ${CMAKE_CURRENT_BINARY_DIR}/swapped.png --resolution 32)
+add_test(NAME cli_plan_named_roadmap_is_the_users_choice COMMAND ${CLI} plan ${SMALL_SCENE} --model ${SWAPPED}
+         --roadmap ${SWAPPED}r --start 2,2 --goal 18,18 --json)
+set_tests_properties(cli_plan_named_roadmap_is_the_users_choice PROPERTIES PASS_REGULAR_EXPRESSION "\"solved\": true")
+# A roadmap of another scene with the same bounds (other doors) is refused, even named explicitly.
+add_test(NAME cli_roadmap_of_another_scene COMMAND ${CLI} roadmap "gen:rooms2d?rows=2&cols=2&seed=2"
+         --out ${CMAKE_CURRENT_BINARY_DIR}/other_scene.hntr)
+set_tests_properties(cli_roadmap_of_another_scene PROPERTIES FIXTURES_SETUP other_scene_roadmap)
+add_refusal_test(cli_plan_refuses_a_roadmap_of_another_scene "other_scene.hntr: roadmap file: built for scene" ${CLI} plan
+                 ${SMALL_SCENE} --model ${SMALL_MODEL} --roadmap ${CMAKE_CURRENT_BINARY_DIR}/other_scene.hntr
+                 --start 2,2 --goal 18,18)
+add_refusal_test(cli_bench_refuses_a_roadmap_of_another_scene "other_scene.hntr: roadmap file: built for scene" ${CLI} bench
+                 ${SMALL_SCENE} --model ${SMALL_MODEL} --roadmap ${CMAKE_CURRENT_BINARY_DIR}/other_scene.hntr
+                 --queries 2 --planners HNTFields)
+set_tests_properties(cli_plan_refuses_a_roadmap_of_another_scene cli_bench_refuses_a_roadmap_of_another_scene
+                     PROPERTIES FIXTURES_REQUIRED "small_model;other_scene_roadmap")
+set_tests_properties(cli_plan_refuses_another_models_roadmap cli_plan_mpc_refuses_another_models_roadmap
+                     cli_bench_requests_refuse_another_models_roadmap cli_eval_refuses_another_models_roadmap
+                     cli_render_refuses_another_models_roadmap cli_plan_named_roadmap_is_the_users_choice
+                     PROPERTIES FIXTURES_REQUIRED swapped_roadmap)
+
+# ---- numbers on the command line: unsigned options do not wrap, reals are finite, messages are the program's ----
+add_refusal_test(cli_eval_seed_minus_one "ompl-hnt: error: --seed: '-1' is not a whole number in .0, 2^64 - 1."
+                 ${CLI} eval ${SMALL_SCENE} --model ${SMALL_MODEL} --seed -1)
+add_refusal_test(cli_roadmap_neighbours_minus_one "--neighbours: '-1' is not a whole number" ${CLI} roadmap
+                 ${SMALL_SCENE} --neighbours -1)
+add_refusal_test(cli_train_seed_past_2_64 "--seed: '18446744073709551616' is not a whole number" ${CLI} train
+                 ${SMALL_SCENE} --seed 18446744073709551616 --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_test(NAME cli_roadmap_seed_2_64_minus_1 COMMAND ${CLI} roadmap ${DATA}/empty10.json --nodes 20
+         --seed 18446744073709551615 --json)
+add_refusal_test(cli_train_lr_infinite "--lr: '1e400' is not a finite number" ${CLI} train ${SMALL_SCENE} --lr 1e400
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+# A short message, not the largest double's 309 digits.
+add_refusal_test(cli_robot_radius_message "--robot-radius: '-1' is not a number >= 0$" ${CLI} info ${SMALL_SCENE}
+                 --robot-radius -1)
+set_tests_properties(cli_eval_seed_minus_one PROPERTIES FIXTURES_REQUIRED small_model)
 # ---- what people read: suggestions for typos, progress in logs, scene fingerprints -----------------
 add_refusal_test(cli_mistyped_subcommand "did you mean 'plan'" ${CLI} plna)
 add_refusal_test(cli_mistyped_option "did you mean '--json'" ${CLI} info ${DATA}/empty10.json --jsn)
@@ -246,7 +303,7 @@ set_tests_properties(cli_train_split PROPERTIES FIXTURES_SETUP split_model)
 add_test(NAME cli_bench_draws_queries_within_one_component COMMAND ${CLI} bench ${DATA}/split.map
          --model ${CMAKE_CURRENT_BINARY_DIR}/split.hnt --queries 10 --planners FMM --json)
 set_tests_properties(cli_bench_draws_queries_within_one_component PROPERTIES FIXTURES_REQUIRED split_model
-  PASS_REGULAR_EXPRESSION "\"dropped_queries\": [1-9].*\"success_rate\": 1\\.0")
+  PASS_REGULAR_EXPRESSION "\"success_rate\": 1\\.0.*\"redrawn_across_components\": [1-9]")
 # An output never overwrites an input: the scene, the model, or the roadmap beside it.
 configure_file(${DATA}/empty10.json ${CMAKE_CURRENT_BINARY_DIR}/victim.json COPYONLY)
 add_refusal_test(cli_png_would_overwrite_the_scene "would overwrite the input scene" ${CLI} fmm

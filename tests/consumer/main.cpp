@@ -84,9 +84,8 @@ namespace
         ss.setStartAndGoalStates(start, goal);
         expect(ss.solve(10.0) == ob::PlannerStatus::EXACT_SOLUTION, "SimpleSetup plans with HNTFields");
 
-        std::vector<ompl_hnt::FieldInference::Query> queries = {
-            {Eigen::Vector2d(2, 2), Eigen::Vector2d(17, 17)},
-            {Eigen::Vector2d(17, 2), Eigen::Vector2d(2, 17)}};
+        std::vector<ompl_hnt::Query> queries = {{Eigen::Vector2d(2, 2), Eigen::Vector2d(17, 17)},
+                                                {Eigen::Vector2d(17, 2), Eigen::Vector2d(2, 17)}};
         {
             const std::vector<ompl_hnt::InferenceResult> results =
                 planner->planBatch(queries, ob::timedPlannerTerminationCondition(10.0));

@@ -45,10 +45,10 @@ namespace
         }
     };
 
-    std::vector<FieldInference::Query> queries(const Shared& shared, unsigned seed, int count)
+    std::vector<Query> queries(const Shared& shared, unsigned seed, int count)
     {
         FreeStateSampler sampler(shared.scene, seed, shared.speed->dMin());
-        std::vector<FieldInference::Query> out;
+        std::vector<Query> out;
         for (int i = 0; i < count; ++i)
             out.push_back({sampler.sample(), sampler.sample()});
         return out;
@@ -70,7 +70,7 @@ namespace
     };
 
     Outcome planInOneThread(const Shared& shared, const std::string& inference,
-                            const std::vector<FieldInference::Query>& mine)
+                            const std::vector<Query>& mine)
     {
         Outcome outcome;
         const auto si = makeSpaceInformation(shared.scene);
@@ -96,7 +96,7 @@ namespace
 TEST(ConcurrentPlanning, EightPlannersAndABatchShareOneFieldRoadmapAndSceneAndEveryPathIsValid)
 {
     const Shared shared;
-    std::vector<std::vector<FieldInference::Query>> perThread;
+    std::vector<std::vector<Query>> perThread;
     for (int t = 0; t < kPlannerThreads; ++t)
         perThread.push_back(queries(shared, 100 + t, kQueriesPerThread));
     const auto batchQueries = queries(shared, 99, 2 * kQueriesPerThread);

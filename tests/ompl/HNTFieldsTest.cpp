@@ -26,7 +26,12 @@ TEST(HNTFields, ReportsItsMpcStepsInPlannerDataAndBenchmarkRuns)
     ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
     ob::PlannerData data(si);
     p->getPlannerData(data);
-    EXPECT_EQ(data.numVertices(), ss.getSolutionPath().getStateCount());
+    // The path, then the roadmap it was guided by (its nodes tagged, its edges weighted by travel time).
+    EXPECT_EQ(data.numVertices(), ss.getSolutionPath().getStateCount() + t.roadmap->size());
+    EXPECT_EQ(data.numEdges(), ss.getSolutionPath().getStateCount() - 1 + t.roadmap->edges().size());
+    const unsigned node = static_cast<unsigned>(ss.getSolutionPath().getStateCount());
+    EXPECT_EQ(data.getVertex(node).getTag(), HNTFields::kRoadmapVertexTag);
+    EXPECT_EQ(data.getVertex(0).getTag(), 0);
     EXPECT_TRUE(data.properties.count("mpc steps INTEGER"));
     const auto experiment = benchmarkFarQuery(si, {planner(si)}, 2, 5.0);
     for (const auto& run : experiment.planners.at(0).runs)
@@ -61,7 +66,7 @@ TEST(HNTFields, EveryExactPathOverRandomQueriesIsValid)
     auto p = planner(si);
     p->setup();
     FreeStateSampler sampler(t.scene, 7, t.speed->dMin());
-    std::vector<FieldInference::Query> queries;
+    std::vector<Query> queries;
     for (int i = 0; i < 30; ++i)
         queries.push_back({sampler.sample(), sampler.sample()});
     const auto results = p->planBatch(queries, ob::timedPlannerTerminationCondition(30.0));
@@ -110,7 +115,7 @@ TEST(HNTFields, FieldInferenceIsRescuedByTheRoadmapWhereTheFieldStalls)
     const Trained& t = Trained::get();
     auto si = makeSpaceInformation(t.scene);
     FreeStateSampler sampler(t.scene, 11, t.speed->dMin());
-    std::vector<FieldInference::Query> queries;
+    std::vector<Query> queries;
     for (int i = 0; i < 20; ++i)
         queries.push_back({sampler.sample(), sampler.sample()});
     // Three MPC steps per end: too few for the field alone to cross rooms.

@@ -32,15 +32,16 @@ namespace
         ob::SpaceInformationPtr si = makeSpaceInformation(t.scene);
         ob::PlannerPtr planner = GetParam().make(si);
 
-        /** Query 0 or 1: across the building for a complete planner, else inside the first room. */
+        /** Query 0 or 1: across the building for a complete planner, else inside the first room, round
+            the corner of its pillar (the briefly trained field's gradient finds those ways). */
         std::pair<ob::ScopedState<>, ob::ScopedState<>> query(int which) const
         {
             const auto hi = t.scene->bounds().hi();
             if (GetParam().complete)
                 return which == 0 ? std::pair{state(si, 1.5, 1.5), state(si, hi[0] - 1.5, hi[1] - 1.5)}
                                   : std::pair{state(si, 3.0, 2.0), state(si, hi[0] - 2.5, 1.5)};
-            return which == 0 ? std::pair{state(si, 1.5, 1.5), state(si, 6.0, 6.0)}
-                              : std::pair{state(si, 2.0, 6.0), state(si, 7.0, 2.0)};
+            return which == 0 ? std::pair{state(si, 1.5, 1.5), state(si, 4.0, 6.0)}
+                              : std::pair{state(si, 1.5, 6.0), state(si, 6.0, 1.5)};
         }
 
         og::SimpleSetup setup(int which) const
@@ -75,6 +76,7 @@ TEST_P(PlannerConformance, SolvesWithAValidPathFromStartToGoalAndReportsItAsPlan
     EXPECT_EQ(data.numStartVertices(), 1u);
     EXPECT_EQ(data.numGoalVertices(), 1u);
     EXPECT_GE(data.numVertices(), 2u);
+    EXPECT_GE(data.numEdges(), data.numVertices() - 1);  // the path's, and a roadmap's where one was used
 }
 
 TEST_P(PlannerConformance, SolvesAgainWithoutClearAndAnotherQueryAfterClear)
@@ -166,7 +168,7 @@ namespace
 
 INSTANTIATE_TEST_SUITE_P(Planners, PlannerConformance,
                          ::testing::Values(hntFields("guided", true), hntFields("field", true),
-                                           hntFields("mpc", false),
+                                           hntFields("mpc", false), hntFields("gradient", false),
                                            PlannerCase{"FMM", true,
                                                        [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr
                                                        {

@@ -39,7 +39,7 @@ goal_constraints:
       - joint_name: joint3
         position: -3
 )");
-        const JointQuery q = loadMotionPlanRequest(request, *robot);
+        const Query q = loadMotionPlanRequest(request, *robot);
         EXPECT_TRUE(q.start.isApprox(Eigen::Vector3d(0.1, 0.2, 0.3)));
         EXPECT_TRUE(q.goal.isApprox(Eigen::Vector3d(-1, -2, -3)));
     }
@@ -90,6 +90,11 @@ goal_constraints:
             errorOf<FileError>([&] { loadPlanningScene(sceneWith("{type: box, dimensions: [1, -1, 1]}")); })
                 .find("must be positive"),
             std::string::npos);
+        // A cylinder of negative height (its radius positive) names the file, the line and the object.
+        const std::string cylinder = errorOf<FileError>(
+            [&] { loadPlanningScene(sceneWith("{type: cylinder, dimensions: [-1, 0.5]}")); });
+        EXPECT_NE(cylinder.find(".yaml:"), std::string::npos) << cylinder;
+        EXPECT_NE(cylinder.find("cylinder dimensions must be positive"), std::string::npos) << cylinder;
         EXPECT_NE(errorOf<FileError>([&] { loadPlanningScene(dir.file("m.yaml", "world: [1, 2\n")); })
                       .find("malformed YAML"),
                   std::string::npos);

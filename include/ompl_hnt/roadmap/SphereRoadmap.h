@@ -70,9 +70,11 @@ namespace ompl_hnt
                                                           Progress* progress = nullptr);
 
         /** \brief Reads a file written by save(). Throws FileError when it is truncated, corrupt, of another
-            version, or made for another scene (dimension, bounds or speed parameters differ). */
+            version, or made for another scene: dimension, bounds or speed parameters differ, or, unless
+            \e allowOtherScene, the scene's fingerprint (obstacles, robot) that the file records. */
         static std::shared_ptr<const SphereRoadmap> load(const std::string& path,
-                                                         std::shared_ptr<const SpeedField> field);
+                                                         std::shared_ptr<const SpeedField> field,
+                                                         bool allowOtherScene = false);
 
         /** \brief Writes atomically; throws FileError. */
         void save(const std::string& path) const;
@@ -117,6 +119,10 @@ namespace ompl_hnt
             the fingerprint of the roadmap saved beside it. */
         std::uint64_t fingerprint() const;
 
+        /** \brief True when the roadmap was built in \e scene (Scene::fingerprint()) or its file does not say
+            (format 2 and older). */
+        bool fitsScene(const Scene& scene) const;
+
         /** \brief Share of \e samples uniform free states that fall inside some sphere. */
         double coverage(std::size_t samples = 10000, std::uint64_t seed = 12345) const;
 
@@ -146,5 +152,7 @@ namespace ompl_hnt
         std::vector<int> components_;
         int componentCount_ = 0;
         BuildStats stats_;
+        std::uint64_t sceneFingerprint_ =
+            0;  // of the scene it was built in; 0: an old file did not record it
     };
 }  // namespace ompl_hnt

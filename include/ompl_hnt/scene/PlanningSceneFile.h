@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "ompl_hnt/geometry/Obstacle.h"
+#include "ompl_hnt/scene/Query.h"
 
 namespace ompl_hnt
 {
@@ -17,14 +18,8 @@ namespace ompl_hnt
         an unknown shape type, wrong dimensions or a pose missing. */
     std::vector<Obstacle> loadPlanningScene(const std::string& path);
 
-    /** \brief A joint-space query. */
-    struct JointQuery
-    {
-        Eigen::VectorXd start, goal;
-    };
-
     /** \brief A MoveIt motion-plan request YAML file (MotionBenchMaker's requestNNNN.yaml): the start from
         start_state.joint_state, the goal from goal_constraints[0].joint_constraints, both in the order of
         robot.jointNames(). Throws FileError naming a missing joint or field. */
-    JointQuery loadMotionPlanRequest(const std::string& path, const UrdfRobot& robot);
+    Query loadMotionPlanRequest(const std::string& path, const UrdfRobot& robot);
 }  // namespace ompl_hnt

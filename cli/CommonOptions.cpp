@@ -1,0 +1,107 @@
+#include "CommonOptions.h"
+
+#include <sstream>
+
+#include "NumberChecks.h"
+#include "ompl_hnt/Error.h"
+#include "ompl_hnt/robot/UrdfRobot.h"
+#include "ompl_hnt/scene/PlanningSceneFile.h"
+#include "ompl_hnt/scene/SceneLoader.h"
+#include "ompl_hnt/util/Parse.h"
+
+namespace ompl_hnt::cli
+{
+    Eigen::VectorXd parsePoint(const std::string& text, const std::string& what)
+    {
+        std::vector<double> values;
+        std::stringstream in(text);
+        std::string item;
+        while (std::getline(in, item, ','))
+        {
+            const std::optional<double> v = parseNumber(item);
+            if (!v)
+                throw ArgumentError(what + ": '" + text + "' is not a point like 1.5,2 or 1,2,0.5");
+            values.push_back(*v);
+        }
+        if (values.empty() || text.back() == ',')
+            throw ArgumentError(what + ": '" + text + "' is not a point like 1.5,2 or 1,2,0.5");
+        return Eigen::Map<Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+    }
+
+    CLI::Validator seconds()
+    {
+        return CLI::Validator(
+            [](std::string& text)
+            {
+                const std::optional<double> v = parseNumber(text);
+                return v && std::isfinite(*v) && *v > 0 && *v <= 3.2e7
+                           ? std::string()
+                           : "'" + text + "' is not a number of seconds in (0, 3.2e7] (a year)";
+            },
+            "SECONDS");
+    }
+
+    void addSceneArgument(CLI::App& cmd, std::string& scene)
+    {
+        cmd.add_option(
+               "scene", scene,
+               "Scene: a Moving AI .map file, a JSON scene file, an SDF world or model (.sdf, "
+               ".world), or a generator string such as gen:rooms2d?rows=3&cols=3&seed=1 (with "
+               "--robot: the obstacles, a MoveIt planning-scene YAML, a 3D JSON scene, an SDF file or "
+               "'none')")
+            ->required();
+    }
+
+    void addRobotOptions(CLI::App& cmd, RobotArguments& robot)
+    {
+        cmd.add_option(
+            "--robot", robot.urdf,
+            "URDF of an arm to plan for in joint space; SCENE is then a MoveIt planning-scene YAML, a 3D "
+            "JSON scene, an SDF file or 'none'");
+        cmd.add_option(
+               "--srdf", robot.srdf,
+               "SRDF whose disable_collisions pairs skip self-collision checks; a virtual_joint of type "
+               "planar on the root link adds a mobile base (x, y, theta first in the configuration)")
+            ->needs(cmd.get_option("--robot"));
+        cmd.add_option(
+               "--robot-radius", robot.pointRadius,
+               "Radius of the point robot in a Moving AI map or an SDF world (a ball; in an SDF world "
+               "its centre stays this far above the floor and below the top); JSON scenes and "
+               "generators give it themselves")
+            ->check(nonNegative())
+            ->excludes(cmd.get_option("--robot"));
+    }
+
+    std::shared_ptr<const Scene> loadCliScene(const std::string& scene, const RobotArguments& robot,
+                                              const std::string& motionCheck)
+    {
+        const MotionCheck check = MotionCheck::parse(motionCheck, "--motion-check");
+        if (robot.urdf.empty())
+            return loadScene(scene, robot.pointRadius)->withMotionCheck(check);
+        UrdfRobotOptions options;
+        options.urdf = robot.urdf;
+        options.srdf = robot.srdf;
+        options.disableDefaultCollisions = true;
+        options.sphereModel = robot.sphereModel;
+        return loadArmScene(std::make_shared<const UrdfRobot>(options), scene == "none" ? "" : scene)
+            ->withMotionCheck(check);
+    }
+
+    void addMotionCheckOption(CLI::App& cmd, std::string& motionCheck, const std::string& what)
+    {
+        cmd.add_option("--motion-check", motionCheck,
+                       "How " + what +
+                           " are checked: exact (certified free steps; never steps over an obstacle) or "
+                           "discrete[:RESOLUTION] (OMPL's DiscreteMotionValidator: states every RESOLUTION "
+                           "of the space's extent, 0.01 when not given; MoveIt's default is 0.005)")
+            ->capture_default_str();
+    }
+
+    Query loadRequest(const Scene& scene, const std::string& path)
+    {
+        const auto* robot = dynamic_cast<const UrdfRobot*>(&scene.robot());
+        if (!robot)
+            throw ArgumentError("--request needs --robot (a motion-plan request gives joint positions)");
+        return loadMotionPlanRequest(path, *robot);
+    }
+}  // namespace ompl_hnt::cli
