@@ -19,6 +19,8 @@ namespace ompl_hnt
         {
             if (!std::isfinite(lo_[i]) || !std::isfinite(hi_[i]))
                 throw ArgumentError("bounds: axis " + std::to_string(i) + " is not finite");
+            if (std::abs(lo_[i]) > kLargestCoordinate || std::abs(hi_[i]) > kLargestCoordinate)
+                throw ArgumentError("bounds: axis " + std::to_string(i) + " reaches beyond +-1e6");
             if (!(lo_[i] < hi_[i]))
                 throw ArgumentError("bounds: axis " + std::to_string(i) + " is empty or inverted [" +
                                     std::to_string(lo_[i]) + ", " + std::to_string(hi_[i]) + "]");

@@ -39,12 +39,17 @@ namespace ompl_hnt
         }
     }  // namespace
 
+    bool isMeshScale(const Eigen::Vector3d& scale)
+    {
+        return scale.allFinite() && (scale.array() != 0).all();
+    }
+
     TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale,
                           const Eigen::Vector3d& position)
     {
         if (!std::filesystem::is_regular_file(path))
             throw FileError(path, "mesh file not found");
-        if (!scale.allFinite() || (scale.array() == 0).any())
+        if (!isMeshScale(scale))
             throw FileError(path, "mesh scale must be finite and non-zero on every axis");
         Assimp::Importer importer;
         // A Collada file's coordinates as written, as Gazebo, RViz and MoveIt place them in their link:

@@ -108,8 +108,11 @@ namespace ompl_hnt::urdf_model
 
             Geometry mesh(const urdf::Mesh& m, const Eigen::Isometry3d& local, const std::string& link)
             {
-                const std::string path = resolveMesh(m.filename, urdfPath_, link);
                 const Eigen::Vector3d scale(m.scale.x, m.scale.y, m.scale.z);
+                if (!isMeshScale(scale))
+                    throw FileError(urdfPath_, "link '" + link + "': mesh '" + m.filename +
+                                                   "': scale must be finite and non-zero on every axis");
+                const std::string path = resolveMesh(m.filename, urdfPath_, link);
                 std::ostringstream key;
                 key << path << '|' << scale.transpose();
                 auto& cached = meshes_[key.str()];

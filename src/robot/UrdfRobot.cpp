@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <mutex>
+#include <set>
 
 #include "UrdfModel.h"
 #include "ompl_hnt/util/Fingerprint.h"
@@ -87,6 +88,31 @@ namespace ompl_hnt
                 throw FileError(path, "a collision element cannot be read (urdfdom: " + said + ")");
             return urdf;
         }
+        /** Refuses links that urdfdom parsed but that hang from no path to the root (a link that is its own
+            parent, a loop of joints cut off from the root): urdfdom leaves them out of the tree, and the
+           robot would silently be smaller than its file says. */
+        void refuseDetachedLinks(const urdf::ModelInterface& urdf, const std::vector<Body>& bodies,
+                                 const std::string& path)
+        {
+            if (urdf.links_.size() == bodies.size())
+                return;
+            std::set<std::string> attached;
+            for (const Body& b : bodies)
+                attached.insert(b.name);
+            std::string detached;
+            std::size_t count = 0;
+            for (const auto& [name, link] : urdf.links_)
+                if (!attached.count(name) && ++count <= 5)
+                    detached += (detached.empty() ? "'" : ", '") + name + "'";
+            if (count > 5)
+                detached += " and " + std::to_string(count - 5) + " more";
+            throw FileError(path, std::string(count == 1 ? "link " : "links ") + detached +
+                                      (count == 1 ? " is" : " are") + " not attached to the root link '" +
+                                      urdf.getRoot()->name +
+                                      "' (a link that is its own parent, or a loop of joints cut off from "
+                                      "the root)");
+        }
+
         /** The SRDF's virtual joints above the root: a planar one adds the base's joints (true); a fixed or
             floating one changes nothing (the base stays where it is, as in MoveIt's arm groups, which leave a
             floating joint out); a second planar one is refused. */
@@ -114,6 +140,7 @@ namespace ompl_hnt
         Model& m = *model_;
         m.name = urdf->getName();
         m.bodies = readBodies(*urdf->getRoot(), o.urdf);
+        refuseDetachedLinks(*urdf, m.bodies, o.urdf);
         if (!o.srdf.empty())
             m.planarBase = addVirtualJoints(m.bodies, o);
 

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -109,6 +110,9 @@ namespace ompl_hnt
                 const Eigen::Vector3d pair = f.vector(value[i], 2, field);
                 if (!(pair[0] < pair[1]))
                     f.fail(field, "empty or inverted interval");
+                if (std::abs(pair[0]) > Bounds::kLargestCoordinate ||
+                    std::abs(pair[1]) > Bounds::kLargestCoordinate)
+                    f.fail(field, "reaches beyond +-1e6 (the largest coordinate a scene may have)");
                 lo[static_cast<Eigen::Index>(i)] = pair[0];
                 hi[static_cast<Eigen::Index>(i)] = pair[1];
             }
@@ -149,6 +153,8 @@ namespace ompl_hnt
                 scale = o.at("scale").is_array()
                             ? f.vector(o.at("scale"), 3, field + ".scale")
                             : Eigen::Vector3d::Constant(f.positive(o.at("scale"), field + ".scale"));
+            if (!isMeshScale(scale))
+                f.fail(field + ".scale", "must be finite and non-zero on every axis");
             const Eigen::Vector3d position = o.contains("position")
                                                  ? f.vector(o.at("position"), 3, field + ".position")
                                                  : Eigen::Vector3d::Zero();

@@ -211,6 +211,11 @@ namespace ompl_hnt
             {
                 if (!mesh.Submesh().empty())
                     throw FileError(path_, what + ": submesh '" + mesh.Submesh() + "' is not supported");
+                const auto& s = mesh.Scale();
+                const Eigen::Vector3d scale(s.X(), s.Y(), s.Z());
+                if (!isMeshScale(scale))
+                    throw FileError(path_, what + ": mesh '" + mesh.Uri() +
+                                               "': scale must be finite and non-zero on every axis");
                 const std::string file =
                     resolveUri(mesh.Uri(), mesh.FilePath().empty() ? path_ : mesh.FilePath());
                 if (file.empty())
@@ -219,9 +224,7 @@ namespace ompl_hnt
                                         "' not found (model:// URIs are looked "
                                         "up beside the file, in its parent folders, GZ_SIM_RESOURCE_PATH and "
                                         "SDF_PATH)");
-                const auto& s = mesh.Scale();
-                TriangleMesh triangles =
-                    loadMesh(file, Eigen::Vector3d(s.X(), s.Y(), s.Z()), Eigen::Vector3d::Zero());
+                TriangleMesh triangles = loadMesh(file, scale, Eigen::Vector3d::Zero());
                 for (Eigen::Vector3d& v : triangles.vertices)
                     v = pose * v;
                 return Obstacle::triangleMesh(std::make_shared<const TriangleMesh>(std::move(triangles)));

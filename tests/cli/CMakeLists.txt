@@ -281,6 +281,10 @@ add_refusal_test(cli_train_lr_infinite "--lr: '1e400' is not a finite number" ${
 add_refusal_test(cli_robot_radius_message "--robot-radius: '-1' is not a number >= 0$" ${CLI} info ${SMALL_SCENE}
                  --robot-radius -1)
 set_tests_properties(cli_eval_seed_minus_one PROPERTIES FIXTURES_REQUIRED small_model)
+# ---- URDF links outside the tree are refused by name (urdfdom leaves them out with their geometry) --------
+add_refusal_test(cli_urdf_detached_link "link 'ghost' is not attached to the root link 'base_link'" ${CLI} info
+                 none --robot ${DATA}/detached_link.urdf)
+
 # ---- what people read: suggestions for typos, progress in logs, scene fingerprints -----------------
 add_refusal_test(cli_mistyped_subcommand "did you mean 'plan'" ${CLI} plna)
 add_refusal_test(cli_mistyped_option "did you mean '--json'" ${CLI} info ${DATA}/empty10.json --jsn)

@@ -212,10 +212,35 @@ namespace ompl_hnt
         EXPECT_NE(errorOf<FileError>([&] { UrdfRobot r(options(mesh)); })
                       .find("link 'link1': mesh 'package://arm/meshes/gone.stl' not found"),
                   std::string::npos);
+        const std::string flat = brokenUrdf(
+            dir, R"(<geometry><box size="1 0.1 0.1"/></geometry>)",
+            R"(<geometry><mesh filename="package://arm/meshes/gone.stl" scale="1 0 1"/></geometry>)");
+        EXPECT_NE(errorOf<FileError>([&] { UrdfRobot r(options(flat)); })
+                      .find("broken.urdf: link 'link1': mesh 'package://arm/meshes/gone.stl': scale must be"),
+                  std::string::npos);
         const std::string floating = brokenUrdf(dir, R"(<joint name="joint3" type="revolute">)",
                                                 R"(<joint name="joint3" type="floating">)");
         EXPECT_NE(errorOf<ArgumentError>([&] { UrdfRobot r(options(floating)); })
                       .find("joint 'joint3': unsupported type"),
+                  std::string::npos);
+        // urdfdom leaves links outside the tree out, with their geometry: a link that is its own parent, a
+        // loop of links cut off from the root. Refused, naming them.
+        const std::string ghost = R"(<link name="ghost"><collision><geometry><box size="1 1 1"/></geometry>
+            </collision></link>)";
+        const std::string selfParent =
+            brokenUrdf(dir, "</robot>",
+                       ghost + R"(<joint name="haunt" type="fixed"><parent link="ghost"/><child link="ghost"/>
+                       </joint></robot>)");
+        EXPECT_NE(errorOf<FileError>([&] { UrdfRobot r(options(selfParent)); })
+                      .find("link 'ghost' is not attached to the root link"),
+                  std::string::npos);
+        const std::string loop =
+            brokenUrdf(dir, "</robot>",
+                       ghost + R"(<link name="wraith"/><joint name="a" type="fixed"><parent link="ghost"/>
+            <child link="wraith"/></joint><joint name="b" type="fixed"><parent link="wraith"/>
+            <child link="ghost"/></joint></robot>)");
+        EXPECT_NE(errorOf<FileError>([&] { UrdfRobot r(options(loop)); })
+                      .find("links 'ghost', 'wraith' are not attached to the root link"),
                   std::string::npos);
         // urdfdom drops a collision element it cannot read, and the robot would shrink: refused.
         const std::string nanBox =
@@ -287,7 +312,7 @@ namespace ompl_hnt
         {
             const auto scene = loadArmScene(robot, problems + "scene" + id + ".yaml");
             EXPECT_EQ(scene->obstacleCount(), 7u);
-            const JointQuery q = loadMotionPlanRequest(problems + "request" + id + ".yaml", *robot);
+            const Query q = loadMotionPlanRequest(problems + "request" + id + ".yaml", *robot);
             EXPECT_TRUE(scene->isValid(q.start)) << id;
             EXPECT_TRUE(scene->isValid(q.goal)) << id;
         }
@@ -295,7 +320,7 @@ namespace ompl_hnt
         const auto meshes =
             std::make_shared<const UrdfRobot>(options(kUr5 + "/ur5.urdf", kUr5 + "/ur5.srdf"));
         const auto scene = loadArmScene(meshes, problems + "scene0001.yaml");
-        const JointQuery q = loadMotionPlanRequest(problems + "request0001.yaml", *meshes);
+        const Query q = loadMotionPlanRequest(problems + "request0001.yaml", *meshes);
         EXPECT_TRUE(scene->isValid(q.start));
         EXPECT_TRUE(scene->isValid(q.goal));
     }

@@ -33,6 +33,8 @@ TEST(SceneFile, BadDocumentsNameTheField)
     expectFileError(load(R"({"dimension": 2})"), {"bounds", "missing"});
     expectFileError(load(R"({"dimension": 2, "bounds": [[0,1]]})"), {"bounds", "2 [lo, hi] pairs"});
     expectFileError(load(R"({"dimension": 2, "bounds": [[0,1],[3,2]]})"), {"bounds[1]", "inverted"});
+    // Finite but beyond what distances and grids survive: refused at load, not later in the roadmap.
+    expectFileError(load(R"({"dimension": 2, "bounds": [[0,1e308],[0,10]]})"), {"bounds[0]", "beyond +-1e6"});
     expectFileError(load(R"({"dimension": 2, "bounds": [[0,1],[0,1]], "obstacles": [{"type": "cone"}]})"),
                     {"obstacles[0].type", "unknown obstacle type"});
     expectFileError(

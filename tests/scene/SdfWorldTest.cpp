@@ -99,6 +99,13 @@ TEST(SdfWorld, ResolvesModelUrisOfMeshesAndScalesThem)
     // The plate's corner (1, 1, 0), scaled by 2, lifted 1 m, then turned with the model and moved to x = 10.
     EXPECT_TRUE(sdf.obstacles[0].mesh->vertices[2].isApprox(Eigen::Vector3d(8, 2, 1), 1e-9))
         << sdf.obstacles[0].mesh->vertices[2].transpose();
+    // A scale of 0 is named with the world and the collision that scaled the mesh, not the mesh alone.
+    const std::string flat = dir.file(
+        "flat.sdf",
+        world("<collision name='m'><geometry><mesh><uri>model://props/meshes/plate.stl</uri><scale>2 0 "
+              "2</scale>"
+              "</mesh></geometry></collision>"));
+    expectFileError([&] { loadSdfObstacles(flat); }, {"flat.sdf", "collision 'm'", "scale must be finite"});
 }
 
 TEST(SdfWorld, ARobotTallerThanTheWorldIsRefused)

@@ -9,9 +9,14 @@ namespace ompl_hnt
     class Bounds
     {
       public:
+        /** \brief The largest magnitude of a coordinate: beyond it squared distances and grid sizes lose
+            meaning (and overflow near 1e154). */
+        static constexpr double kLargestCoordinate = 1e6;
+
         Bounds() = default;
 
-        /** \brief Throws ArgumentError unless lo and hi have the same size, are finite and lo < hi. */
+        /** \brief Throws ArgumentError unless lo and hi have the same size, lie within
+            +-kLargestCoordinate and lo < hi. */
         Bounds(Eigen::VectorXd lo, Eigen::VectorXd hi);
 
         std::size_t dimension() const { return static_cast<std::size_t>(lo_.size()); }
