@@ -3,8 +3,8 @@
 # installed ompl-hnt each), one bench process per build and scene, alternating, the model trained once by
 # BEFORE (whose files both can read). For a change that must not alter behaviour: the same success and no
 # slower medians. Scenes: the 3×3 rooms and room-64-64-8 (the suite's defaults), UR5 box problem 1 and the
-# Panda's (arm.sh's training; exact and discrete:0.005 checks), the UR5 bookshelf_small workcell (its valid
-# requests topped up to QUERIES). Results: OUT.json (every bench JSON) and OUT.md (the table).
+# Panda's (arm.sh's training; the request topped up with random queries to QUERIES; exact and discrete:0.005
+# checks), the UR5 bookshelf_small workcell (its valid requests topped up to QUERIES). Results: OUT.json (every bench JSON) and OUT.md (the table).
 # Usage: benchmarks/before_after.sh BEFORE_BIN AFTER_BIN OUT [QUERIES (50)] [ROUNDS (2)]
 #        (from the repository root; models cached in $OMPL_HNT_BUILD/before-after-models/)
 set -euo pipefail
@@ -47,7 +47,8 @@ for robot in ur5 panda; do
   train_cached "$cache/${robot}_box1.hnt" "$problems/scene0001.yaml" --nodes 1000 --pairs 10000 --epochs 20
   for check in exact discrete:0.005; do
     bench_both "${robot}_box1_${check%%:*}" "$problems/scene0001.yaml" "$cache/${robot}_box1.hnt" \
-      --request "$problems/request0001.yaml" --planners HNTFields,RRTConnect --motion-check "$check"
+      --request "$problems/request0001.yaml" --queries "$queries" --planners HNTFields,RRTConnect \
+      --motion-check "$check"
   done
 done
 robot=ur5 data=${OMPL_HNT_DATA:-../shared/data}/vamp_mbm/ur5

@@ -58,7 +58,9 @@ add_refusal_test(cli_info_sdf_robot_too_tall "a robot of radius 5 does not fit b
                  ${CLI} info ${DATA}/slab.sdf --robot-radius 5)
 add_refusal_test(cli_info_robot_radius_generator "a generator takes its robot radius as radius=" ${CLI} info
                  "gen:rooms2d?rows=2&cols=2&seed=1" --robot-radius 0.1)
-add_exit_test(cli_info_robot_radius_negative 2 ${CLI} info "gen:rooms2d?rows=2&cols=2&seed=1" --robot-radius -1)
+# A short message, not the largest double's 309 digits.
+add_refusal_test(cli_info_robot_radius_negative "--robot-radius: '-1' is not a number >= 0$" ${CLI} info
+                 "gen:rooms2d?rows=2&cols=2&seed=1" --robot-radius -1)
 
 add_exit_test(cli_malformed_json 2 ${CLI} info ${DATA}/malformed.json)
 add_test(NAME cli_roadmap_json COMMAND ${CLI} roadmap "gen:rooms2d?rows=2&cols=2&seed=1" --json
@@ -277,9 +279,6 @@ add_test(NAME cli_roadmap_seed_2_64_minus_1 COMMAND ${CLI} roadmap ${DATA}/empty
          --seed 18446744073709551615 --json)
 add_refusal_test(cli_train_lr_infinite "--lr: '1e400' is not a finite number" ${CLI} train ${SMALL_SCENE} --lr 1e400
                  --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
-# A short message, not the largest double's 309 digits.
-add_refusal_test(cli_robot_radius_message "--robot-radius: '-1' is not a number >= 0$" ${CLI} info ${SMALL_SCENE}
-                 --robot-radius -1)
 set_tests_properties(cli_eval_seed_minus_one PROPERTIES FIXTURES_REQUIRED small_model)
 # ---- URDF links outside the tree are refused by name (urdfdom leaves them out with their geometry) --------
 add_refusal_test(cli_urdf_detached_link "link 'ghost' is not attached to the root link 'base_link'" ${CLI} info
