@@ -12,6 +12,7 @@
 #include "ompl_hnt/model/ModelLoader.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
 #include "ompl_hnt/ompl/SceneValidityChecker.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 
 namespace ompl_hnt
 {
@@ -149,29 +150,57 @@ namespace ompl_hnt
         return options_.inference == Inference::Guided || options_.inference == Inference::Field;
     }
 
-    std::shared_ptr<const Scene> HNTFields::sceneOfChecker(const std::string& why) const
+    std::shared_ptr<const Scene> HNTFields::checkerScene() const
     {
-        const Scene* s = scene();
-        if (!s)
-            throw ArgumentError(getName() + ": " + why +
-                                " needs a SceneValidityChecker (see makeSpaceInformation); otherwise pass "
-                                "the field and roadmap to the constructor");
-        return {si_->getStateValidityChecker(), s};  // shares the checker's ownership
+        if (const Scene* s = scene())
+            return {si_->getStateValidityChecker(), s};  // shares the checker's ownership
+        return nullptr;
+    }
+
+    std::shared_ptr<const Scene> HNTFields::sceneOfModel(const TimeFieldModel& model) const
+    {
+        if (auto s = checkerScene())
+            return s;
+        // The user's own checker: the roadmap's joins need the scene the model was trained in, which the
+        // model names; it serves only if it is that scene (its fingerprint).
+        const std::string advice =
+            ": give the space a SceneValidityChecker (makeSpaceInformation), or pass "
+            "the field and roadmap to the constructor";
+        std::shared_ptr<const Scene> named;
+        try
+        {
+            named = loadScene(model.scene);
+        }
+        catch (const Error& e)
+        {
+            throw ArgumentError(getName() +
+                                ": the validity checker is not a SceneValidityChecker, and the scene "
+                                "the model names cannot be loaded (" +
+                                e.what() + ")" + advice);
+        }
+        if (model.sceneFingerprint == 0 || named->fingerprint() != model.sceneFingerprint)
+            throw ArgumentError(getName() +
+                                ": the validity checker is not a SceneValidityChecker, and the scene '" +
+                                model.scene + "' the model names is not the one it was trained on" + advice);
+        return named;
     }
 
     void HNTFields::loadModelFiles()
     {
         roadmap_.reset();
-        if (!scene() && !needsRoadmap())
+        std::shared_ptr<const Scene> modelScene = checkerScene();
+        if (!modelScene)
         {
-            field_ = TimeField::load(modelPath_);  // nothing to check the model against but the bounds
-            return;
+            field_ = TimeField::load(modelPath_);
+            if (!needsRoadmap())
+                return;  // nothing to check the model against but the bounds
+            modelScene = sceneOfModel(field_->model());
         }
         ModelLoadOptions load;
         load.roadmapPath = roadmapPath_;
         load.loadRoadmap = needsRoadmap();
         load.allowOtherScene = allowOtherScene_;
-        const LoadedModel model = loadModel(sceneOfChecker("loading model_path"), modelPath_, load);
+        const LoadedModel model = loadModel(modelScene, modelPath_, load);
         field_ = model.field;
         roadmap_ = needsRoadmap() ? model.roadmap : nullptr;  // only the roadmap it plans with
         if (!model.sceneMatches)
@@ -202,10 +231,9 @@ namespace ompl_hnt
             throw ArgumentError(getName() +
                                 ": guided and field inference need a roadmap (set roadmap_path or pass one "
                                 "to the constructor)");
-        roadmap_ = SphereRoadmap::load(
-            roadmapPath_,
-            std::make_shared<const SpeedField>(sceneOfChecker("loading roadmap_path"), m.dMin, m.dMax),
-            allowOtherScene_);
+        roadmap_ = SphereRoadmap::load(roadmapPath_,
+                                       std::make_shared<const SpeedField>(sceneOfModel(m), m.dMin, m.dMax),
+                                       allowOtherScene_);
     }
 
     void HNTFields::configure()
@@ -267,7 +295,10 @@ namespace ompl_hnt
         const ob::StateSpace& space = *si_->getStateSpace();
         vectorToState(space, a, from_);
         vectorToState(space, b, to_);
-        return si_->checkMotion(from_, to_);
+        // The user's checker never sees a state outside the bounds (a grid checker would read past its
+        // grid): a rollout or a gradient step that leaves them is refused here. Motions between states inside
+        // the box of the bounds stay inside it.
+        return space.satisfiesBounds(from_) && space.satisfiesBounds(to_) && si_->checkMotion(from_, to_);
     }
 
     std::vector<InferenceResult> HNTFields::planBatch(const std::vector<Query>& queries,
@@ -323,8 +354,11 @@ namespace ompl_hnt
         *complete = true;
         for (std::size_t i = 0; i < path.size(); ++i)
         {
+            if (i > 0 && path[i] == path[i - 1])
+                continue;  // a front that stood still leaves no repeated states
             vectorToState(*si_->getStateSpace(), path[i], to_);
-            if (!si_->isValid(to_) || (i > 0 && !motionValid(path[i - 1], path[i])))
+            if (!si_->satisfiesBounds(to_) || !si_->isValid(to_) ||
+                (i > 0 && !motionValid(path[i - 1], path[i])))
             {
                 *complete = false;
                 break;
@@ -411,9 +445,20 @@ namespace ompl_hnt
         lastPath_ = validPrefix(lastResult_.path, &complete);
         if (!complete)
             OMPL_WARN("%s: the path failed re-validation; keeping its valid prefix", getName().c_str());
-        if (lastPath_->getStateCount() < 2 && !(lastResult_.reached && complete))
+        // An approximate solution only where it ends nearer the goal than its start is.
+        const bool exact = lastResult_.reached && complete;
+        if (!exact && (lastPath_->getStateCount() < 2 || !endsNearerTheGoal(*lastPath_)))
             return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
-        return addSolution(*this, lastPath_, lastResult_.reached && complete);
+        return addSolution(*this, lastPath_, exact);
+    }
+
+    bool HNTFields::endsNearerTheGoal(const og::PathGeometric& path) const
+    {
+        double start = 0, end = 0;
+        const ob::Goal& goal = *pdef_->getGoal();
+        goal.isSatisfied(path.getState(0), &start);
+        goal.isSatisfied(path.getState(path.getStateCount() - 1), &end);
+        return end < start;
     }
 
     void HNTFields::getPlannerData(ob::PlannerData& data) const

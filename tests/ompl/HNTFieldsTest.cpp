@@ -279,3 +279,132 @@ TEST(HNTFields, PlansInACompoundSpaceOfRealVectorSubspaces)
         EXPECT_TRUE(t.scene->isSegmentValid(stateToVector(*space, path.getState(i - 1)),
                                             stateToVector(*space, path.getState(i))));
 }
+namespace
+{
+    /** A user's own checker, as OMPL's planner tests write one: inside the bounds the scene's verdict, but
+        the band within 1 of the bounds free (a map without outer walls); a state outside the bounds is
+       counted (a grid checker would read past its grid). */
+    class BoundsWatchingChecker : public ob::StateValidityChecker
+    {
+      public:
+        BoundsWatchingChecker(const ob::SpaceInformationPtr& si, std::shared_ptr<const Scene> scene)
+            : ob::StateValidityChecker(si), scene_(std::move(scene))
+        {
+        }
+
+        bool isValid(const ob::State* state) const override
+        {
+            if (!si_->satisfiesBounds(state))
+            {
+                ++outside;
+                return false;
+            }
+            const auto* v = state->as<ob::RealVectorStateSpace::StateType>();
+            const Eigen::Vector2d q(v->values[0], v->values[1]);
+            const Bounds& b = scene_->bounds();
+            const bool band = (q - b.lo()).minCoeff() < 1 || (b.hi() - q).minCoeff() < 1;
+            return band || scene_->isValid(q);
+        }
+
+        mutable std::size_t outside = 0;
+
+      private:
+        std::shared_ptr<const Scene> scene_;
+    };
+}  // namespace
+
+namespace
+{
+    /** A user's own OMPL setup of the trained building: their RealVectorStateSpace, their checker and OMPL's
+        discrete motion validator. */
+    std::pair<ob::SpaceInformationPtr, std::shared_ptr<BoundsWatchingChecker>> usersOwnSetup()
+    {
+        const Trained& t = Trained::get();
+        auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+        ob::RealVectorBounds bounds(2);
+        for (int i = 0; i < 2; ++i)
+        {
+            bounds.setLow(i, t.scene->bounds().lo()[i]);
+            bounds.setHigh(i, t.scene->bounds().hi()[i]);
+        }
+        space->setBounds(bounds);
+        auto si = std::make_shared<ob::SpaceInformation>(space);
+        auto checker = std::make_shared<BoundsWatchingChecker>(si, t.scene);
+        si->setStateValidityChecker(checker);
+        si->setup();
+        return {si, checker};
+    }
+}  // namespace
+
+TEST(HNTFields, TheUsersOwnCheckerPlansFromModelPathInTheSceneTheModelNames)
+{
+    const Trained& t = Trained::get();
+    TempDir dir;
+    const auto [si, checker] = usersOwnSetup();
+    og::SimpleSetup ss(si);
+    auto p = std::make_shared<HNTFields>(si);
+    p->setModelPath(savedModel(dir));  // the README's way: the roadmap beside it, the scene it names
+    ss.setPlanner(p);
+    setFarQuery(ss, *t.scene);
+    EXPECT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION) << p->setupError();
+    EXPECT_TRUE(ss.getSolutionPath().check());
+    // A model naming another scene than the one it was trained in cannot vouch for its roadmap.
+    TrainedField renamed;
+    renamed.model = t.field->model();
+    renamed.model.scene = "gen:rooms2d?rows=2&cols=2&seed=4";
+    renamed.roadmap = t.roadmap;
+    saveModel(renamed, dir.path("renamed.hnt"));
+    auto q = std::make_shared<HNTFields>(si);
+    q->setModelPath(dir.path("renamed.hnt"));
+    EXPECT_TRUE(mentions(setupErrorOf(q), "is not the one it was trained on")) << q->setupError();
+}
+
+TEST(HNTFields, TheUsersCheckerNeverSeesAStateOutsideTheBounds)
+{
+    const Trained& t = Trained::get();
+    const auto [si, checker] = usersOwnSetup();
+    // Queries from the free band along the bounds: rollouts and gradient steps from there reach past them.
+    FreeStateSampler sampler(t.scene, 11, t.speed->dMin());
+    std::size_t solved = 0;
+    for (const std::string mode : {"guided", "mpc", "gradient"})
+        for (int q = 0; q < 10; ++q)
+        {
+            og::SimpleSetup ss(si);
+            ss.setPlanner(planner(si, mode));
+            const Eigen::VectorXd goal = sampler.sample();
+            ss.setStartAndGoalStates(state(si, q % 2 ? 0.2 : 19.8, 1.0 + 1.8 * q),
+                                     state(si, goal[0], goal[1]));
+            solved += ss.solve(2.0) == ob::PlannerStatus::EXACT_SOLUTION;
+        }
+    EXPECT_EQ(checker->outside, 0u) << "states outside the bounds handed to the user's checker";
+    EXPECT_GT(solved, 0u);
+}
+
+TEST(HNTFields, WhereNoStateButTheStartAndGoalIsValidItReturnsNoPath)
+{
+    // Nothing between start and goal is free: no path at all, exact or approximate, in any mode, even with
+    // nothing to drop repeated states (shortcut off).
+    const Trained& t = Trained::get();
+    auto si = makeSpaceInformation(t.scene);
+    const Eigen::Vector2d start(1.5, 1.5), goal(6.0, 6.0);
+    si->setStateValidityChecker(
+        [start, goal](const ob::State* s)
+        {
+            const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+            const Eigen::Vector2d q(v->values[0], v->values[1]);
+            return q == start || q == goal;
+        });
+    si->setup();
+    for (const std::string mode : {"guided", "field", "mpc", "gradient"})
+    {
+        og::SimpleSetup ss(si);
+        auto p = planner(si, mode);
+        p->setShortcut(false);
+        ss.setPlanner(p);
+        ss.setStartAndGoalStates(state(si, start[0], start[1]), state(si, goal[0], goal[1]));
+        const ob::PlannerStatus status = ss.solve(1.0);
+        EXPECT_TRUE(status == ob::PlannerStatus::TIMEOUT || status == ob::PlannerStatus::ABORT)
+            << mode << ": " << status.asString();
+        EXPECT_FALSE(ss.haveSolutionPath()) << mode;
+    }
+}

@@ -133,8 +133,11 @@ namespace ompl_hnt
         /** Checks a field given to the constructor against the scene; loads roadmap_path if set. */
         void checkGivenModel();
         const Scene* scene() const;
-        /** The validity checker's scene; throws ArgumentError saying that \e why needs one. */
-        std::shared_ptr<const Scene> sceneOfChecker(const std::string& why) const;
+        /** The validity checker's scene (null: the user's own checker). */
+        std::shared_ptr<const Scene> checkerScene() const;
+        /** The scene the roadmap's joins use: the validity checker's, or with the user's own checker the
+            scene \e model names, if it is the one the model was trained in; else throws ArgumentError. */
+        std::shared_ptr<const Scene> sceneOfModel(const TimeFieldModel& model) const;
         bool motionValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
         /** The problem objective's cost of the motion a -> b (null without an objective). */
         FieldInference::MotionCost motionCost() const;
@@ -144,6 +147,8 @@ namespace ompl_hnt
                                             ompl::base::PlannerStatus* status);
         std::shared_ptr<ompl::geometric::PathGeometric> validPrefix(const std::vector<Eigen::VectorXd>& path,
                                                                     bool* complete) const;
+        /** Whether the path's last state is nearer the goal (its distance) than its first. */
+        bool endsNearerTheGoal(const ompl::geometric::PathGeometric& path) const;
 
         std::shared_ptr<const TimeField> field_;
         std::shared_ptr<const SphereRoadmap> roadmap_;
