@@ -1,3 +1,4 @@
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <tuple>
@@ -5,13 +6,13 @@
 #include "Commands.h"
 #include "CommonOptions.h"
 #include "JsonOutput.h"
+#include "Measures.h"
 #include "NumberChecks.h"
 #include "OutputFiles.h"
-#include "ompl_hnt/train/ModelFiles.h"
-
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/ompl/HNTFields.h"
 #include "ompl_hnt/scene/SceneLoader.h"
+#include "ompl_hnt/train/ModelFiles.h"
 #include "ompl_hnt/train/Pipeline.h"
 
 namespace ompl_hnt::cli
@@ -26,6 +27,7 @@ namespace ompl_hnt::cli
             std::string motionCheck = "exact";
             PipelineOptions pipeline;
             bool json = false;
+            bool checkpoints = true;  // --no-checkpoints: write the model once, at the end
         };
 
         void runTrain(TrainOptions o)
@@ -40,6 +42,17 @@ namespace ompl_hnt::cli
             p.trainer.weights.symmetricEikonal = o.eikonal == "symmetric";
             p.trainer.weights.linearTdSpeed = o.tdSpeed == "linear";
             p.progress = true;
+            const auto start = std::chrono::steady_clock::now();
+            if (o.checkpoints)
+                p.onCheckpoint = [&](const TrainedField& sofar)
+                {
+                    // Each save is atomic, roadmap then model: a planner started now plans on this one.
+                    saveModel(sofar, o.out);
+                    std::fprintf(stderr,
+                                 "ompl-hnt: %s: a usable model after %zu steps, %.1f s from the start; "
+                                 "training goes on and replaces it\n",
+                                 o.out.c_str(), sofar.report.steps, secondsSince(start));
+                };
             const auto scene = loadCliScene(o.scene, o.robot, o.motionCheck);
             const TrainedField trained = trainTimeField(scene, p);
             const TrainingReport& report = trained.report;
@@ -126,6 +139,14 @@ namespace ompl_hnt::cli
         cmd->add_option("--threads", o->pipeline.trainer.threads, "Threads (0: all)")
             ->check(CLI::Range(0, 1024))
             ->capture_default_str();
+        cmd->add_flag("!--no-checkpoints", o->checkpoints,
+                      "Write the model once, at the end; by default it is written after the roadmap and 100 "
+                      "steps of training (guided inference plans on it) and then every --checkpoint-every "
+                      "seconds, each time atomically, so planning can start while training goes on");
+        cmd->add_option("--checkpoint-every", o->pipeline.checkpointSeconds,
+                        "Seconds of training between the model's checkpoints")
+            ->capture_default_str()
+            ->check(positive());
         cmd->add_option("--seed", o->pipeline.trainer.seed, "Seed of roadmap, pairs, weights and batches")
             ->capture_default_str();
         cmd->add_option("--width", o->pipeline.architecture.frequencies,

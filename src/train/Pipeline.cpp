@@ -35,22 +35,50 @@ namespace ompl_hnt
             data = std::make_shared<PairDataset>(PairGenerator(out.roadmap).generate(o.pairs, &progress));
             out.pairSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         }
-        // One training run with its progress bar; validation (when asked) only for the final network.
-        auto train = [&](nn::TimeNetwork<float>& net, const TrainerOptions& options, bool validated)
+        out.pairs = data->size();
+        // The model of a network, as the final one is saved.
+        auto modelOf = [&](const nn::TimeNetwork<float>& net, const TrainingReport& report)
+        {
+            TimeFieldModel m =
+                TimeFieldModel::fromNetwork(net, scene->bounds(), speed->dMin(), speed->dMax());
+            m.scene = scene->name();
+            m.sceneFingerprint = scene->fingerprint();
+            m.mode = toString(o.trainer.mode);
+            m.pairs = out.pairs;
+            m.epochs = report.epochs;
+            m.trainSeconds = report.seconds + out.priorReport.seconds;
+            return m;
+        };
+        // One training run with its progress bar; validation and checkpoints (when asked) only for the final
+        // network.
+        auto train = [&](nn::TimeNetwork<float>& net, const TrainerOptions& options, bool final)
         {
             const Trainer trainer(data, Normalisation::of(scene->bounds()), options);
             const std::size_t steps = options.epochs * ((data->size() + options.batch - 1) / options.batch);
             Progress progress("train (" + toString(options.mode) + ")", steps, o.progress);
-            auto validate = [&](const TrainingReport& r)
+            double lastCheckpoint = -1;  // the training's seconds at the last checkpoint (-1: none yet)
+            auto onEpoch = [&](const TrainingReport& r)
             {
-                if (!validated || !o.validateEvery || r.epochs % o.validateEvery)
+                if (!final)
                     return;
-                const TimeField current(
-                    TimeFieldModel::fromNetwork(net, scene->bounds(), speed->dMin(), speed->dMax()));
-                const FieldAccuracy a = evaluateField(current, *speed, o.validationPairs, 10).all;
-                out.validation.push_back({r.epochs, a.medianRelativeError, a.directionAgreement});
+                if (o.validateEvery && r.epochs % o.validateEvery == 0)
+                {
+                    const TimeField current(modelOf(net, r));
+                    const FieldAccuracy a = evaluateField(current, *speed, o.validationPairs, 10).all;
+                    out.validation.push_back({r.epochs, a.medianRelativeError, a.directionAgreement});
+                }
+                const bool due = lastCheckpoint < 0 ? r.steps >= PipelineOptions::kFirstCheckpointSteps
+                                                    : r.seconds - lastCheckpoint >= o.checkpointSeconds;
+                if (o.onCheckpoint && due && r.steps < steps)  // the end is the caller's to save
+                {
+                    TrainedField sofar = out;
+                    sofar.report = r;
+                    sofar.model = modelOf(net, r);
+                    o.onCheckpoint(sofar);
+                    lastCheckpoint = r.seconds;
+                }
             };
-            return trainer.train(net, &progress, validate);
+            return trainer.train(net, &progress, onEpoch);
         };
         nn::Architecture architecture = o.architecture;
         std::shared_ptr<const nn::TimeNetwork<float>> prior;
@@ -72,13 +100,7 @@ namespace ompl_hnt
         nn::TimeNetwork<float> net =
             prior ? nn::TimeNetwork<float>(architecture, prior) : nn::TimeNetwork<float>(architecture);
         out.report = train(net, o.trainer, true);
-        out.model = TimeFieldModel::fromNetwork(net, scene->bounds(), speed->dMin(), speed->dMax());
-        out.model.scene = scene->name();
-        out.model.sceneFingerprint = scene->fingerprint();
-        out.model.mode = toString(o.trainer.mode);
-        out.model.pairs = out.pairs = data->size();
-        out.model.epochs = out.report.epochs;
-        out.model.trainSeconds = out.report.seconds + out.priorReport.seconds;
+        out.model = modelOf(net, out.report);
         return out;
     }
 }  // namespace ompl_hnt

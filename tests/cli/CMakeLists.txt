@@ -284,6 +284,12 @@ set_tests_properties(cli_eval_seed_minus_one PROPERTIES FIXTURES_REQUIRED small_
 add_refusal_test(cli_urdf_detached_link "link 'ghost' is not attached to the root link 'base_link'" ${CLI} info
                  none --robot ${DATA}/detached_link.urdf)
 
+# ---- a usable model early: train writes it after 100 steps, then keeps training and replaces it ----------
+add_test(NAME cli_train_checkpoints COMMAND ${CLI} train ${SMALL_SCENE} --pairs 2000 --nodes 500 --epochs 2 --batch 20
+         --width 8 --blocks 1 --out ${CMAKE_CURRENT_BINARY_DIR}/checkpointed.hnt)
+set_tests_properties(cli_train_checkpoints PROPERTIES
+  PASS_REGULAR_EXPRESSION "checkpointed.hnt: a usable model after 100 steps.*training goes on")
+
 # ---- what people read: suggestions for typos, progress in logs, scene fingerprints -----------------
 add_refusal_test(cli_mistyped_subcommand "did you mean 'plan'" ${CLI} plna)
 add_refusal_test(cli_mistyped_option "did you mean '--json'" ${CLI} info ${DATA}/empty10.json --jsn)

@@ -47,3 +47,28 @@ TEST(Pipeline, TrainsWithTheLinearTdSpeedItsSceneGivesTheSlopeOf)
     EXPECT_EQ(trained.report.epochs, 1u);
     EXPECT_GT(trained.report.lastTerms.td, 0.0);
 }
+
+TEST(Pipeline, CheckpointsGiveTheFieldSoFarFirstAfterAHundredStepsAndNotTheLastOne)
+{
+    PipelineOptions o = smallPipeline(6);
+    o.trainer.batch = 30;  // 100 steps an epoch: the first checkpoint at the end of the first
+    o.checkpointSeconds = 0;
+    std::vector<std::size_t> steps;
+    std::vector<std::uint64_t> fingerprints;
+    o.onCheckpoint = [&](const TrainedField& sofar)
+    {
+        steps.push_back(sofar.report.steps);
+        ASSERT_TRUE(sofar.roadmap);
+        EXPECT_EQ(sofar.model.epochs, sofar.report.epochs);
+        EXPECT_NE(sofar.model.sceneFingerprint, 0u);
+        fingerprints.push_back(sofar.roadmap->fingerprint());
+    };
+    const TrainedField trained = trainTimeField(loadScene("gen:rooms2d?rows=2&cols=2&seed=2"), o);
+    const std::size_t perEpoch = (trained.pairs + 29) / 30;
+    ASSERT_GE(perEpoch, PipelineOptions::kFirstCheckpointSteps);
+    ASSERT_EQ(steps.size(), 5u);  // after epochs 1 to 5; the end is the caller's to save
+    EXPECT_EQ(steps.front(), perEpoch);
+    EXPECT_EQ(steps.back(), 5 * perEpoch);
+    for (const std::uint64_t f : fingerprints)
+        EXPECT_EQ(f, trained.roadmap->fingerprint());  // one roadmap: every checkpoint pairs with it
+}

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <functional>
+
 #include <memory>
 #include <vector>
 
@@ -10,6 +12,8 @@
 
 namespace ompl_hnt
 {
+    struct TrainedField;
+
     /** \brief Everything trainTimeField() does, with the library's defaults. The seeds of the roadmap, the
         pairs and the network follow \c trainer.seed. */
     struct PipelineOptions
@@ -27,6 +31,12 @@ namespace ompl_hnt
         /// keeps both.
         std::size_t priorEpochs = 0;
         double priorSigma = 0;  ///< Fourier std-dev of the prior (0: the architecture's): smoother priors
+        /// Called with the field so far, so that a model is usable long before training ends (guided
+        /// inference plans as well on a field of 100 steps): first after kFirstCheckpointSteps steps of the
+        /// (main) network's training, then every checkpointSeconds; null: never.
+        std::function<void(const TrainedField&)> onCheckpoint;
+        double checkpointSeconds = 60;
+        static constexpr std::size_t kFirstCheckpointSteps = 100;
     };
 
     /** \brief One check of the field against FMM during training. */
