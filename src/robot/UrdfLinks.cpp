@@ -182,7 +182,7 @@ namespace ompl_hnt::urdf_model
         void addBodies(const urdf::Link& root, GeometryBuilder& builder, std::vector<Body>& bodies,
                        const std::string& path)
         {
-            constexpr std::size_t kMaxLinks = 10000;
+            constexpr std::size_t kMaxLinks = UrdfRobot::kMaxLinks;
             std::vector<std::pair<const urdf::Link*, int>> stack{{&root, -1}};
             std::set<const urdf::Link*> seen;
             while (!stack.empty())
@@ -192,7 +192,8 @@ namespace ompl_hnt::urdf_model
                 if (!seen.insert(link).second)
                     fail(path, "link '" + link->name + "' is its own ancestor (the joints form a cycle)");
                 if (bodies.size() == kMaxLinks)
-                    fail(path, "more than " + std::to_string(kMaxLinks) + " links");
+                    fail(path, "more than " + std::to_string(kMaxLinks) +
+                                   " links (UrdfRobot::kMaxLinks: the load grows with their square)");
                 bodies.push_back(makeBody(*link, parent, builder, path));
                 const int self = static_cast<int>(bodies.size()) - 1;
                 for (auto child = link->child_links.rbegin(); child != link->child_links.rend(); ++child)

@@ -146,6 +146,11 @@ namespace ompl_hnt
 
         const std::vector<int> active =
             pickActive(o, m.bodies, [&](const std::string& l) { return m.bodyIndex(l); });
+        if (active.size() > kMaxMovableJoints)
+            throw FileError(o.urdf, std::to_string(active.size()) +
+                                        " movable joints to plan with, more than " +
+                                        std::to_string(kMaxMovableJoints) +
+                                        " (UrdfRobot::kMaxMovableJoints); name the joints to plan with");
         Eigen::VectorXd lo(active.size()), hi(active.size());
         for (std::size_t i = 0; i < active.size(); ++i)
         {
@@ -181,6 +186,12 @@ namespace ompl_hnt
             m.selfPairs =
                 selfPairs(m.bodies, o.srdf.empty() ? std::vector<std::pair<std::string, std::string>>{}
                                                    : loadDisabledCollisions(o.srdf));
+        if (m.selfPairs.size() > kMaxSelfCollisionPairs)
+            throw FileError(o.urdf, std::to_string(m.selfPairs.size()) +
+                                        " link pairs for self-collision, more than " +
+                                        std::to_string(kMaxSelfCollisionPairs) +
+                                        " (UrdfRobot::kMaxSelfCollisionPairs); an SRDF's disable_collisions "
+                                        "leaves pairs out");
         if (o.disableDefaultCollisions)
             m.dropStaticPairs();
         m.setPairPaths();

@@ -266,24 +266,53 @@ namespace ompl_hnt
                   std::string::npos);
     }
 
+    /** A chain of \e links links whose first \e movable joints are revolute, the rest fixed. */
+    std::string chainUrdf(int links, int movable, bool geometry = false)
+    {
+        std::string urdf = "<?xml version=\"1.0\"?>\n<robot name=\"long\">\n";
+        const std::string box =
+            geometry ? R"(<collision><geometry><box size="0.1 0.02 0.02"/></geometry></collision>)" : "";
+        for (int i = 0; i < links; ++i)
+            urdf += "<link name=\"l" + std::to_string(i) + "\">" + box + "</link>\n";
+        for (int i = 1; i < links; ++i)
+            urdf += "<joint name=\"j" + std::to_string(i) + "\" type=\"" +
+                    (i <= movable ? "revolute" : "fixed") + "\"><parent link=\"l" + std::to_string(i - 1) +
+                    "\"/><child link=\"l" + std::to_string(i) +
+                    "\"/><origin xyz=\"0.1 0 0\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" "
+                    "effort=\"1\" velocity=\"1\"/></joint>\n";
+        return urdf + "</robot>\n";
+    }
+
     TEST(UrdfRobot, AChainOfThousandsOfLinksLoadsWithoutRecursion)
     {
         const test::TempDir dir;
-        constexpr int kLinks = 5000;
-        std::string urdf = "<?xml version=\"1.0\"?>\n<robot name=\"long\">\n";
-        for (int i = 0; i < kLinks; ++i)
-            urdf += "<link name=\"l" + std::to_string(i) + "\"/>\n";
-        for (int i = 1; i < kLinks; ++i)
-            urdf += "<joint name=\"j" + std::to_string(i) + "\" type=\"" + (i == 1 ? "revolute" : "fixed") +
-                    "\"><parent link=\"l" + std::to_string(i - 1) + "\"/><child link=\"l" +
-                    std::to_string(i) +
-                    "\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" "
-                    "velocity=\"1\"/></joint>\n";
-        urdf += "</robot>\n";
-        const UrdfRobot robot(options(dir.file("long.urdf", urdf)));
+        constexpr int kLinks = static_cast<int>(UrdfRobot::kMaxLinks);
+        const UrdfRobot robot(options(dir.file("long.urdf", chainUrdf(kLinks, 1))));
         EXPECT_EQ(robot.dimension(), 1u);
         EXPECT_EQ(robot.linkNames().size(), static_cast<std::size_t>(kLinks));
         EXPECT_EQ(robot.linkNames().back(), "l" + std::to_string(kLinks - 1));
+    }
+
+    TEST(UrdfRobot, WhatGrowsWithItsSquareIsBoundedAndTheBoundNamed)
+    {
+        // Beyond these the load took seconds and gigabytes (a 1,000-link chain of movable joints, boxes on
+        // every link: 8.5 s and 1 GB); now it is refused at once, naming the bound.
+        const test::TempDir dir;
+        EXPECT_NE(
+            errorOf<ArgumentError>([&] { UrdfRobot r(options(dir.file("a.urdf", chainUrdf(2001, 1)))); })
+                .find("more than 2000 links (UrdfRobot::kMaxLinks"),
+            std::string::npos);
+        EXPECT_NE(
+            errorOf<FileError>([&] { UrdfRobot r(options(dir.file("b.urdf", chainUrdf(1000, 999, true)))); })
+                .find("999 movable joints to plan with, more than 64"),
+            std::string::npos);
+        // Links that never move against each other make no pairs: a long chain of one joint loads.
+        EXPECT_NO_THROW(UrdfRobot r(options(dir.file("c.urdf", chainUrdf(500, 1, true)))));
+        UrdfRobotOptions moving = options(dir.file("d.urdf", chainUrdf(500, 60, true)));
+        moving.disableDefaultCollisions = false;
+        EXPECT_NE(
+            errorOf<FileError>([&] { UrdfRobot r(moving); }).find("link pairs for self-collision, more than"),
+            std::string::npos);
     }
 
     TEST(UrdfRobot, ChainAndFixedPositions)

@@ -129,6 +129,13 @@ namespace ompl_hnt
         static constexpr double kPlanarBaseReach = 10.0;
         /** \brief The joints (and virtual links, first in linkNames()) a planar base adds: x, y, theta. */
         static constexpr std::size_t kPlanarBaseJoints = 3;
+        /** \brief The most links a URDF may have, movable joints a robot may plan with (its C-space
+            dimension), and link pairs its self-collision may check: the costs of loading grow with their
+            squares (a 1,000-link chain of movable joints took 8.5 s and 1 GB), and no planning model comes
+            near them (VAMP's UR5: 6 joints, 54 pairs; Spot on its base: 10 joints, 71 pairs). */
+        static constexpr std::size_t kMaxLinks = 2000;
+        static constexpr std::size_t kMaxMovableJoints = 64;
+        static constexpr std::size_t kMaxSelfCollisionPairs = 20000;
         /** \brief Whether the SRDF makes the base planar: the first three joints are then its x, y and theta
             (named VIRTUAL_JOINT/x, /y, /theta as in MoveIt). */
         bool hasPlanarBase() const;
