@@ -47,6 +47,7 @@ add_executable(ompl_hnt_tests
   ompl/PlannerConformanceTest.cpp
   ompl/HNTFieldsTest.cpp
   ompl/HNTFieldsSetupTest.cpp
+  ompl/OmplStyleHarnessTest.cpp
   ompl/TimeFieldObjectiveTest.cpp
   ompl/TravelTimeObjectiveTest.cpp
   ompl/RoadmapSphereSamplerTest.cpp
