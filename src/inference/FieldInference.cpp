@@ -77,7 +77,15 @@ namespace ompl_hnt
         relaxation.seed = options_.seed;
         auto valid = [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b)
         { return (clearance_ && (b - a).norm() < clearance_(a)) || motionValid_(a, b); };
-        return shortcutPath(relaxPath(std::move(path), valid, cost_, relaxation, stop), valid, cost_,
-                            kShortcutWindow);
+        path = relaxPath(std::move(path), valid, cost_, relaxation, stop);
+        // The relaxed path is dense (states two steps apart) and nearly optimal: a wide window would pay
+        // for many long motions' costs (integrals under travel time) that rarely pay. Passes of the
+        // narrowest window drop every other redundant state each, for about the cost of one pass.
+        for (std::size_t before = 0; path.size() != before;)
+        {
+            before = path.size();
+            path = shortcutPath(path, valid, cost_, 2);
+        }
+        return path;
     }
 }  // namespace ompl_hnt

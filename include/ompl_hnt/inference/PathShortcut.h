@@ -13,7 +13,8 @@ namespace ompl_hnt
     /** \brief The cost of the straight motion a -> b in the problem's objective. */
     using MotionCostFunction = std::function<double(const Eigen::VectorXd&, const Eigen::VectorXd&)>;
 
-    /** \brief The window FieldInference shortcuts its paths with (reached and relaxed ones). */
+    /** \brief The window FieldInference shortcuts its reached paths with (relaxed ones, dense and nearly
+        optimal, by passes of window 2). */
     constexpr std::size_t kShortcutWindow = 48;
 
     /** \brief The one path simplifier: greedy, from each kept state straight on to the farthest of the next
