@@ -106,7 +106,8 @@ namespace ompl_hnt::cli
                 Path path =
                     success || !o.pathsPng.empty() ? solutionPath(planner, scene->dimension()) : Path();
                 properties["collides BOOLEAN"] = success && recheck.collides(path) ? "1" : "0";
-                runs.paths[p][q] = std::move(path);
+                if (!o.pathsPng.empty())  // kept only for the picture: a long run's memory stays flat
+                    runs.paths[p][q] = std::move(path);
                 progress.add();
             });
         // No simplification for travel time: OMPL's shortcutting shortens length and would undo what a

@@ -19,8 +19,8 @@ namespace ompl_hnt::cli
 
     using Path = std::vector<Eigen::VectorXd>;
 
-    /** What Benchmark ran: outcomes[planner][query] from its recorded experiment data, and the paths
-        kept (the successes', every path with --paths-png). */
+    /** What Benchmark ran: outcomes[planner][query] from its recorded experiment data, and with --paths-png
+        every path (for the picture; empty otherwise). */
     struct BenchRuns
     {
         std::vector<std::vector<RunOutcome>> outcomes;
