@@ -106,7 +106,7 @@ namespace ompl_hnt::cli
                 Path path =
                     success || !o.pathsPng.empty() ? solutionPath(planner, scene->dimension()) : Path();
                 properties["collides BOOLEAN"] = success && recheck.collides(path) ? "1" : "0";
-                if (!o.pathsPng.empty())  // kept only for the picture: a long run's memory stays flat
+                if (!o.pathsPng.empty())  // kept for the picture only: a long run does not hold them all
                     runs.paths[p][q] = std::move(path);
                 progress.add();
             });

@@ -295,8 +295,8 @@ namespace ompl_hnt
 
     TEST(UrdfRobot, WhatGrowsWithItsSquareIsBoundedAndTheBoundNamed)
     {
-        // Beyond these the load took seconds and gigabytes (a 1,000-link chain of movable joints, boxes on
-        // every link: 8.5 s and 1 GB); now it is refused at once, naming the bound.
+        // Past these bounds a load takes seconds and gigabytes (a 1,000-link chain of movable joints, boxes
+        // on every link: 8.5 s and 1 GB); it is refused at once, naming the bound.
         const test::TempDir dir;
         EXPECT_NE(
             errorOf<ArgumentError>([&] { UrdfRobot r(options(dir.file("a.urdf", chainUrdf(2001, 1)))); })

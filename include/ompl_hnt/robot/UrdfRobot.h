@@ -131,7 +131,7 @@ namespace ompl_hnt
         static constexpr std::size_t kPlanarBaseJoints = 3;
         /** \brief The most links a URDF may have, movable joints a robot may plan with (its C-space
             dimension), and link pairs its self-collision may check: the costs of loading grow with their
-            squares (a 1,000-link chain of movable joints took 8.5 s and 1 GB), and no planning model comes
+            squares (a 1,000-link chain of movable joints takes 8.5 s and 1 GB), and no planning model comes
             near them (VAMP's UR5: 6 joints, 54 pairs; Spot on its base: 10 joints, 71 pairs). */
         static constexpr std::size_t kMaxLinks = 2000;
         static constexpr std::size_t kMaxMovableJoints = 64;
