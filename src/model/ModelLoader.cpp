@@ -56,8 +56,16 @@ namespace ompl_hnt
     {
         if (!scene)
             throw ArgumentError("loadModel: no scene");
+        return loadModel(std::move(scene), TimeField::load(modelPath), modelPath, options);
+    }
+
+    LoadedModel loadModel(std::shared_ptr<const Scene> scene, std::shared_ptr<const TimeField> field,
+                          const std::string& modelPath, const ModelLoadOptions& options)
+    {
+        if (!scene || !field)
+            throw ArgumentError("loadModel: no scene or no field");
         LoadedModel out;
-        out.field = TimeField::load(modelPath);
+        out.field = std::move(field);
         const TimeFieldModel& m = out.field->model();
         checkModelFitsScene(m, *scene, modelPath, options.allowOtherScene);
         out.scene = std::move(scene);

@@ -44,6 +44,11 @@ namespace ompl_hnt
     LoadedModel loadModel(std::shared_ptr<const Scene> scene, const std::string& modelPath,
                           const ModelLoadOptions& options = {});
 
+    /** \brief loadModel() for a field already read from \e modelPath: the same checks and roadmap, the file
+        not read again. */
+    LoadedModel loadModel(std::shared_ptr<const Scene> scene, std::shared_ptr<const TimeField> field,
+                          const std::string& modelPath, const ModelLoadOptions& options = {});
+
     /** \brief Throws FileError naming \e modelPath unless \e model fits \e scene: same dimension and bounds,
         and, unless \e allowOtherScene, the scene's fingerprint when the file records one. */
     void checkModelFitsScene(const TimeFieldModel& model, const Scene& scene, const std::string& modelPath,
