@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <string>
 
@@ -103,5 +104,20 @@ endsolid plate
             for (const auto& f : fragments)
                 EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what() << " lacks " << f;
         }
+    }
+
+    /** The message of the \e E that \e f throws, or "(no error)". */
+    template <typename E>
+    std::string errorOf(const std::function<void()>& f)
+    {
+        try
+        {
+            f();
+        }
+        catch (const E& e)
+        {
+            return e.what();
+        }
+        return "(no error)";
     }
 }  // namespace ompl_hnt::test

@@ -8,23 +8,6 @@
 using namespace ompl_hnt;
 using namespace ompl_hnt::test;
 
-namespace
-{
-    /** The message ("path: what") of the FileError that \e load throws; empty when it throws none. */
-    std::string refusal(const std::function<void()>& load)
-    {
-        try
-        {
-            load();
-        }
-        catch (const FileError& e)
-        {
-            return e.what();
-        }
-        return "";
-    }
-}  // namespace
-
 TEST(ModelLoader, LoadModelLoadsFieldRoadmapAndSpeedAndChecksTheScene)
 {
     const Trained& t = Trained::get();
@@ -56,11 +39,11 @@ TEST(ModelLoader, ARoadmapThatWasNotSavedWithTheModelIsRefusedUnlessNamed)
     ASSERT_NE(stranger->fingerprint(), t.roadmap->fingerprint());
     stranger->save(dir.path("m.hntr"));
     const std::string notItsOwn = dir.path("m.hntr") + ": is not the roadmap saved with model";
-    EXPECT_TRUE(mentions(refusal([&] { loadModel(t.scene, model); }), notItsOwn));
+    EXPECT_TRUE(mentions(errorOf<FileError>([&] { loadModel(t.scene, model); }), notItsOwn));
     // Refused where the roadmap is not needed too: every use of the model sees the broken pair.
     ModelLoadOptions fieldOnly;
     fieldOnly.loadRoadmap = false;
-    EXPECT_TRUE(mentions(refusal([&] { loadModel(t.scene, model, fieldOnly); }), notItsOwn));
+    EXPECT_TRUE(mentions(errorOf<FileError>([&] { loadModel(t.scene, model, fieldOnly); }), notItsOwn));
     auto fromFile = std::make_shared<HNTFields>(makeSpaceInformation(t.scene));
     fromFile->setModelPath(model);
     EXPECT_TRUE(mentions(setupErrorOf(fromFile), "is not the roadmap saved with model"));
@@ -92,7 +75,7 @@ TEST(ModelLoader, ARoadmapBuiltForAnotherSceneOfTheSameBoundsIsRefusedUnlessAllo
     SphereRoadmap::build(otherSpeed)->save(dir.path("other.hntr"));
     ModelLoadOptions named;
     named.roadmapPath = dir.path("other.hntr");
-    EXPECT_TRUE(mentions(refusal([&] { loadModel(t.scene, model, named); }),
+    EXPECT_TRUE(mentions(errorOf<FileError>([&] { loadModel(t.scene, model, named); }),
                          dir.path("other.hntr") + ": roadmap file: built for scene"));
     named.allowOtherScene = true;
     const LoadedModel allowed = loadModel(t.scene, model, named);

@@ -15,6 +15,7 @@
 #include "ompl_hnt/scene/SceneStatistics.h"
 
 using namespace ompl_hnt;
+using ompl_hnt::test::errorOf;
 
 namespace
 {
@@ -41,19 +42,6 @@ namespace
     void writeBytes(const std::string& path, const std::vector<char>& bytes)
     {
         std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    }
-
-    std::string fileErrorOf(const std::function<void()>& f)
-    {
-        try
-        {
-            f();
-        }
-        catch (const FileError& e)
-        {
-            return e.what();
-        }
-        return "";
     }
 }  // namespace
 
@@ -387,25 +375,25 @@ TEST(SphereRoadmap, SavesAndLoadsAndRejectsBadFiles)
     auto corrupt = bytes;
     corrupt[bytes.size() / 2] ^= 0x40;
     writeBytes(dir.path("corrupt.hntr"), corrupt);
-    EXPECT_NE(
-        fileErrorOf([&] { SphereRoadmap::load(dir.path("corrupt.hntr"), rm->fieldPtr()); }).find("corrupt"),
-        std::string::npos);
+    EXPECT_NE(errorOf<FileError>([&] { SphereRoadmap::load(dir.path("corrupt.hntr"), rm->fieldPtr()); })
+                  .find("corrupt"),
+              std::string::npos);
     writeBytes(dir.path("short.hntr"), std::vector<char>(bytes.begin(), bytes.begin() + 100));
-    EXPECT_NE(
-        fileErrorOf([&] { SphereRoadmap::load(dir.path("short.hntr"), rm->fieldPtr()); }).find("truncated"),
-        std::string::npos);
+    EXPECT_NE(errorOf<FileError>([&] { SphereRoadmap::load(dir.path("short.hntr"), rm->fieldPtr()); })
+                  .find("truncated"),
+              std::string::npos);
     auto version = bytes;
     version[8] = 9;
     writeBytes(dir.path("v9.hntr"), version);
-    EXPECT_NE(
-        fileErrorOf([&] { SphereRoadmap::load(dir.path("v9.hntr"), rm->fieldPtr()); }).find("version 9"),
-        std::string::npos);
-    EXPECT_NE(
-        fileErrorOf([&] { SphereRoadmap::load(dir.file("foreign.hntr", "GIF89a......"), rm->fieldPtr()); })
-            .find("not an ompl_hnt roadmap"),
-        std::string::npos);
+    EXPECT_NE(errorOf<FileError>([&] { SphereRoadmap::load(dir.path("v9.hntr"), rm->fieldPtr()); })
+                  .find("version 9"),
+              std::string::npos);
+    EXPECT_NE(errorOf<FileError>(
+                  [&] { SphereRoadmap::load(dir.file("foreign.hntr", "GIF89a......"), rm->fieldPtr()); })
+                  .find("not an ompl_hnt roadmap"),
+              std::string::npos);
     const auto other = std::make_shared<SpeedField>(loadScene("gen:rooms2d?rows=2&cols=3&seed=1"));
-    EXPECT_NE(fileErrorOf([&] { SphereRoadmap::load(path, other); }).find("bounds differ"),
+    EXPECT_NE(errorOf<FileError>([&] { SphereRoadmap::load(path, other); }).find("bounds differ"),
               std::string::npos);
 
     // A failed save leaves nothing behind, and an existing file untouched.
@@ -461,7 +449,7 @@ TEST(SphereRoadmap, AFileWhoseChecksumHoldsButWhoseValuesCannotBeIsRefused)
     {
         writeBytes(dir.path("lie.hntr"), lie);
         const std::string message =
-            fileErrorOf([&] { SphereRoadmap::load(dir.path("lie.hntr"), rm->fieldPtr()); });
+            errorOf<FileError>([&] { SphereRoadmap::load(dir.path("lie.hntr"), rm->fieldPtr()); });
         EXPECT_NE(message.find("lie.hntr"), std::string::npos) << what << ": " << message;
         EXPECT_EQ(message.find("corrupt"), std::string::npos) << what << ": the checksum holds; " << message;
     }

@@ -58,18 +58,4 @@ namespace ompl_hnt::test
         text.replace(at, from.size(), to);
         return dir.file("broken.urdf", text);
     }
-
-    template <typename E>
-    std::string errorOf(const std::function<void()>& f)
-    {
-        try
-        {
-            f();
-        }
-        catch (const E& e)
-        {
-            return e.what();
-        }
-        return "(no error)";
-    }
 }  // namespace ompl_hnt::test
