@@ -91,11 +91,12 @@ ompl_hnt_layer(geometry BELOW util SOURCES
   src/geometry/Components.cpp src/geometry/PrimitiveDistance.cpp src/geometry/TriangleBvh.cpp
   src/geometry/BoxHierarchy.cpp)
 ompl_hnt_layer(robot BELOW util geometry SOURCES
-  src/robot/PointRobot.cpp src/robot/UrdfLinks.cpp src/robot/UrdfKinematics.cpp
+  src/robot/Robot.cpp src/robot/PointRobot.cpp src/robot/UrdfLinks.cpp src/robot/UrdfKinematics.cpp
   src/robot/UrdfSelfCollision.cpp src/robot/UrdfMotionBound.cpp src/robot/UrdfSphereModel.cpp
-  src/robot/UrdfPlanarBase.cpp src/robot/SrdfFile.cpp src/robot/UrdfRobot.cpp)
+  src/robot/UrdfSphereRake.cpp src/robot/SphereRake.cpp src/robot/UrdfPlanarBase.cpp src/robot/SrdfFile.cpp
+  src/robot/UrdfRobot.cpp)
 ompl_hnt_layer(scene BELOW util geometry robot SOURCES
-  src/scene/Scene.cpp src/scene/SceneLoader.cpp src/scene/MovingAIMap.cpp src/scene/SceneFile.cpp
+  src/scene/Scene.cpp src/scene/SceneSegments.cpp src/scene/SceneLoader.cpp src/scene/MovingAIMap.cpp src/scene/SceneFile.cpp
   src/scene/PlanningSceneFile.cpp src/scene/Generators.cpp src/scene/SceneStatistics.cpp
   src/scene/FreeStateSampler.cpp src/scene/MotionCheck.cpp src/scene/SdfWorld.cpp)
 ompl_hnt_layer(field BELOW util geometry robot scene SOURCES
@@ -129,7 +130,7 @@ target_link_options(ompl_hnt PRIVATE "-Wl,--version-script=${PROJECT_SOURCE_DIR}
 set_target_properties(ompl_hnt PROPERTIES LINK_DEPENDS ${PROJECT_SOURCE_DIR}/cmake/ompl_hnt.map)
 if(OMPL_HNT_NATIVE AND OMPL_HNT_HAS_MARCH_NATIVE)
   # GCC 12 reports false "maybe uninitialized" values inside its own AVX-512 intrinsics as Eigen uses them.
-  set_source_files_properties(src/nn/NativeProducts.cpp PROPERTIES
+  set_source_files_properties(src/nn/NativeProducts.cpp src/robot/SphereRake.cpp PROPERTIES
     COMPILE_OPTIONS "-march=native;-Wno-maybe-uninitialized;-Wno-uninitialized")
 endif()
 set_target_properties(ompl_hnt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}

@@ -5,7 +5,9 @@
 // near an obstacle (the exact motion validator's sphere tracing). VAMP's spherized UR5 and Panda in
 // MotionBenchMaker's box scene, and Spot with its arm on a planar base among the TurtleBot3 house's boxes and
 // meshes.
-// Usage: ompl_hnt_collision_costs SHARED_DATA [--out PREFIX]   (writes PREFIX.json and PREFIX.md)
+// Usage: ompl_hnt_collision_costs SHARED_DATA [--out PREFIX] [--rows DIR]   (writes PREFIX.json and
+// PREFIX.md;
+//        DIR: the configurations, for VAMP's side of the comparison, benchmarks/vamp_peer.sh)
 #include <chrono>
 #include <cstdio>
 #include <functional>
@@ -72,8 +74,100 @@ namespace
         return w;
     }
 
+    /** Rows of \e configurations, one after the other, for the batched calls. */
+    std::vector<double> rowsOf(const std::vector<Eigen::VectorXd>& configurations)
+    {
+        std::vector<double> rows;
+        for (const auto& q : configurations)
+            rows.insert(rows.end(), q.data(), q.data() + q.size());
+        return rows;
+    }
+
+    /** \e rows (of \e d values) as text, "N D" first: what benchmarks/vamp/VampCollision.cc reads. */
+    void writeRows(const std::string& path, const std::vector<double>& rows, std::size_t d)
+    {
+        writeStreamAtomically(path,
+                              [&](std::ostream& out)
+                              {
+                                  out.precision(9);
+                                  out << rows.size() / d << " " << d << "\n";
+                                  for (std::size_t i = 0; i < rows.size(); ++i)
+                                      out << rows[i] << ((i + 1) % d ? " " : "\n");
+                              });
+    }
+
+    /** Nanoseconds per configuration of Robot::firstNotFree over \e rows in batches of \e batch (any order,
+        as a motion's check asks), and how many batches hold a configuration not free. */
+    std::pair<double, std::size_t> batchedCheck(const Scene& scene, const std::vector<double>& rows,
+                                                std::size_t batch)
+    {
+        const std::size_t d = scene.dimension(), count = rows.size() / d;
+        std::size_t blocked = 0;
+        const double seconds = perCall(
+            1,
+            [&](int)
+            {
+                for (std::size_t i = 0; i + batch <= count; i += batch)
+                    blocked += scene.robot().firstNotFree(scene.world(), &rows[i * d], batch, false) < batch;
+            });
+        return {1e9 * seconds / static_cast<double>(count / batch * batch), blocked};
+    }
+
+    /** The SIMD core (where the scene has one: a sphere model among primitives): one configuration and
+        batches of them, free ones (no early exit) and uniform ones; certified motions as one batched
+        boolean check; the discrete check at VAMP's 32 states per radian on the same motions. */
+    nlohmann::json measureSimd(const Scene& scene, const Workload& w, const std::string& rowsPrefix,
+                               double& sink)
+    {
+        nlohmann::json out;
+        std::vector<Eigen::VectorXd> free;
+        for (const auto& q : w.configurations)
+            if (scene.isValid(q))
+                free.push_back(q);
+        const std::vector<double> uniformRows = rowsOf(w.configurations), freeRows = rowsOf(free);
+        const std::size_t d = scene.dimension();
+        if (!rowsPrefix.empty())
+        {
+            writeRows(rowsPrefix + ".free.rows", freeRows, d);
+            writeRows(rowsPrefix + ".uniform.rows", uniformRows, d);
+            std::string answers;  // each uniform configuration alone: free (1) or not (0)
+            for (std::size_t i = 0; i < w.configurations.size(); ++i)
+                answers += scene.robot().firstNotFree(scene.world(), &uniformRows[i * d], 1) == 1 ? '1' : '0';
+            out["uniform_free"] = answers;
+        }
+        out["valid_one_us"] =
+            1e6 * perCall(kConfigurations, [&](int i)
+                          { sink += scene.robot().firstNotFree(scene.world(), &uniformRows[i * d], 1); });
+        for (const std::size_t batch : {8, 16, 64})
+        {
+            const auto [freeNs, freeBlocked] = batchedCheck(scene, freeRows, batch);
+            const auto [uniformNs, uniformBlocked] = batchedCheck(scene, uniformRows, batch);
+            out["batches"].push_back({{"batch", batch},
+                                      {"free_ns_per_configuration", freeNs},
+                                      {"free_batches_blocked", freeBlocked},
+                                      {"uniform_ns_per_configuration", uniformNs},
+                                      {"uniform_batches_blocked", uniformBlocked}});
+        }
+        out["free_configurations"] = free.size();
+        out["motion_us"] = 1e6 * perCall(kMotions,
+                                         [&](int i)
+                                         {
+                                             const auto& [a, b] = w.motions[i];
+                                             sink += scene.isSegmentValid(a, b);
+                                         });
+        const auto vamp = scene.withMotionCheck(MotionCheck::statesPerUnit(32));
+        out["discrete_32_motion_us"] = 1e6 * perCall(kMotions,
+                                                     [&](int i)
+                                                     {
+                                                         const auto& [a, b] = w.motions[i];
+                                                         sink += vamp->isSegmentValid(a, b);
+                                                     });
+        return out;
+    }
+
     nlohmann::json measure(const std::string& name, const std::string& urdf, const std::string& srdf,
-                           const std::string& sceneName, const std::string& obstacles)
+                           const std::string& sceneName, const std::string& obstacles,
+                           const std::string& rowsPrefix = "")
     {
         UrdfRobotOptions o;
         o.urdf = urdf;
@@ -129,6 +223,7 @@ namespace
         for (const char* cost :
              {"valid_us", "clearance_us", "clearance_gradient_us", "obstacle_distance_us", "motion_us"})
             out["speedup"][cost] = out["fcl"][cost].get<double>() / out["spheres"][cost].get<double>();
+        out["simd"] = measureSimd(*fastScene, w, rowsPrefix, sink);
         out["checksum"] = sink;  // keeps the calls from being optimised away
         return out;
     }
@@ -136,21 +231,30 @@ namespace
 
 int main(int argc, char** argv)
 {
-    if (argc < 2)
+    std::string prefix = "collision", rows;
+    for (int i = 2; i + 1 < argc; i += 2)
+        (std::string(argv[i]) == "--rows" ? rows : prefix) = argv[i + 1];
+    if (argc < 2 || argc % 2 != 0)
     {
-        std::fprintf(stderr, "usage: %s SHARED_DATA [--out PREFIX]\n", argv[0]);
+        std::fprintf(
+            stderr,
+            "usage: %s SHARED_DATA [--out PREFIX] [--rows DIR]\n"
+            "  --rows DIR: also write the UR5's and Panda's configurations there (ur5.free.rows, ...)\n"
+            "              for benchmarks/vamp/VampCollision.cc\n",
+            argv[0]);
         return 2;
     }
     const std::string shared = argv[1];
-    const std::string prefix = argc >= 4 && std::string(argv[2]) == "--out" ? argv[3] : "collision";
     const std::string box = shared + "/vamp_mbm/ur5/problems_extracted/problems/box_ur5/scene0001.yaml";
     try
     {
         nlohmann::json results = nlohmann::json::array();
         results.push_back(measure("UR5 (VAMP spherized)", shared + "/vamp_mbm/ur5/ur5_spherized.urdf",
-                                  OMPL_HNT_ROBOTS_DIR "/ur5_spherized.srdf", "box (UR5 problem 1)", box));
+                                  OMPL_HNT_ROBOTS_DIR "/ur5_spherized.srdf", "box (UR5 problem 1)", box,
+                                  rows.empty() ? "" : rows + "/ur5"));
         results.push_back(measure("Panda (VAMP spherized)", shared + "/vamp_mbm/panda/panda_spherized.urdf",
-                                  shared + "/vamp_mbm/panda/panda.srdf", "box (UR5 problem 1)", box));
+                                  shared + "/vamp_mbm/panda/panda.srdf", "box (UR5 problem 1)", box,
+                                  rows.empty() ? "" : rows + "/panda"));
         results.push_back(measure(
             "Spot with its arm on a planar base (VAMP spherized)",
             shared + "/vamp_mbm/spotarm/spotarm_spherized.urdf", OMPL_HNT_ROBOTS_DIR "/spotarm_mobile.srdf",

@@ -89,11 +89,13 @@ namespace ompl_hnt::cli
 
     void addMotionCheckOption(CLI::App& cmd, std::string& motionCheck, const std::string& what)
     {
-        cmd.add_option("--motion-check", motionCheck,
-                       "How " + what +
-                           " are checked: exact (certified free steps; never steps over an obstacle) or "
-                           "discrete[:RESOLUTION] (OMPL's DiscreteMotionValidator: states every RESOLUTION "
-                           "of the space's extent, 0.01 when not given; MoveIt's default is 0.005)")
+        cmd.add_option(
+               "--motion-check", motionCheck,
+               "How " + what +
+                   " are checked: exact (certified free steps; never steps over an obstacle) or "
+                   "discrete[:RESOLUTION] (OMPL's DiscreteMotionValidator: states every RESOLUTION "
+                   "of the space's extent, 0.01 when not given; MoveIt's default is 0.005), or "
+                   "discrete/STATES (STATES per unit of C-space distance; VAMP checks its arms at 32)")
             ->capture_default_str();
     }
 

@@ -10,6 +10,7 @@ add_executable(ompl_hnt_tests
   geometry/CollisionWorldTest.cpp
   robot/UrdfRobotTest.cpp
   robot/SphereModelTest.cpp
+  robot/SphereRakeTest.cpp
   robot/ObstacleClearanceTest.cpp
   robot/PlanarBaseTest.cpp
   robot/FreeStepAtTest.cpp

@@ -76,43 +76,66 @@ namespace ompl_hnt
             return checkFree && !scene_->isValid(a) ? kInf : 0.0;
         if (checkFree && scene_->blockedInside(a, b))
             return kInf;
-        if (checkFree && scene_->motionCheck().isDiscrete())
-            return scene_->segmentValidFraction(a, b, 0.0) >= 1.0 ? integrate(a, b, false, limit) : kInf;
-        const double step = 0.5 * dMin_, tolerance = scene_->segmentTolerance();
+        const double time = travelTime(a, b, limit);
+        if (!checkFree || !(time < kInf))
+            return time;
+        return scene_->isSegmentValid(a, b) ? time : kInf;
+    }
+
+    double SpeedField::travelTime(const Eigen::Ref<const Eigen::VectorXd>& a,
+                                  const Eigen::Ref<const Eigen::VectorXd>& b, double limit) const
+    {
+        // Trapezoids of 1 / S* half a d_min apart where the obstacles are nearer than d_max, their obstacle
+        // distances a batch at a time (the robot's batch width); a stretch that the obstacle distance proves
+        // to stay above d_max (the robot's bound on how fast it changes in this direction) is crossed at
+        // speed 1 in one go.
         const Robot& robot = scene_->robot();
+        const CollisionWorld& world = scene_->world();
+        const double length = (b - a).norm(), step = 0.5 * dMin_;
         const Eigen::VectorXd direction = (b - a) / length;
-        // c: the clearance that says the robot is free; o: the obstacle distance the speed reads (the same
-        // unless the robot checks its own links).
-        const bool own = robot.checksSelfCollision();
-        auto clearances = [&](const Eigen::VectorXd& q, double& o)
-        {
-            o = scene_->obstacleClearance(q);
-            return own && checkFree ? scene_->clearance(q) : o;
+        const std::size_t d = scene_->dimension(), batch = robot.batchWidth(world);
+        thread_local std::vector<double> rows, distances;
+        rows.resize(batch * d);
+        distances.resize(batch);
+        const auto place = [&](std::size_t k, double s) {
+            Eigen::Map<Eigen::VectorXd>(rows.data() + k * d, static_cast<Eigen::Index>(d)) =
+                a + s * direction;
         };
         double s = 0.0, time = 0.0, o = 0.0;
-        double c = clearances(a, o);
+        place(0, 0.0);
+        robot.obstacleClearances(world, rows.data(), 1, dMax_, &o);
         while (s < length)
         {
-            if (checkFree && robot.freeStep(c, direction) < tolerance)
-                return kInf;
-            // The obstacle distance stays above d_max for freeStep(o - d_max) ahead along the segment (the
-            // robot's bound on how fast it changes in this direction): cross that stretch at speed 1 in one
-            // go.
             const double free = o > dMax_ ? robot.freeStep(o - dMax_, direction) : o - dMax_;
-            double ds = std::min(length - s, std::max(step, free));
-            if (checkFree)
-                ds = std::min(ds, robot.freeStep(c, direction));
-            double oNext = 0.0;
-            const double cNext = clearances(a + ((s + ds) / length) * (b - a), oNext);
-            time +=
-                free >= ds ? ds : 0.5 * ds * (1.0 / speedFromClearance(o) + 1.0 / speedFromClearance(oNext));
-            s += ds;
-            c = cNext;
-            o = oNext;
+            if (free >= step)
+            {
+                const double ds = std::min(length - s, free);
+                time += ds;
+                s += ds;
+                place(0, s);
+                robot.obstacleClearances(world, rows.data(), 1, dMax_, &o);
+            }
+            else
+            {
+                std::size_t n = 0;
+                for (; n < batch && s + static_cast<double>(n) * step < length; ++n)
+                    place(n, std::min(length, s + static_cast<double>(n + 1) * step));
+                robot.obstacleClearances(world, rows.data(), n, dMax_, distances.data());
+                for (std::size_t k = 0; k < n; ++k)
+                {
+                    const double next = std::min(length, s + step);
+                    time += 0.5 * (next - s) *
+                            (1.0 / speedFromClearance(o) + 1.0 / speedFromClearance(distances[k]));
+                    s = next;
+                    o = distances[k];
+                    if (o > dMax_ && robot.freeStep(o - dMax_, direction) >= step)
+                        break;  // a free stretch starts: the rest of the batch is not needed
+                }
+            }
             if (time + (length - s) > limit)  // S* <= 1: the rest takes at least its length
                 return kInf;
         }
-        return checkFree && !(c > 0) ? kInf : time;
+        return time;
     }
 
     double SpeedField::segmentTime(const Eigen::Ref<const Eigen::VectorXd>& a,

@@ -74,11 +74,33 @@ namespace ompl_hnt
                 out.push_back(boxAround(s));
             return out;
         }
+
+        FlatObstacle flatOf(const PrimitiveDistance::Shape& s)
+        {
+            FlatObstacle f{};
+            f.kind = s.type == Obstacle::Type::Box        ? FlatObstacle::Kind::Box
+                     : s.type == Obstacle::Type::Cylinder ? FlatObstacle::Kind::Cylinder
+                                                          : FlatObstacle::Kind::Sphere;
+            for (int i = 0; i < 3; ++i)
+            {
+                f.centre[i] = static_cast<float>(s.center[i]);
+                f.half[i] = static_cast<float>(s.half[i]);
+                for (int j = 0; j < 3; ++j)
+                    f.toLocal[3 * i + j] = static_cast<float>(s.toLocal(i, j));
+            }
+            f.bound = static_cast<float>(s.type == Obstacle::Type::Sphere ? s.radius : s.bound);
+            return f;
+        }
     }  // namespace
 
     PrimitiveDistance::PrimitiveDistance(int dimension, const std::vector<Obstacle>& obstacles)
         : shapes_(shapesOf(dimension, obstacles)), hierarchy_(boxesAround(shapes_))
     {
+        hasFlat_ = dimension == 3 && std::none_of(shapes_.begin(), shapes_.end(),
+                                                  [](const Shape& s) { return s.mesh != nullptr; });
+        if (hasFlat_)
+            for (const Shape& s : shapes_)
+                flat_.push_back(flatOf(s));
     }
 
     double PrimitiveDistance::pointDistance(const Eigen::Vector3d& p, Eigen::Vector3d* nearest) const

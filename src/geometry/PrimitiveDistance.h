@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "geometry/BoxHierarchy.h"
+#include "geometry/FlatObstacle.h"
 #include "geometry/TriangleBvh.h"
 #include "ompl_hnt/geometry/CollisionWorld.h"
 #include "ompl_hnt/geometry/Obstacle.h"
@@ -54,6 +55,9 @@ namespace ompl_hnt
 
         /** \brief Whether the ball of radius \e r about \e p touches shape \e i (ballDistance() <= 0). */
         bool touches(std::size_t i, const Eigen::Vector3d& p, double r) const;
+        /** \brief The shapes as plain floats, for the SIMD core of sphere robots; null in a 2-D world or
+            when a mesh is among them (the core tests primitives only). */
+        const std::vector<FlatObstacle>* flat() const { return hasFlat_ ? &flat_ : nullptr; }
 
       private:
         /** \brief Distance from \e p to primitive \e i (not a mesh): 0 inside; \e nearest receives the
@@ -65,5 +69,7 @@ namespace ompl_hnt
 
         std::vector<Shape> shapes_;
         BoxHierarchy hierarchy_;  ///< over the shapes' boxes
+        std::vector<FlatObstacle> flat_;
+        bool hasFlat_ = false;
     };
 }  // namespace ompl_hnt

@@ -17,10 +17,12 @@ namespace ompl_hnt
 
         bool valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const { return motionValid(a, b); }
 
-        /** A motion inside the free ball around its start needs no further check. */
-        bool certainlyValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const
+        /** A motion with both ends inside the free ball of radius \e ball about \e centre needs no further
+            check (the ball is convex); one free ball serves a whole rollout. */
+        bool certainlyValid(const Eigen::VectorXd& centre, double ball, const Eigen::VectorXd& a,
+                            const Eigen::VectorXd& b) const
         {
-            return (clearance && (b - a).norm() < clearance(a)) || valid(a, b);
+            return ((a - centre).norm() < ball && (b - centre).norm() < ball) || valid(a, b);
         }
     };
 }  // namespace ompl_hnt

@@ -59,7 +59,8 @@ namespace ompl_hnt
                  const InferenceContext& context, std::size_t& rejected)
     {
         const InferenceOptions& o = context.options;
-        f.step = context.clearance ? std::max(context.step, 0.5 * context.clearance(f.x)) : context.step;
+        f.ball = context.clearance ? context.clearance(f.x) : 0.0;
+        f.step = std::max(context.step, 0.5 * f.ball);
         const double step = f.step;
         const Eigen::Index d = f.x.size(), h = static_cast<Eigen::Index>(o.horizon);
         f.sequences.assign(o.samples, f.mean);
@@ -86,7 +87,7 @@ namespace ompl_hnt
             for (Eigen::Index t = 0; t < h && free; ++t)
             {
                 const Eigen::VectorXd q = p + f.sequences[k].col(t);
-                free = context.certainlyValid(p, q);
+                free = context.certainlyValid(f.x, f.ball, p, q);
                 p = q;
             }
             f.free[k] = free;
@@ -167,7 +168,7 @@ namespace ompl_hnt
 
         std::optional<Eigen::VectorXd> next;
         const Eigen::VectorXd blended = f.x + clipped(plan.col(0), f.step);
-        if (context.certainlyValid(f.x, blended) && acceptable(blended))
+        if (context.certainlyValid(f.x, f.ball, f.x, blended) && acceptable(blended))
             next = blended;
         else
         {

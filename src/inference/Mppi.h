@@ -18,8 +18,9 @@ namespace ompl_hnt
     {
         Eigen::VectorXd x;
         std::vector<Eigen::VectorXd> path;
-        Eigen::MatrixXd mean;                                   ///< d x H, the receding-horizon action plan
-        double step = 0;                                        ///< this iteration's action length
+        Eigen::MatrixXd mean;  ///< d x H, the receding-horizon action plan
+        double step = 0;       ///< this iteration's action length
+        double ball = 0;       ///< this iteration's free ball about x: motions inside it need no check
         double best = std::numeric_limits<double>::infinity();  ///< lowest T to the target since the reset
         std::size_t sinceBetter = 0;
         /// field: the lowest T that beat the one before by a quarter step

@@ -15,8 +15,8 @@ namespace ompl_hnt
     bool ClearanceMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const
     {
         const ompl::base::StateSpace& space = *si_->getStateSpace();
-        const bool ok = scene_->segmentValidFraction(stateToVector(space, s1), stateToVector(space, s2),
-                                                     tolerance_) >= 1.0;
+        const bool ok =
+            scene_->isSegmentValid(stateToVector(space, s1), stateToVector(space, s2), tolerance_);
         ok ? ++valid_ : ++invalid_;
         return ok;
     }
@@ -33,8 +33,9 @@ namespace ompl_hnt
             return true;
         }
         ++invalid_;
-        // Back off from the blocking point so the reported state is strictly valid.
-        lastValid.second = std::max(0.0, fraction - 1e-9);
+        // The exact check's fraction ends at the blocking point: back off so the reported state is strictly
+        // valid. The discrete one's is the last valid state, as OMPL's DiscreteMotionValidator reports it.
+        lastValid.second = scene_->motionCheck().isDiscrete() ? fraction : std::max(0.0, fraction - 1e-9);
         if (lastValid.first)
             si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
         return false;

@@ -23,11 +23,11 @@ namespace ompl_hnt
         space->setBounds(bounds);
         auto si = std::make_shared<ob::SpaceInformation>(space);
         si->setStateValidityChecker(std::make_shared<SceneValidityChecker>(si, scene));
-        if (scene->motionCheck().isDiscrete())  // OMPL's own DiscreteMotionValidator, at the resolution
-            si->setStateValidityCheckingResolution(scene->motionCheck().resolution());
-        else
-            si->setMotionValidator(
-                std::make_shared<ClearanceMotionValidator>(si, scene, scene->segmentTolerance()));
+        if (scene->motionCheck().isDiscrete())  // what planners that read it see
+            si->setStateValidityCheckingResolution(
+                scene->motionCheck().resolution(space->getMaximumExtent()));
+        si->setMotionValidator(
+            std::make_shared<ClearanceMotionValidator>(si, scene, scene->segmentTolerance()));
         si->setup();
         return si;
     }

@@ -15,6 +15,7 @@
 #include "geometry/PrimitiveDistance.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/robot/UrdfRobot.h"
+#include "robot/SphereRake.h"
 
 namespace urdf
 {
@@ -168,8 +169,12 @@ namespace ompl_hnt
         std::vector<Sphere> spheres;  // every body's, in body order; empty unless all shapes are spheres
         std::vector<std::size_t> firstSphere;  // per body and one past the last: its range in spheres
         std::vector<double> sphereReach;       // per body: a ball about the link origin holding its spheres
-        /** Fills spheres when every geometry is an FCL sphere; \e false otherwise. */
+        /** Fills spheres (and the rake) when every geometry is an FCL sphere; \e false otherwise. */
         bool buildSphereModel();
+        /** The sphere model for the SIMD core (UrdfSphereRake.cpp): the tree, its spheres and the
+            self-collision sphere pairs in float, with a margin above the float rounding of its reach. */
+        rake::Model buildRake() const;
+        rake::Model rake;
         /** The first body holding a shape that is not a sphere, when others are spheres (a sphere model
             with a box or mesh left in it); -1 otherwise. */
         int mixedSphereModelBody() const;

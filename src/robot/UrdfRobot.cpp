@@ -393,4 +393,42 @@ namespace ompl_hnt
         return m.fclFreeStep(world, poses, rates);
     }
 
+    const std::vector<FlatObstacle>* UrdfRobot::rakeObstacles(const CollisionWorld& world) const
+    {
+        return isSphereModel() && world.primitives() ? world.primitives()->flat() : nullptr;
+    }
+
+    std::size_t UrdfRobot::batchWidth(const CollisionWorld& world) const
+    {
+        return rakeObstacles(world) ? rake::width() : 1;
+    }
+
+    std::size_t UrdfRobot::firstNotFree(const CollisionWorld& world, const double* states, std::size_t count,
+                                        bool inOrder) const
+    {
+        const std::vector<FlatObstacle>* obstacles = rakeObstacles(world);
+        if (!obstacles)
+            return Robot::firstNotFree(world, states, count, inOrder);
+        return rake::firstCollision(model_->rake, *obstacles, states, dimension(), count, inOrder);
+    }
+
+    void UrdfRobot::freeStepsAt(const CollisionWorld& world, const double* states, std::size_t count,
+                                const Eigen::Ref<const Eigen::VectorXd>& direction, double* steps) const
+    {
+        const std::vector<FlatObstacle>* obstacles = rakeObstacles(world);
+        if (!obstacles)
+            return Robot::freeStepsAt(world, states, count, direction, steps);
+        thread_local Eigen::VectorXd rates;
+        rates = jointReach_.cwiseProduct(direction.cwiseAbs());
+        rake::freeSteps(model_->rake, *obstacles, states, dimension(), count, rates.data(), steps);
+    }
+
+    void UrdfRobot::obstacleClearances(const CollisionWorld& world, const double* states, std::size_t count,
+                                       double cap, double* distances) const
+    {
+        const std::vector<FlatObstacle>* obstacles = rakeObstacles(world);
+        if (!obstacles)
+            return Robot::obstacleClearances(world, states, count, cap, distances);
+        rake::obstacleDistances(model_->rake, *obstacles, states, dimension(), count, distances);
+    }
 }  // namespace ompl_hnt

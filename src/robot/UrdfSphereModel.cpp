@@ -31,7 +31,10 @@ namespace ompl_hnt
         spheres = std::move(all);
         firstSphere = std::move(first);
         sphereReach = std::move(reach);
-        return !spheres.empty();
+        if (spheres.empty())
+            return false;
+        rake = buildRake();
+        return true;
     }
 
     int UrdfRobot::Model::mixedSphereModelBody() const

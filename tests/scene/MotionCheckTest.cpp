@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/ScopedState.h>
 
 #include <cmath>
@@ -27,13 +28,29 @@ namespace
 TEST(MotionCheck, ParsesExactAndDiscreteWithOrWithoutAResolution)
 {
     EXPECT_FALSE(MotionCheck::parse("exact", "--motion-check").isDiscrete());
-    EXPECT_EQ(MotionCheck::parse("discrete", "--motion-check").resolution(), MotionCheck::kDefaultResolution);
+    EXPECT_EQ(MotionCheck::parse("discrete", "--motion-check").resolution(1.0),
+              MotionCheck::kDefaultResolution);
     const MotionCheck fine = MotionCheck::parse("discrete:0.005", "--motion-check");
     EXPECT_TRUE(fine.isDiscrete());
-    EXPECT_EQ(fine.resolution(), 0.005);
+    EXPECT_EQ(fine.resolution(30.0), 0.005);
     EXPECT_EQ(fine.name(), "discrete:0.005");
-    EXPECT_EQ(MotionCheck::parse(fine.name(), "x").resolution(), 0.005);
+    EXPECT_EQ(MotionCheck::parse(fine.name(), "x").resolution(30.0), 0.005);
     EXPECT_EQ(MotionCheck().name(), "exact");
+}
+
+TEST(MotionCheck, ParsesStatesPerUnitOfDistanceWhateverTheBounds)
+{
+    const MotionCheck vamp = MotionCheck::parse("discrete/32", "--motion-check");
+    EXPECT_TRUE(vamp.isDiscrete());
+    EXPECT_EQ(vamp.longestSegment(30.0), 1.0 / 32);
+    EXPECT_EQ(vamp.longestSegment(2.0), 1.0 / 32);
+    EXPECT_DOUBLE_EQ(vamp.resolution(2.0), 1.0 / 64);
+    EXPECT_EQ(vamp.resolution(0.01), 1.0);  // OMPL's resolution is at most 1
+    EXPECT_EQ(vamp.name(), "discrete/32");
+    EXPECT_EQ(MotionCheck::parse(vamp.name(), "x").longestSegment(1.0), 1.0 / 32);
+    for (const char* bad :
+         {"discrete/0", "discrete/0.5", "discrete/-3", "discrete/nan", "discrete/", "discrete/2e6"})
+        EXPECT_THROW(MotionCheck::parse(bad, "--motion-check"), ArgumentError) << bad;
 }
 
 TEST(MotionCheck, RefusesAResolutionThatIsNotInZeroToOneAndOtherWordsNamingTheOption)
@@ -81,6 +98,7 @@ TEST(MotionCheck, TheDiscreteSceneAndOmplsDiscreteMotionValidatorAgreeOnRandomMo
     const auto scene = thinWall(dir)->withMotionCheck(MotionCheck::discrete(0.01));
     const auto si = makeSpaceInformation(scene);
     EXPECT_EQ(si->getStateValidityCheckingResolution(), 0.01);
+    const auto omplOwn = std::make_shared<ompl::base::DiscreteMotionValidator>(si);
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> coordinate(0.0, 10.0);
     ompl::base::ScopedState<> s1(si), s2(si), last(si);
@@ -93,12 +111,15 @@ TEST(MotionCheck, TheDiscreteSceneAndOmplsDiscreteMotionValidatorAgreeOnRandomMo
         vectorToState(a, s1.get());
         vectorToState(b, s2.get());
         const bool valid = scene->isSegmentValid(a, b);
+        ASSERT_EQ(omplOwn->checkMotion(s1.get(), s2.get()), valid) << i;
         ASSERT_EQ(si->checkMotion(s1.get(), s2.get()), valid) << i;
-        std::pair<ompl::base::State*, double> lastValid{last.get(), 0.0};
-        ASSERT_EQ(si->checkMotion(s1.get(), s2.get(), lastValid), valid) << i;
+        std::pair<ompl::base::State*, double> lastValid{last.get(), 0.0}, ours{last.get(), 0.0};
+        ASSERT_EQ(omplOwn->checkMotion(s1.get(), s2.get(), lastValid), valid) << i;
+        ASSERT_EQ(si->checkMotion(s1.get(), s2.get(), ours), valid) << i;
         if (!valid)
         {
             EXPECT_NEAR(lastValid.second, scene->segmentValidFraction(a, b, 0), 1e-12) << i;
+            EXPECT_NEAR(ours.second, lastValid.second, 1e-12) << i;
         }
         blocked += !valid;
         steppedOver += valid && (a.x() - 5) * (b.x() - 5) < 0;

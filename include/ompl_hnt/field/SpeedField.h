@@ -70,6 +70,10 @@ namespace ompl_hnt
       private:
         double integrate(const Eigen::Ref<const Eigen::VectorXd>& a,
                          const Eigen::Ref<const Eigen::VectorXd>& b, bool checkFree, double limit) const;
+        /** \brief The travel time of a -> b (length > 0) under S*, whether free or not; +inf once it must
+            exceed \e limit. */
+        double travelTime(const Eigen::Ref<const Eigen::VectorXd>& a,
+                          const Eigen::Ref<const Eigen::VectorXd>& b, double limit) const;
 
         std::shared_ptr<const Scene> scene_;
         double dMin_, dMax_;

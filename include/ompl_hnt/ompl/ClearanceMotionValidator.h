@@ -7,9 +7,11 @@
 
 namespace ompl_hnt
 {
-    /** \brief Exact motion validation by sphere tracing (Scene::segmentValidFraction): unlike a discrete
-        check it cannot step over a thin wall or a corner. A point whose free radius falls below
-        \e tolerance counts as a collision (conservative). */
+    /** \brief Motion validation by the scene's MotionCheck (Scene::isSegmentValid,
+        Scene::segmentValidFraction). Exact, by sphere tracing: unlike a discrete check it cannot step over a
+        thin wall or a corner, and a point whose free step falls below \e tolerance counts as a collision
+        (conservative). Discrete: the states OMPL's DiscreteMotionValidator checks at the resolution, in
+        batches (a sphere-model arm checks a SIMD vector of them at once). */
     class ClearanceMotionValidator : public ompl::base::MotionValidator
     {
       public:

@@ -13,8 +13,8 @@
 namespace ompl_hnt
 {
     /** \brief A ready SpaceInformation for a scene: a RealVectorStateSpace with the scene's bounds, a
-        SceneValidityChecker and, as the scene's MotionCheck says, a ClearanceMotionValidator (exact) or
-        OMPL's DiscreteMotionValidator at the check's resolution; set up. */
+        SceneValidityChecker and a ClearanceMotionValidator, which checks motions as the scene's
+        MotionCheck says (exact, or OMPL's discrete states at the check's resolution, in batches); set up. */
     ompl::base::SpaceInformationPtr makeSpaceInformation(std::shared_ptr<const Scene> scene);
 
     /** \brief Copies a RealVectorStateSpace state into a vector of \e dimension coordinates. */

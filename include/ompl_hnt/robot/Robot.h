@@ -49,6 +49,30 @@ namespace ompl_hnt
             return clearance(world, q) > 0.0;
         }
 
+        /** \brief How many configurations the batched queries below answer at the cost of one in \e world
+            (the SIMD width of a sphere-model arm's core; 1: they loop over the single queries). */
+        virtual std::size_t batchWidth(const CollisionWorld& world) const
+        {
+            (void)world;
+            return 1;
+        }
+        /** \brief The index of a configuration that is not free among the \e count rows of \e states
+            (dimension() values each, row i at states + i * dimension()), or \e count when isFree() holds
+            for every one: with \e inOrder the first such row, else any (the search may stop at the first
+            contact it finds). A sphere-model arm checks a SIMD vector of configurations at once, with a
+            float margin: it may call a configuration that grazes an obstacle not free. */
+        virtual std::size_t firstNotFree(const CollisionWorld& world, const double* states, std::size_t count,
+                                         bool inOrder = true) const;
+        /** \brief freeStepAt() of the \e count rows of \e states (as for firstNotFree()) along one unit
+            \e direction, into \e steps. A sphere-model arm computes them in SIMD batches, conservatively:
+            a step may be a little shorter than freeStepAt()'s, never longer. */
+        virtual void freeStepsAt(const CollisionWorld& world, const double* states, std::size_t count,
+                                 const Eigen::Ref<const Eigen::VectorXd>& direction, double* steps) const;
+        /** \brief obstacleClearance() (without gradient, up to \e cap) of the \e count rows of \e states (as
+            for firstNotFree()), into \e distances. A sphere-model arm computes them in SIMD batches,
+            conservatively: a distance may be a little below obstacleClearance()'s, never above. */
+        virtual void obstacleClearances(const CollisionWorld& world, const double* states, std::size_t count,
+                                        double cap, double* distances) const;
         /** \brief A radius r such that every configuration within r of \e q (Euclidean, in C-space) is
             collision-free, given the clearance c at q. For a point robot r = c; an arm divides by a
             Lipschitz bound of its link motion. */

@@ -11,6 +11,8 @@
 
 namespace ompl_hnt
 {
+    struct FlatObstacle;
+
     /** \brief What to load for a UrdfRobot. */
     struct UrdfRobotOptions
     {
@@ -97,6 +99,18 @@ namespace ompl_hnt
             mobile base, nor of the joints above both links. At least freeStep(clearance(world, q)). */
         double freeStepAt(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q,
                           const Eigen::Ref<const Eigen::VectorXd>& direction) const override;
+        /** \brief The SIMD width of the core (SphereRake) for a sphere model among primitive obstacles,
+         * else 1. */
+        std::size_t batchWidth(const CollisionWorld& world) const override;
+        /** \brief For a sphere model among primitive obstacles (no mesh): in SIMD batches (SphereRake). */
+        std::size_t firstNotFree(const CollisionWorld& world, const double* states, std::size_t count,
+                                 bool inOrder = true) const override;
+        /** \brief For a sphere model among primitive obstacles (no mesh): in SIMD batches (SphereRake). */
+        void freeStepsAt(const CollisionWorld& world, const double* states, std::size_t count,
+                         const Eigen::Ref<const Eigen::VectorXd>& direction, double* steps) const override;
+        /** \brief For a sphere model among primitive obstacles (no mesh): in SIMD batches (SphereRake). */
+        void obstacleClearances(const CollisionWorld& world, const double* states, std::size_t count,
+                                double cap, double* distances) const override;
         /** \brief Hashes the URDF's and SRDF's bytes and the options that choose joints and pairs. */
         std::uint64_t fingerprint() const override { return fingerprint_; }
 
@@ -155,6 +169,10 @@ namespace ompl_hnt
         /** \brief clearance(), with the self-collision pairs only when \e withSelf, exact below \e cap. */
         double distance(const CollisionWorld& world, const Eigen::Ref<const Eigen::VectorXd>& q,
                         Eigen::VectorXd* gradient, bool withSelf, double cap) const;
+
+        /** \brief The world's obstacles for the SIMD core, or null where it does not apply (not a sphere
+            model, a mesh in the world). */
+        const std::vector<FlatObstacle>* rakeObstacles(const CollisionWorld& world) const;
 
         struct Model;
         std::unique_ptr<Model> model_;

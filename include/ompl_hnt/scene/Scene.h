@@ -87,7 +87,14 @@ namespace ompl_hnt
         bool blockedInside(const Eigen::Ref<const Eigen::VectorXd>& a,
                            const Eigen::Ref<const Eigen::VectorXd>& b) const;
 
-        /** \brief segmentValidFraction() == 1 with the default tolerance, 1e-7 of the longest side. */
+        /** \brief Whether all of the segment a -> b is free, as segmentValidFraction() == 1 says, but in
+            batches: the discrete check's states a batch at a time, each batch spread over the whole motion;
+            the exact check proving intervals free by the free steps of points sampled where it has not
+            yet (a step below \e tolerance counts as a collision). */
+        bool isSegmentValid(const Eigen::Ref<const Eigen::VectorXd>& a,
+                            const Eigen::Ref<const Eigen::VectorXd>& b, double tolerance) const;
+
+        /** \brief isSegmentValid() with the default tolerance, 1e-7 of the longest side. */
         bool isSegmentValid(const Eigen::Ref<const Eigen::VectorXd>& a,
                             const Eigen::Ref<const Eigen::VectorXd>& b) const;
 
@@ -95,6 +102,15 @@ namespace ompl_hnt
         double segmentTolerance() const { return 1e-7 * bounds_.maxExtent(); }
 
       private:
+        /** \brief The discrete check's segments of a -> b (0 for a non-finite or absurdly long motion). */
+        std::size_t discreteSegments(const Eigen::Ref<const Eigen::VectorXd>& a,
+                                     const Eigen::Ref<const Eigen::VectorXd>& b) const;
+        /** \brief Robot::firstNotFree() of \e count rows, with the bounds: a row outside them is invalid. */
+        std::size_t firstInvalid(const double* rows, std::size_t count, bool inOrder) const;
+        bool discreteSegmentValid(const Eigen::Ref<const Eigen::VectorXd>& a,
+                                  const Eigen::Ref<const Eigen::VectorXd>& b) const;
+        bool exactSegmentValid(const Eigen::Ref<const Eigen::VectorXd>& a,
+                               const Eigen::Ref<const Eigen::VectorXd>& b, double tolerance) const;
         double exactValidFraction(const Eigen::Ref<const Eigen::VectorXd>& a,
                                   const Eigen::Ref<const Eigen::VectorXd>& b, double tolerance) const;
         double discreteValidFraction(const Eigen::Ref<const Eigen::VectorXd>& a,
