@@ -165,13 +165,15 @@ namespace ompl_hnt::cli
             ->delimiter(',');
         cmd->add_option("--set", o->sources.settings,
                         "HNTFields parameter, PARAM=VALUE (repeatable), e.g. samples=32");
-        cmd->add_flag("--json", o->json,
-                      "Print JSON (planners.NAME.success_rate, time_median_s, time_mean_s, time_sd_s, "
-                      "length_mean, length_ratio_fmm_mean, cost_mean, cost_ratio_fmm_mean, "
-                      "first_solution_median_s, collisions (successful paths that a finer FCL check finds "
-                      "in collision), hard, batched_time_per_query_s; queries, requests, invalid_requests, "
-                      "redrawn_across_components, min_detour, redrawn_direct_queries, "
-                      "motion_check, recheck)");
+        cmd->add_flag(
+            "--json", o->json,
+            "Print JSON (planners.NAME.success_rate, time_median_s (OMPL's Benchmark time, its per-run "
+            "threads included), own_time_median_s (HNTFields' own solve()), time_mean_s, time_sd_s, "
+            "length_mean, length_ratio_fmm_mean, cost_mean, cost_ratio_fmm_mean, "
+            "first_solution_median_s, collisions (successful paths that a finer FCL check finds "
+            "in collision), hard, batched_time_per_query_s; queries, requests, invalid_requests, "
+            "redrawn_across_components, min_detour, redrawn_direct_queries, "
+            "motion_check, recheck)");
         cmd->callback(
             [o, cmd]
             {

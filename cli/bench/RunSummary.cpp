@@ -28,6 +28,8 @@ namespace ompl_hnt::cli
             o.firstSolution = real("time to first solution REAL");
         if (has("rescues INTEGER"))
             o.rescues = std::stoi(run.at("rescues INTEGER"));
+        if (has("own time REAL"))
+            o.ownTime = real("own time REAL");
         if (has("collides BOOLEAN"))
             o.collides = yes("collides BOOLEAN");
         return o;
@@ -53,12 +55,14 @@ namespace ompl_hnt::cli
     nlohmann::json summariseRuns(const std::vector<RunOutcome>& outcomes,
                                  const std::vector<std::size_t>& subset, const std::vector<RunOutcome>* fmm)
     {
-        std::vector<double> times, lengths, lengthRatios, costs, costRatios, firsts;
+        std::vector<double> times, ownTimes, lengths, lengthRatios, costs, costRatios, firsts;
         std::size_t successes = 0, told = 0, rescued = 0, rechecked = 0, collisions = 0;
         for (const std::size_t q : subset)
         {
             const RunOutcome& o = outcomes[q];
             times.push_back(o.time);
+            if (o.ownTime)
+                ownTimes.push_back(*o.ownTime);
             told += o.rescues.has_value();
             rescued += o.rescues.value_or(0) > 0;
             rechecked += o.collides.has_value();
@@ -94,6 +98,8 @@ namespace ompl_hnt::cli
             j["collisions"] = collisions;
         if (told)
             j["rescue_rate"] = double(rescued) / double(told);
+        if (!ownTimes.empty())
+            j["own_time_median_s"] = median(ownTimes);
         return j;
     }
 

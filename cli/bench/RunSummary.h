@@ -21,6 +21,8 @@ namespace ompl_hnt::cli
         std::optional<double> firstSolution;  ///< when an anytime planner first had a solution
         std::optional<int> rescues;           ///< HNTFields: times the roadmap finished the field's plan
         std::optional<bool> collides;  ///< whether the reference check finds the path in collision, where run
+        std::optional<double>
+            ownTime;  ///< HNTFields: its own solve() duration, without OMPL's per-run threads
     };
 
     /** \brief The outcome of one run as OMPL's Benchmark recorded it (with bench's own properties "query
@@ -30,10 +32,10 @@ namespace ompl_hnt::cli
                                double limit);
 
     /** \brief Over the queries in \e subset: queries, success_rate, time_median_s, time_mean_s, time_sd_s
-        (every run); length_mean, cost_mean, first_solution_median_s (the successes, null where not
-        measured); collisions (successes in collision, where the runs were checked again); rescue_rate
-        (HNTFields); length_ratio_fmm_mean and cost_ratio_fmm_mean against \e fmm's
-        outcomes on the same queries, null without them. */
+        (every run); own_time_median_s (HNTFields' own solve() time, where recorded); length_mean, cost_mean,
+       first_solution_median_s (the successes, null where not measured); collisions (successes in collision,
+       where the runs were checked again); rescue_rate (HNTFields); length_ratio_fmm_mean and
+       cost_ratio_fmm_mean against \e fmm's outcomes on the same queries, null without them. */
     nlohmann::json summariseRuns(const std::vector<RunOutcome>& outcomes,
                                  const std::vector<std::size_t>& subset,
                                  const std::vector<RunOutcome>* fmm = nullptr);

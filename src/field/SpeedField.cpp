@@ -76,14 +76,62 @@ namespace ompl_hnt
             return checkFree && !scene_->isValid(a) ? kInf : 0.0;
         if (checkFree && scene_->blockedInside(a, b))
             return kInf;
-        const double time = travelTime(a, b, limit);
+        if (checkFree && scene_->motionCheck().isDiscrete())
+            return scene_->isSegmentValid(a, b) ? integrate(a, b, false, limit) : kInf;
+        // A robot that answers one configuration at a time traces the segment once, certifying and
+        // integrating together; one with a batched core integrates in batches, then certifies in batches.
+        if (scene_->robot().batchWidth(scene_->world()) == 1)
+            return tracedTime(a, b, checkFree, limit);
+        const double time = batchedTime(a, b, limit);
         if (!checkFree || !(time < kInf))
             return time;
         return scene_->isSegmentValid(a, b) ? time : kInf;
     }
 
-    double SpeedField::travelTime(const Eigen::Ref<const Eigen::VectorXd>& a,
-                                  const Eigen::Ref<const Eigen::VectorXd>& b, double limit) const
+    double SpeedField::tracedTime(const Eigen::Ref<const Eigen::VectorXd>& a,
+                                  const Eigen::Ref<const Eigen::VectorXd>& b, bool checkFree,
+                                  double limit) const
+    {
+        const double length = (b - a).norm();
+        const double step = 0.5 * dMin_, tolerance = scene_->segmentTolerance();
+        const Robot& robot = scene_->robot();
+        const Eigen::VectorXd direction = (b - a) / length;
+        // c: the clearance that says the robot is free; o: the obstacle distance the speed reads (the same
+        // unless the robot checks its own links).
+        const bool own = robot.checksSelfCollision();
+        auto clearances = [&](const Eigen::VectorXd& q, double& o)
+        {
+            o = scene_->obstacleClearance(q);
+            return own && checkFree ? scene_->clearance(q) : o;
+        };
+        double s = 0.0, time = 0.0, o = 0.0;
+        double c = clearances(a, o);
+        while (s < length)
+        {
+            if (checkFree && robot.freeStep(c, direction) < tolerance)
+                return kInf;
+            // The obstacle distance stays above d_max for freeStep(o - d_max) ahead along the segment (the
+            // robot's bound on how fast it changes in this direction): cross that stretch at speed 1 in one
+            // go.
+            const double free = o > dMax_ ? robot.freeStep(o - dMax_, direction) : o - dMax_;
+            double ds = std::min(length - s, std::max(step, free));
+            if (checkFree)
+                ds = std::min(ds, robot.freeStep(c, direction));
+            double oNext = 0.0;
+            const double cNext = clearances(a + ((s + ds) / length) * (b - a), oNext);
+            time +=
+                free >= ds ? ds : 0.5 * ds * (1.0 / speedFromClearance(o) + 1.0 / speedFromClearance(oNext));
+            s += ds;
+            c = cNext;
+            o = oNext;
+            if (time + (length - s) > limit)  // S* <= 1: the rest takes at least its length
+                return kInf;
+        }
+        return checkFree && !(c > 0) ? kInf : time;
+    }
+
+    double SpeedField::batchedTime(const Eigen::Ref<const Eigen::VectorXd>& a,
+                                   const Eigen::Ref<const Eigen::VectorXd>& b, double limit) const
     {
         // Trapezoids of 1 / S* half a d_min apart where the obstacles are nearer than d_max, their obstacle
         // distances a batch at a time (the robot's batch width); a stretch that the obstacle distance proves

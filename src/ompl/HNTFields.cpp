@@ -1,6 +1,8 @@
 #include "ompl_hnt/ompl/HNTFields.h"
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
@@ -269,6 +271,14 @@ namespace ompl_hnt
 
     ob::PlannerStatus HNTFields::solve(const ob::PlannerTerminationCondition& ptc)
     {
+        const auto start = std::chrono::steady_clock::now();
+        const ob::PlannerStatus status = plan(ptc);
+        lastSolveSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return status;
+    }
+
+    ob::PlannerStatus HNTFields::plan(const ob::PlannerTerminationCondition& ptc)
+    {
         checkValidity();
         if (!setupError_.empty())
         {
@@ -326,6 +336,9 @@ namespace ompl_hnt
         data.properties["fallbacks INTEGER"] = std::to_string(lastResult_.fallbacks);
         data.properties["rescues INTEGER"] = std::to_string(lastResult_.rescues);
         data.properties["rejected rollouts INTEGER"] = std::to_string(lastResult_.rejected);
+        char seconds[32];
+        std::snprintf(seconds, sizeof seconds, "%.9g", lastSolveSeconds_);
+        data.properties["own time REAL"] = seconds;
         if (lastPath_)
             addPathToPlannerData(*lastPath_, data);
         addRoadmapToPlannerData(data);

@@ -12,8 +12,6 @@ namespace ompl_hnt
         /** States checked per batch in order: a few SIMD vectors, so that a motion blocked early costs
             little more than its first states. */
         constexpr std::size_t kInOrderBatch = 32;
-        /** States sampled per round of the exact check's coverage. */
-        constexpr std::size_t kCoverBatch = 32;
 
         /** This thread's room for the states of one motion, row after row: no allocation per motion. */
         std::vector<double>& rowsInThread()
@@ -150,9 +148,10 @@ namespace ompl_hnt
         gaps.assign(1, {0.0, length});
         std::vector<double>& rows = rowsInThread();
         const std::size_t d = dimension();
+        const std::size_t batch = robot_->batchWidth(*world_);
         while (!gaps.empty())
         {
-            const std::size_t perGap = std::max<std::size_t>(1, kCoverBatch / gaps.size());
+            const std::size_t perGap = std::max<std::size_t>(1, batch / gaps.size());
             at.clear();
             for (const Gap& g : gaps)
                 for (std::size_t k = 0; k < perGap; ++k)
@@ -197,7 +196,13 @@ namespace ompl_hnt
     bool Scene::isSegmentValid(const Eigen::Ref<const Eigen::VectorXd>& a,
                                const Eigen::Ref<const Eigen::VectorXd>& b, double tolerance) const
     {
-        return motionCheck_.isDiscrete() ? discreteSegmentValid(a, b) : exactSegmentValid(a, b, tolerance);
+        if (motionCheck_.isDiscrete())
+            return discreteSegmentValid(a, b);
+        // One configuration at a time, tracing from a steps as far as each clearance allows: fewer
+        // configurations than covering the segment a batch at a time.
+        if (robot_->batchWidth(*world_) == 1)
+            return exactValidFraction(a, b, tolerance) >= 1.0;
+        return exactSegmentValid(a, b, tolerance);
     }
 
     bool Scene::isSegmentValid(const Eigen::Ref<const Eigen::VectorXd>& a,

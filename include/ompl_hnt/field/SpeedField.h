@@ -70,10 +70,13 @@ namespace ompl_hnt
       private:
         double integrate(const Eigen::Ref<const Eigen::VectorXd>& a,
                          const Eigen::Ref<const Eigen::VectorXd>& b, bool checkFree, double limit) const;
-        /** \brief The travel time of a -> b (length > 0) under S*, whether free or not; +inf once it must
-            exceed \e limit. */
-        double travelTime(const Eigen::Ref<const Eigen::VectorXd>& a,
-                          const Eigen::Ref<const Eigen::VectorXd>& b, double limit) const;
+        /** \brief integrate() by one sphere-tracing pass (length > 0): a configuration at a time. */
+        double tracedTime(const Eigen::Ref<const Eigen::VectorXd>& a,
+                          const Eigen::Ref<const Eigen::VectorXd>& b, bool checkFree, double limit) const;
+        /** \brief The travel time of a -> b (length > 0) under S*, whether free or not, the obstacle
+           distances in the robot's batches; +inf once it must exceed \e limit. */
+        double batchedTime(const Eigen::Ref<const Eigen::VectorXd>& a,
+                           const Eigen::Ref<const Eigen::VectorXd>& b, double limit) const;
 
         std::shared_ptr<const Scene> scene_;
         double dMin_, dMax_;

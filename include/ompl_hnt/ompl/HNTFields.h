@@ -55,8 +55,9 @@ namespace ompl_hnt
         /** \brief The last path's states and edges, then the roadmap the planner used (its nodes' centres,
             tagged kRoadmapVertexTag, and its edges weighted by their travel times), as OMPL's planners
             export their trees; with the MPC statistics as properties ("mpc steps INTEGER",
-            "fallbacks INTEGER", "rescues INTEGER", "rejected rollouts INTEGER"). The roadmap's states live
-            until the planner loads another roadmap or is destroyed. */
+            "fallbacks INTEGER", "rescues INTEGER", "rejected rollouts INTEGER") and the last solve()'s own
+            duration, "own time REAL" (OMPL's Benchmark "time REAL" adds its per-run threads). The roadmap's
+           states live until the planner loads another roadmap or is destroyed. */
         void getPlannerData(ompl::base::PlannerData& data) const override;
 
         /** \brief Why the last setup() failed, or empty when it succeeded. */
@@ -147,6 +148,8 @@ namespace ompl_hnt
                                             ompl::base::PlannerStatus* status);
         std::shared_ptr<ompl::geometric::PathGeometric> validPrefix(const std::vector<Eigen::VectorXd>& path,
                                                                     bool* complete) const;
+        /** solve() without its timer. */
+        ompl::base::PlannerStatus plan(const ompl::base::PlannerTerminationCondition& ptc);
         /** Whether the path's last state is nearer the goal (its distance) than its first. */
         bool endsNearerTheGoal(const ompl::geometric::PathGeometric& path) const;
 
@@ -164,6 +167,7 @@ namespace ompl_hnt
         mutable const SphereRoadmap* statesOfRoadmap_ = nullptr;  // the roadmap they were made for
         std::shared_ptr<ompl::geometric::PathGeometric> lastPath_;
         InferenceResult lastResult_;
+        double lastSolveSeconds_ = 0;
     };
 
     /** \brief A PlannerAllocator for HNTFields with model file \e modelPath (and \e roadmapPath, empty:

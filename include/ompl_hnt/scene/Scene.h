@@ -89,8 +89,9 @@ namespace ompl_hnt
 
         /** \brief Whether all of the segment a -> b is free, as segmentValidFraction() == 1 says, but in
             batches: the discrete check's states a batch at a time, each batch spread over the whole motion;
-            the exact check proving intervals free by the free steps of points sampled where it has not
-            yet (a step below \e tolerance counts as a collision). */
+            the exact check, for a robot with a batched core (Robot::batchWidth), proving intervals free by
+            the free steps of a batch of points sampled where it has not yet (a step below \e tolerance
+            counts as a collision). */
         bool isSegmentValid(const Eigen::Ref<const Eigen::VectorXd>& a,
                             const Eigen::Ref<const Eigen::VectorXd>& b, double tolerance) const;
 
