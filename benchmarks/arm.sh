@@ -23,11 +23,7 @@ mkdir -p "$out" "$results" "$cache"
 train_args="--nodes 1000 --pairs 10000 --epochs $epochs"
 for i in $(seq -f %04g 1 "$count"); do
   [ -f "$out/problem$i.discrete.json" ] && continue
-  model=$cache/$robot$i-$(printf '%s' "$train_args" | sha1sum | cut -c1-8).hnt
-  [ -f "$model" ] || echo "== $robot problem $i: train" >&2
-  # shellcheck disable=SC2086
-  train_cached "$model" "$problems/scene$i.yaml" $train_args
-  cp "$model.train.json" "$out/problem$i.train.json"
+  model=$(trained_box_problem "$i" "$train_args" "$out")
   for check in exact discrete:0.005; do
     suffix=$([ "$check" = exact ] && echo "" || echo .discrete)
     # What the field adds: under the exact check also the same planner and roadmap on a field trained for

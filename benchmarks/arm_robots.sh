@@ -26,3 +26,27 @@ workcell_model() {
 }
 
 source "$(dirname "${BASH_SOURCE[0]}")/train_cached.sh"
+
+# trained_box_problem I TRAIN_ARGS OUT: box problem I's field (trained unless cached in $bin/arm-models), its
+# training JSON copied to OUT/problemI.train.json; prints the model's path.
+trained_box_problem() {
+  local i=$1 args=$2 out=$3 model
+  model=$bin/arm-models/$robot$i-$(printf '%s' "$args" | sha1sum | cut -c1-8).hnt
+  [ -f "$model" ] || echo "== $robot problem $i: train" >&2
+  # shellcheck disable=SC2086
+  train_cached "$model" "$(problems_of box)/scene$i.yaml" $args
+  cp "$model.train.json" "$out/problem$i.train.json"
+  printf '%s' "$model"
+}
+
+# trained_workcell FAMILY TRAIN_ARGS OUT: the family's field on its scene 1 (trained unless cached), its training
+# JSON copied to OUT; prints the model's path.
+trained_workcell() {
+  local family=$1 args=$2 out=$3 model
+  model=$(workcell_model "$family" "$args")
+  [ -f "$model" ] || echo "== $robot $family: train on scene 1" >&2
+  # shellcheck disable=SC2086
+  train_cached "$model" "$(problems_of "$family")/scene0001.yaml" $args
+  cp "$model.train.json" "$out"
+  printf '%s' "$model"
+}

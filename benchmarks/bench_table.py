@@ -30,8 +30,8 @@ def table(bench, train, title, command):
              f"`ompl-hnt bench` process: {queries} ({hard}{detour}), every planner on the same queries, "
              f"{bench['time_limit_s']:g} s limit (a failure counts as the limit in the median), the "
              f"{bench['motion_check']} motion check. Collide: successful paths that "
-             f"{bench['recheck']['collision']}, checking states {bench['recheck']['resolution']} of the extent "
-             "apart, finds in collision. Rescued: queries where the roadmap finished the field's path. Batched: "
+             f"{bench['recheck']['collision']}, checking motions {bench['recheck']['motion_check']} (a fraction "
+             "of the extent, or states per unit), finds in collision. Rescued: queries where the roadmap finished the field's path. Batched: "
              "`planBatch` over the same queries, per query. @untrained: the same roadmap with a field trained for "
              "100 steps.", "",
              "| planner | success | hard | median [ms] | RRTConnect / this | length / FMM | rescued | batched [ms] "

@@ -55,11 +55,7 @@ for family in "${families[@]}"; do
   out=$results/workcell_$family
   [ -f "$out.json" ] && [ -f "$out.informed.json" ] && continue
   scene=$problems/scene0001.yaml
-  model=$(workcell_model "$family" "$train_args")
-  [ -f "$model" ] || echo "== $robot $family: train on scene 1" >&2
-  # shellcheck disable=SC2086
-  train_cached "$model" "$scene" $train_args
-  cp "$model.train.json" "$out.train.json"
+  model=$(trained_workcell "$family" "$train_args" "$out.train.json")
   requests=()
   for r in "$problems"/request*.yaml; do requests+=(--request "$r"); done
   echo "== $robot $family: bench, $((${#requests[@]} / 2)) requests topped up to $queries queries" >&2

@@ -87,7 +87,7 @@ namespace ompl_hnt::cli
                 {"time_limit_s", o.timeLimit},
                 {"objective", o.sources.objective},
                 {"motion_check", scene->motionCheck().name()},
-                {"recheck", {{"collision", recheck.checker()}, {"resolution", PathRecheck::kResolution}}},
+                {"recheck", {{"collision", recheck.checker()}, {"motion_check", recheck.motionCheck()}}},
                 {"seed", o.seed},
                 {"log", o.log},
                 {"planners", results}};

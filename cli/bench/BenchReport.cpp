@@ -40,14 +40,14 @@ namespace ompl_hnt::cli
     {
         std::printf(
             "%s: %zu queries (%zu hard), %g s limit, %s cost, %s motion check; 'collide': successful "
-            "paths in collision when checked again (%s, states %g of the extent apart)\n\n%-24s %8s %8s "
+            "paths in collision when checked again (%s, %s)\n\n%-24s %8s %8s "
             "%11s %11s %9s %9s %10s %9s %8s\n",
             out["scene"].get<std::string>().c_str(), out["queries"].get<std::size_t>(),
             out["hard_queries"].get<std::size_t>(), out["time_limit_s"].get<double>(),
             out["objective"].get<std::string>().c_str(), out["motion_check"].get<std::string>().c_str(),
-            out["recheck"]["collision"].get<std::string>().c_str(), PathRecheck::kResolution, "planner",
-            "success", "hard", "median [s]", "mean [s]", "length", "vs FMM", "first [s]", "cost/FMM",
-            "collide");
+            out["recheck"]["collision"].get<std::string>().c_str(),
+            out["recheck"]["motion_check"].get<std::string>().c_str(), "planner", "success", "hard",
+            "median [s]", "mean [s]", "length", "vs FMM", "first [s]", "cost/FMM", "collide");
         auto orDash = [](const nlohmann::json& value, const char* format)
         {
             char text[32] = "-";

@@ -24,7 +24,11 @@ namespace ompl_hnt::cli
     {
         const auto reference = referenceScene(scene, sceneArgument, robot);
         ownScene_ = reference == scene;
-        reference_ = reference->withMotionCheck(MotionCheck::discrete(kResolution));
+        const double extent = scene->bounds().extents().norm();
+        const bool arm = dynamic_cast<const UrdfRobot*>(&scene->robot()) != nullptr;
+        reference_ = reference->withMotionCheck(arm && kResolution * extent > 1.0 / kArmStatesPerUnit
+                                                    ? MotionCheck::statesPerUnit(kArmStatesPerUnit)
+                                                    : MotionCheck::discrete(kResolution));
     }
 
     bool PathRecheck::collides(const std::vector<Eigen::VectorXd>& path) const

@@ -168,15 +168,60 @@ namespace ompl_hnt
             throw ArgumentError(getName() + ": call setup() before planBatch()");
         if (!setupError_.empty())
             throw ArgumentError(getName() + ": setup() failed: " + setupError_);
+        std::vector<InferenceResult> results =
+            infer(queries, ptc,
+                  [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return motionValid(a, b); });
+        certify(queries, ptc, results);
+        return results;
+    }
+
+    std::vector<InferenceResult> HNTFields::infer(const std::vector<Query>& queries,
+                                                  const ob::PlannerTerminationCondition& ptc,
+                                                  FieldInference::MotionCheck check) const
+    {
         // With a scene the free C-space ball (inside the bounds) certifies short motions at once.
         FieldInference::Clearance clearance;
         if (const Scene* s = scene())
             clearance = [s](const Eigen::VectorXd& q) { return s->freeBall(q); };
-        const FieldInference inference(
-            field_, roadmap_,
-            [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return motionValid(a, b); },
-            options_, clearance, motionCost());
+        const FieldInference inference(field_, roadmap_, std::move(check), options_, clearance, motionCost());
         return inference.plan(queries, [&] { return ptc(); });
+    }
+
+    void HNTFields::certify(const std::vector<Query>& queries, const ob::PlannerTerminationCondition& ptc,
+                            std::vector<InferenceResult>& results) const
+    {
+        const Scene* s = scene();
+        if (!s || !s->motionCheck().isDiscrete())
+            return;
+        const auto exact = s->withMotionCheck(MotionCheck::exact());
+        const auto certified = [&](const std::vector<Eigen::VectorXd>& path)
+        {
+            for (std::size_t i = 0; i + 1 < path.size(); ++i)
+                if (!exact->isSegmentValid(path[i], path[i + 1]))
+                    return false;
+            return true;
+        };
+        std::vector<Query> again;
+        std::vector<std::size_t> which;
+        for (std::size_t i = 0; i < results.size(); ++i)
+            if (results[i].reached && !certified(results[i].path))
+            {
+                again.push_back(queries[i]);
+                which.push_back(i);
+            }
+        if (again.empty())
+            return;
+        const std::vector<InferenceResult> replanned =
+            infer(again, ptc,
+                  [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b)
+                  { return motionValid(a, b) && exact->isSegmentValid(a, b); });
+        for (std::size_t k = 0; k < again.size(); ++k)
+            if (replanned[k].reached)  // else the discrete check's path stands
+            {
+                results[which[k]] = replanned[k];
+                results[which[k]].note =
+                    "planned again under the exact check: the discrete check's path grazed an obstacle";
+            }
     }
 
     FieldInference::MotionCost HNTFields::motionCost() const

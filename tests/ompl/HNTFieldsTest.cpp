@@ -88,6 +88,40 @@ TEST(HNTFields, EveryExactPathOverRandomQueriesIsValid)
     }
     EXPECT_GE(reached, 29);  // the roadmap has one component: guided inference should always arrive
 }
+TEST(HNTFields, UnderADiscreteCheckThatStepsOverWallsItsPathsAreCertifiedByTheExactOne)
+{
+    // States a fifth of the space's extent apart step over the building's walls: the discrete check alone
+    // passes motions through them, which the planner must not return.
+    const Trained& t = Trained::get();
+    const auto coarse = t.scene->withMotionCheck(MotionCheck::discrete(0.2));
+    auto p = planner(makeSpaceInformation(coarse));
+    p->setup();
+    FreeStateSampler sampler(t.scene, 9, t.speed->dMin());
+    std::vector<Query> queries;
+    int throughWalls = 0;
+    while (queries.size() < 30)
+    {
+        const Query q{sampler.sample(), sampler.sample()};
+        queries.push_back(q);
+        throughWalls += coarse->isSegmentValid(q.start, q.goal) && !t.scene->isSegmentValid(q.start, q.goal);
+    }
+    EXPECT_GT(throughWalls, 0);  // the coarse check would take these straight through a wall
+    const auto results = p->planBatch(queries, ob::timedPlannerTerminationCondition(30.0));
+    int reached = 0, replanned = 0;
+    for (std::size_t i = 0; i < results.size(); ++i)
+    {
+        if (!results[i].reached)
+            continue;
+        ++reached;
+        replanned += !results[i].note.empty();
+        const auto& path = results[i].path;
+        for (std::size_t k = 1; k < path.size(); ++k)
+            EXPECT_TRUE(t.scene->isSegmentValid(path[k - 1], path[k])) << "query " << i << " segment " << k;
+    }
+    EXPECT_GE(reached, 28);
+    EXPECT_GT(replanned, 0);
+}
+
 TEST(HNTFields, PureFieldModesReturnValidPathsOrHonestApproximations)
 {
     const Trained& t = Trained::get();

@@ -26,7 +26,7 @@ namespace ompl_hnt
         Eigen::VectorXd rescuedAt;  ///< field: where the start's end stood when rescued (empty: never)
         Eigen::VectorXd rescuedTo;  ///< field: where the goal's end stood then (the route's other end)
         std::size_t rejected = 0;   ///< rollouts (or gradient steps) that left free space
-        std::string note;           ///< why a guided query ran without its roadmap, or empty
+        std::string note;  ///< what changed how it was planned (no roadmap route; planned again), or empty
     };
 
     /** \brief Sampling-based MPC (MPPI-style) and gradient descent on a learned time field, for many

@@ -68,7 +68,10 @@ namespace ompl_hnt
 
         /** \brief Plans many start-goal pairs at once (one network call per MPC iteration for all of
             them), in the model's coordinates; the planner must be set up. Paths are valid but not
-            re-validated here. Throws ArgumentError when the planner is not set up or setup() failed. */
+            re-validated here. Under a scene's discrete check (a SceneValidityChecker whose scene checks
+            motions discretely) a path that the exact check does not certify, one that grazes an obstacle
+            between checked states, is planned again under both checks. Throws ArgumentError when the
+            planner is not set up or setup() failed. */
         std::vector<InferenceResult> planBatch(const std::vector<Query>& queries,
                                                const ompl::base::PlannerTerminationCondition& ptc) const;
 
@@ -140,6 +143,14 @@ namespace ompl_hnt
             scene \e model names, if it is the one the model was trained in; else throws ArgumentError. */
         std::shared_ptr<const Scene> sceneOfModel(const TimeFieldModel& model) const;
         bool motionValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
+        /** The inference of \e queries with motions checked by \e check. */
+        std::vector<InferenceResult> infer(const std::vector<Query>& queries,
+                                           const ompl::base::PlannerTerminationCondition& ptc,
+                                           FieldInference::MotionCheck check) const;
+        /** Plans again, under the exact check too, the reached paths of \e results that it does not
+            certify, where the scene checks motions discretely. */
+        void certify(const std::vector<Query>& queries, const ompl::base::PlannerTerminationCondition& ptc,
+                     std::vector<InferenceResult>& results) const;
         /** The problem objective's cost of the motion a -> b (null without an objective). */
         FieldInference::MotionCost motionCost() const;
         double pathCost(const std::vector<Eigen::VectorXd>& path) const;
