@@ -73,7 +73,7 @@ for family in "${workcell_families[@]}"; do
   model=$(trained_workcell "$family" "$train_args" "$out/workcell_$family.train.json")
   requests=()
   for r in "$wproblems"/request*.yaml; do requests+=(--request "$r"); done
-  "$vamp" "$robot" "$wproblems" "$family" 1 "${#requests[@]}" --scene-index 1 --trials "$trials" \
+  "$vamp" "$robot" "$wproblems" "$family" 1 "$((${#requests[@]} / 2))" --scene-index 1 --trials "$trials" \
     > "$out/vamp_workcell_$family.json"
   for check in exact discrete/32; do
     suffix=$([ "$check" = exact ] && echo "" || echo .discrete)
