@@ -31,7 +31,8 @@ namespace ompl_hnt
                                         const Eigen::Ref<const Eigen::VectorXd>& b) const
     {
         // OMPL's DiscreteMotionValidator: ceil(distance / longest valid segment) segments, the longest
-        // valid segment a fraction of the space's maximum extent (the bounds' diagonal).
+        // valid segment a fraction of the space's maximum extent (the bounds' diagonal), or one over the
+        // check's states per unit of distance.
         const double longest = motionCheck_.longestSegment(bounds_.extents().norm());
         const double segments = std::ceil((b - a).norm() / longest);
         if (!(segments < 1e9))  // a non-finite or absurdly long motion
