@@ -96,10 +96,14 @@ namespace ompl_hnt
                           const double clearance = robot.clearance(scene.world(), row(rows, i, d));
                           const bool rakeFree = robot.firstNotFree(scene.world(), &rows[i * d], 1) == 1;
                           if (rakeFree)
+                          {
                               EXPECT_GT(clearance, 0.0) << arm.obstacles << " row " << i;
+                          }
                           if (std::abs(clearance) > kMargin)
+                          {
                               EXPECT_EQ(rakeFree, clearance > 0)
                                   << arm.obstacles << " row " << i << ": " << clearance;
+                          }
                           (clearance > 0 ? free : colliding)++;
                       }
                       EXPECT_GT(free, 100) << arm.obstacles;
@@ -109,9 +113,9 @@ namespace ompl_hnt
 
     TEST(SphereRake, FindsTheFirstOrAnyConfigurationNotFreeInABatch)
     {
+        if (!haveArms())
+            GTEST_SKIP() << "no VAMP arms or MotionBenchMaker scenes in " << kShared;
         const Arm arm = arms()[0];
-        if (!std::filesystem::exists(arm.urdf) || !std::filesystem::exists(arm.obstacles))
-            GTEST_SKIP() << "no " << arm.urdf << " or " << arm.obstacles;
         const auto scene = sceneOf(arm);
         const Robot& robot = scene->robot();
         const std::size_t d = robot.dimension();
@@ -163,7 +167,9 @@ namespace ompl_hnt
                     const double scalar = robot.freeStepAt(scene.world(), row(rows, i, d), direction);
                     EXPECT_LE(steps[i], scalar + 1e-9) << arm.obstacles << " row " << i;  // <= 0 in collision
                     if (scalar > 0)  // the margin over the pair's own rate, at most a few percent here
+                    {
                         EXPECT_GE(steps[i], 0.97 * scalar - kMargin * rate) << arm.obstacles << " row " << i;
+                    }
                 }
             });
     }
@@ -195,9 +201,9 @@ namespace ompl_hnt
 
     TEST(SphereRake, TestsSpheresAsExactlyAsBoxesAndCylinders)
     {
+        if (!haveArms())
+            GTEST_SKIP() << "no VAMP arms or MotionBenchMaker scenes in " << kShared;
         const Arm arm = arms()[0];
-        if (!std::filesystem::exists(arm.urdf))
-            GTEST_SKIP() << "no " << arm.urdf;
         UrdfRobotOptions o;
         o.urdf = arm.urdf;
         o.srdf = arm.srdf;
@@ -218,7 +224,9 @@ namespace ompl_hnt
             const double clearance = robot->clearance(scene->world(), q);
             const bool rakeFree = robot->firstNotFree(scene->world(), &rows[i * robot->dimension()], 1) == 1;
             if (rakeFree)
+            {
                 EXPECT_GT(clearance, 0.0) << "row " << i;
+            }
             agree += std::abs(clearance) <= kMargin || rakeFree == (clearance > 0);
             colliding += clearance <= 0;
         }
