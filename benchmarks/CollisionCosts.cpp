@@ -291,6 +291,26 @@ int main(int argc, char** argv)
                 r["speedup"]["obstacle_distance_us"].get<double>(), r["speedup"]["motion_us"].get<double>());
             md << line;
         }
+        md << "\nThe batched calls, the SIMD core where it applies (Spot's house has meshes: there the same "
+              "calls "
+              "take the scalar path): one configuration alone [us]; "
+              "nanoseconds per free configuration (no early exit) in batches of 8, 16 and 64; the certified "
+              "0.1 rad motion as one batched check [us] (the sphere model's row above traces it "
+              "sequentially); "
+              "the same motions at 32 states per radian, discrete [us].\n\n"
+           << "| robot | one | batch 8 | batch 16 | batch 64 | certified motion | discrete/32 motion |\n"
+              "|---|---:|---:|---:|---:|---:|---:|\n";
+        for (const auto& r : results)
+        {
+            const auto& simd = r["simd"];
+            std::snprintf(line, sizeof line, "| %s | %.2f | %.0f | %.0f | %.0f | %.2f | %.2f |\n",
+                          r["robot"].get<std::string>().c_str(), simd["valid_one_us"].get<double>(),
+                          simd["batches"][0]["free_ns_per_configuration"].get<double>(),
+                          simd["batches"][1]["free_ns_per_configuration"].get<double>(),
+                          simd["batches"][2]["free_ns_per_configuration"].get<double>(),
+                          simd["motion_us"].get<double>(), simd["discrete_32_motion_us"].get<double>());
+            md << line;
+        }
         md << "\nThe default speed field (d_min = 0.005, d_max = 0.05 of the space's longest side): free "
               "configurations whose obstacle distance is above d_min, and at d_max:\n\n";
         for (const auto& r : results)
