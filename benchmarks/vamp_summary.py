@@ -37,7 +37,8 @@ def peer(i):
 problems = []
 for i in ids:
     train = json.load(open(os.path.join(runs, f"problem{i}.train.json")))
-    problems.append({"problem": i, "training_wall_s": train["wall_s"], "vamp": peer(i),
+    problems.append({"problem": i, "training_wall_s": train["wall_s"], "roadmap_s": train["roadmap_time_s"],
+                     "pairs_s": train["pairs_time_s"], "network_s": train["train_time_s"], "vamp": peer(i),
                      "HNTFields exact": ours("", "HNTFields", i), "HNTFields discrete/32": ours(".discrete", "HNTFields", i),
                      "RRTConnect exact": ours("", "RRTConnect", i), "RRTConnect discrete/32": ours(".discrete", "RRTConnect", i)})
 
@@ -45,6 +46,9 @@ planners = ["HNTFields exact", "HNTFields discrete/32", "RRTConnect exact", "RRT
 summary = {"robot": name, "problems": len(ids), "trials": trials,
            "training_wall_s_median": median(p["training_wall_s"] for p in problems),
            "training_wall_s_max": max(p["training_wall_s"] for p in problems),
+           "roadmap_s_median": median(p["roadmap_s"] for p in problems),
+           "pairs_s_median": median(p["pairs_s"] for p in problems),
+           "network_s_median": median(p["network_s"] for p in problems),
            "vamp": {"success_rate": statistics.mean(p["vamp"]["success_rate"] for p in problems),
                     "wall_time_median_s": median(p["vamp"]["wall_time_s"] for p in problems),
                     "own_timer_median_s": median(p["vamp"]["own_timer_s"] for p in problems),
@@ -118,7 +122,8 @@ lines = [f"# {name}: VAMP beside HNTFields, MotionBenchMaker box problems", "",
          "at 1024 states per radian (32 x VAMP's resolution; ours by FCL, VAMP's by its own validator). "
          "Medians over the problems of per-problem medians.", "",
          f"Problems: {len(ids)}. Training per problem (wall, 2 cores): median {summary['training_wall_s_median']:.1f} s, "
-         f"max {summary['training_wall_s_max']:.1f} s.", "",
+         f"max {summary['training_wall_s_max']:.1f} s (roadmap {summary['roadmap_s_median']:.1f} s, pairs "
+         f"{summary['pairs_s_median']:.1f} s, network {summary['network_s_median']:.1f} s; medians).", "",
          "| planner | success | median [ms] | OMPL Benchmark [ms] | batched [ms] | / VAMP's call | faster than VAMP | collide | length [rad] |",
          "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
 v = summary["vamp"]
