@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <random>
+#include <sstream>
 #include <type_traits>
 
 #include "ompl_hnt/Error.h"
@@ -154,6 +155,19 @@ namespace ompl_hnt
             return pieces;
         }
 
+        std::string number(double value)
+        {
+            std::ostringstream text;
+            text << value;
+            return text.str();
+        }
+
+        // "key=value" as the user would write it in the spec.
+        std::string given(const char* key, double value)
+        {
+            return std::string(key) + '=' + number(value);
+        }
+
         void checkLayout(const Layout& l, int furniture, double radius, const std::string& name)
         {
             auto require = [&](bool ok, const std::string& what)
@@ -162,15 +176,24 @@ namespace ompl_hnt
                     throw ArgumentError(name + ": " + what);
             };
             require(l.rows >= 1 && l.rows <= 64 && l.cols >= 1 && l.cols <= 64,
-                    "rows and cols must be in [1, 64]");
-            require(l.wall > 0 && std::isfinite(l.wall), "wall must be > 0");
-            require(l.door > 0 && std::isfinite(l.door), "door must be > 0");
-            require(std::isfinite(l.room) && l.room >= l.wall + 3.0 * l.door,
-                    "room must be at least wall + 3 x door (" + std::to_string(l.wall + 3.0 * l.door) + ")");
-            require(l.room <= 1e4, "room must be <= 10000");
-            require(furniture >= 0 && furniture <= 20, "furniture must be in [0, 20]");
+                    "rows and cols must be in [1, 64] (" + given("rows", l.rows) + ", " +
+                        given("cols", l.cols) + ")");
+            require(l.wall > 0 && std::isfinite(l.wall), "wall must be > 0 (" + given("wall", l.wall) + ")");
+            require(l.door > 0 && std::isfinite(l.door), "door must be > 0 (" + given("door", l.door) + ")");
+            // A door fits between the walls it meets, and a room keeps an interior inside its walls and the
+            // free ring of a door's width along them.
+            require(
+                std::isfinite(l.room) && l.room >= l.wall + 3.0 * l.door && l.room > 2.0 * (l.wall + l.door),
+                given("room", l.room) + " is too small for " + given("wall", l.wall) + " and " +
+                    given("door", l.door) +
+                    ": room must be at least wall + 3 x door = " + number(l.wall + 3.0 * l.door) +
+                    " and more than 2 x (wall + door) = " + number(2.0 * (l.wall + l.door)));
+            require(l.room <= 1e4, "room must be <= 10000 (" + given("room", l.room) + ")");
+            require(furniture >= 0 && furniture <= 20,
+                    "furniture must be in [0, 20] (" + given("furniture", furniture) + ")");
             require(radius >= 0 && 2.0 * radius < l.door && 2.0 * radius < l.wall + l.door,
-                    "radius must be >= 0 and leave the doors passable (2 x radius < door)");
+                    "radius must be >= 0 and leave the doors passable (2 x radius < door): " +
+                        given("radius", radius) + " with " + given("door", l.door));
         }
 
         Obstacle box2d(const Rect& r)
@@ -275,9 +298,12 @@ namespace ompl_hnt
         const Layout layout{o.rows, o.cols, o.room, o.door, o.wall};
         checkLayout(layout, o.furniture, o.radius, name);
         if (o.floors < 1 || o.floors > 16)
-            throw ArgumentError(name + ": floors must be in [1, 16]");
+            throw ArgumentError(name + ": floors must be in [1, 16] (" + given("floors", o.floors) + ")");
         if (!(o.slab > 0) || !std::isfinite(o.storey) || !(o.storey > 2.0 * o.slab + 2.0 * o.radius + o.door))
-            throw ArgumentError(name + ": storey must exceed 2 x slab + door, and slab must be > 0");
+            throw ArgumentError(name +
+                                ": storey must exceed 2 x slab + 2 x radius + door, and slab must be > 0 (" +
+                                given("storey", o.storey) + ", " + given("slab", o.slab) + ", " +
+                                given("door", o.door) + ", " + given("radius", o.radius) + ")");
         Random rng(o.seed);
         std::vector<Obstacle> obstacles;
         std::vector<Rect> holeBelow(static_cast<std::size_t>(o.floors));  // opening in each floor's slab

@@ -101,10 +101,28 @@ TEST(Generators, BadParametersAreNamed)
     EXPECT_NE(errorOf("gen:rooms2d?rows=2.5").find("'rows'"), std::string::npos);
     EXPECT_NE(errorOf("gen:rooms2d?rows=0").find("rows and cols"), std::string::npos);
     EXPECT_NE(errorOf("gen:rooms2d?rows=2&rows=3").find("given twice"), std::string::npos);
-    EXPECT_NE(errorOf("gen:rooms2d?door=9").find("room must be at least"), std::string::npos);
+    EXPECT_NE(errorOf("gen:rooms2d?door=9").find("room must be at least wall + 3 x door = 27.4"),
+              std::string::npos);
     EXPECT_NE(errorOf("gen:rooms2d?radius=1.5").find("radius"), std::string::npos);
     EXPECT_NE(errorOf("gen:rooms2d?seed").find("needs a value"), std::string::npos);
     EXPECT_NE(errorOf("gen:building3d?floors=0").find("floors"), std::string::npos);
     EXPECT_NE(errorOf("gen:building3d?storey=1").find("storey"), std::string::npos);
     EXPECT_NE(errorOf("gen:castle").find("unknown generator 'gen:castle'"), std::string::npos);
+}
+
+// Walls thicker than the doors can leave a room no interior: the generator refuses the parameters by name
+// and value before it builds a box of no size (the 3D slab's opening) or a scene of several components.
+TEST(Generators, WallsThatLeaveNoRoomAreRefusedByParameter)
+{
+    for (const std::string spec :
+         {"gen:building3d?wall=2&door=0.5&room=3.5", "gen:rooms2d?wall=2&door=0.5&room=3.5"})
+    {
+        const std::string error = errorOf(spec);
+        EXPECT_NE(error.find("room=3.5"), std::string::npos) << error;
+        EXPECT_NE(error.find("wall=2"), std::string::npos) << error;
+        EXPECT_NE(error.find("door=0.5"), std::string::npos) << error;
+        EXPECT_EQ(error.find("non-positive"), std::string::npos) << error;
+    }
+    EXPECT_NE(errorOf("gen:rooms2d?wall=-1").find("wall=-1"), std::string::npos);
+    EXPECT_NE(errorOf("gen:building3d?slab=0").find("slab=0"), std::string::npos);
 }
