@@ -140,7 +140,7 @@ namespace
                            {"nodes", roadmap->size()},
                            {"edges", roadmap->edges().size()},
                            {"components", roadmap->componentCount()},
-                           {"coverage", roadmap->coverage(10000)},
+                           {"coverage", roadmap->coverage(10000).fraction},
                            {"build_time_s", roadmap->stats().seconds},
                            {"pairs", pairs.size()},
                            {"pair_time_s", pairSeconds},

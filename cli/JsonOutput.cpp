@@ -50,6 +50,8 @@ namespace ompl_hnt::cli
                 {"motion_check", trained.roadmap->field().scene().motionCheck().name()},
                 {"roadmap_time_s", trained.roadmap->stats().seconds},
                 {"pairs_time_s", trained.pairSeconds},
+                {"free_ends_inside_spheres", trained.freeEnds.insideSpheres},
+                {"roadmap_sample_budget_reached", trained.roadmap->stats().sampleBudgetReached},
                 {"prior_epochs", trained.priorReport.epochs},
                 {"prior_train_time_s", trained.priorReport.seconds},
                 {"parameters", trained.model.parameters.size()},

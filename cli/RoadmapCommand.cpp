@@ -14,6 +14,9 @@ namespace ompl_hnt::cli
 {
     namespace
     {
+        constexpr std::size_t kCoverageSamples =
+            10000;  ///< free states the printed coverage is estimated from
+
         struct RoadmapOptions
         {
             std::string scene, out, png;
@@ -32,7 +35,7 @@ namespace ompl_hnt::cli
                 Progress progress("roadmap", o.build.maxNodes);
                 roadmap = SphereRoadmap::build(field, o.build, &progress);
             }
-            const double coverage = roadmap->coverage();
+            const SphereRoadmap::Coverage coverage = roadmap->coverage(kCoverageSamples);
             if (!o.out.empty())
                 roadmap->save(o.out);
             if (!o.png.empty())
@@ -49,11 +52,13 @@ namespace ompl_hnt::cli
                                    {"nodes", roadmap->size()},
                                    {"edges", roadmap->edges().size()},
                                    {"components", roadmap->componentCount()},
-                                   {"coverage", coverage},
+                                   {"coverage", coverage.fraction},
+                                   {"coverage_free_draws", coverage.free},
                                    {"motion_check", scene->motionCheck().name()},
                                    {"build_time_s", s.seconds},
                                    {"samples", s.samples},
                                    {"budget_reached", s.budgetReached},
+                                   {"sample_budget_reached", s.sampleBudgetReached},
                                    {"bridges", s.bridges},
                                    {"bridge_samples", s.bridgeSamples},
                                    {"bridge_budget_reached", s.bridgeBudgetReached}};
@@ -66,8 +71,15 @@ namespace ompl_hnt::cli
             std::printf("nodes       %zu%s\n", roadmap->size(), s.budgetReached ? " (budget reached)" : "");
             std::printf("edges       %zu\n", roadmap->edges().size());
             std::printf("components  %d\n", roadmap->componentCount());
-            std::printf("coverage    %.4f of free space inside a sphere\n", coverage);
-            std::printf("build       %.3f s, %zu samples\n", s.seconds, s.samples);
+            std::printf("coverage    %.4f of free space inside a sphere", coverage.fraction);
+            if (coverage.free < kCoverageSamples)
+                std::printf(" (from the %zu free states of %zu draws)", coverage.free, coverage.draws);
+            std::printf("\nbuild       %.3f s, %zu samples\n", s.seconds, s.samples);
+            if (s.sampleBudgetReached)
+                std::printf(
+                    "            stopped at the sample budget: the free space (%.2g %% of the draws) is too "
+                    "small a share of the bounds to cover; tighter bounds help\n",
+                    100.0 * static_cast<double>(s.free) / static_cast<double>(s.samples));
             if (s.bridgeSamples)
                 std::printf("bridges     %zu narrow nodes joining components (%zu more samples)%s\n",
                             s.bridges, s.bridgeSamples,
@@ -108,7 +120,8 @@ namespace ompl_hnt::cli
         cmd->add_option("--out", o->out, "Save the roadmap to this file (versioned binary)");
         cmd->add_option("--png", o->png, "Picture of spheres, edges and the speed field");
         cmd->add_flag("--json", o->json,
-                      "Print JSON (keys: nodes, edges, components, coverage, build_time_s)");
+                      "Print JSON (keys: nodes, edges, components, coverage, coverage_free_draws, "
+                      "build_time_s, sample_budget_reached)");
         cmd->callback(
             [o, cmd]
             {

@@ -73,6 +73,18 @@ namespace ompl_hnt::cli
                     "components; the field learns no travel times between them: if the free space is "
                     "connected, a larger --nodes joins them\n",
                     p.roadmap.maxNodes, trained.roadmap->componentCount());
+            if (trained.roadmap->stats().sampleBudgetReached)
+                std::fprintf(
+                    stderr,
+                    "ompl-hnt: warning: the roadmap stopped at its sample budget (%zu draws): the free "
+                    "space is too small a share of the bounds (%.3g %%) to cover; tighter bounds help\n",
+                    trained.roadmap->stats().samples, 100 * trained.freeEnds.freeShare);
+            if (trained.freeEnds.insideSpheres)
+                std::fprintf(
+                    stderr,
+                    "ompl-hnt: warning: the free pairs' ends were drawn inside the roadmap's spheres, not "
+                    "uniformly: the free space is %.3g %% of the bounds\n",
+                    100 * trained.freeEnds.freeShare);
             if (o.json)
             {
                 std::cout << jsonText(trainingJson(trained, o.out)) << "\n";

@@ -89,31 +89,29 @@ namespace ompl_hnt
             return q;
         }
 
-        // The clearance a free end must have: d_min, as the planners and `eval` see free states, unless 20000
-        // uniform draws find no state that far from contact (an arm whose links pass close to each other:
-        // clearance is in metres, d_min in joint units), then any free state.
-        double freeClearance(const SpeedField& field)
+        std::size_t freePairCount(const PairOptions& o)
         {
-            SplitMix64 rng(12345, 0);
-            for (int attempt = 0; attempt < 20000; ++attempt)
-                if (field.scene().clearance(uniformPoint(field.scene().bounds(), rng)) >= field.dMin())
-                    return field.dMin();
-            return 1e-12;
+            return static_cast<std::size_t>(std::llround(o.freeShare * static_cast<double>(o.pairs)));
         }
 
-        // Uniform over the states with at least \e clearance; a roadmap node's centre (free) if 100000 draws
-        // found none.
-        Eigen::VectorXd uniformFree(const SphereRoadmap& rm, double clearance, SplitMix64& rng)
+        // Draws that estimate the free share of the bounds, and the most the free ends may cost in all.
+        constexpr int kShareDraws = 20000;
+        constexpr double kFreeEndDraws = 1e7;
+
+        // Uniform over the states with at least plan.clearance, or uniform in a random node's free sphere
+        // where plan.insideSpheres says uniform draws would cost too much (or if 100000 found none).
+        Eigen::VectorXd uniformFree(const SphereRoadmap& rm, const PairGenerator::FreeEnds& plan,
+                                    SplitMix64& rng)
         {
             const SpeedField& field = rm.field();
-            for (int attempt = 0; attempt < 100000; ++attempt)
+            for (int attempt = 0; attempt < 100000 && !plan.insideSpheres; ++attempt)
             {
                 const Eigen::VectorXd q = uniformPoint(field.scene().bounds(), rng);
-                if (field.scene().clearance(q) >= clearance)
+                if (field.scene().clearance(q) >= plan.clearance)
                     return q;
             }
-            return rm.centers().col(
-                static_cast<Eigen::Index>(rng.uniform() * static_cast<double>(rm.size())));
+            const auto node = static_cast<Eigen::Index>(rng.uniform() * static_cast<double>(rm.size()));
+            return sampleBall(rm.centers().col(node), rm.radii()[node], field.scene().bounds(), rng);
         }
 
         // One end-to-end query joined to the roadmap: the nodes reached by straight segments and their times.
@@ -263,8 +261,7 @@ namespace ompl_hnt
         const auto components = weightedComponents(rm, o.weighting);
         const Sources sources = runSources(rm, components, o);
 
-        const auto freePairs =
-            static_cast<std::size_t>(std::llround(o.freeShare * static_cast<double>(o.pairs)));
+        const std::size_t freePairs = freePairCount(o);
         PairDataset data;
         data.resize(rm.dimension(), o.pairs);
         const auto n = static_cast<std::ptrdiff_t>(o.pairs - freePairs);
@@ -292,16 +289,36 @@ namespace ompl_hnt
                 progress->add();
         }
         std::vector<Joined> joined(freePairs);
-        const double clearance = freePairs > 0 ? freeClearance(field) : 0.0;
+        const FreeEnds plan = freePairs > 0 ? freeEnds(o) : FreeEnds{};
 #pragma omp parallel for schedule(dynamic, 64)
         for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(freePairs); ++i)
         {
             SplitMix64 rng(o.seed, static_cast<std::uint64_t>(n + i));
-            const Eigen::VectorXd qs = uniformFree(rm, clearance, rng);
-            joined[static_cast<std::size_t>(i)] = joinBoth(rm, qs, uniformFree(rm, clearance, rng));
+            const Eigen::VectorXd qs = uniformFree(rm, plan, rng);
+            joined[static_cast<std::size_t>(i)] = joinBoth(rm, qs, uniformFree(rm, plan, rng));
         }
         fillJoined(data, n, rm, joined, o, progress);
         return data;
+    }
+
+    PairGenerator::FreeEnds PairGenerator::freeEnds(const PairOptions& options) const
+    {
+        const std::size_t ends = 2 * freePairCount(options);
+        const SpeedField& field = roadmap_->field();
+        SplitMix64 rng(12345, 0);
+        int far = 0, free = 0;  // draws at least d_min from contact, and free draws
+        for (int attempt = 0; attempt < kShareDraws; ++attempt)
+        {
+            const double c = field.scene().clearance(uniformPoint(field.scene().bounds(), rng));
+            far += c >= field.dMin();
+            free += c > 0;
+        }
+        FreeEnds plan;
+        plan.clearance = far > 0 ? field.dMin() : 1e-12;
+        plan.freeShare = static_cast<double>(free) / kShareDraws;
+        const int hits = far > 0 ? far : free;
+        plan.insideSpheres = hits == 0 || static_cast<double>(ends) * kShareDraws / hits > kFreeEndDraws;
+        return plan;
     }
 
     PairBounds PairGenerator::bounds(const Eigen::VectorXd& start, const Eigen::VectorXd& goal,

@@ -179,12 +179,19 @@ namespace ompl_hnt
         return sceneFingerprint_ == 0 || sceneFingerprint_ == scene.fingerprint();
     }
 
-    double SphereRoadmap::coverage(std::size_t samples, std::uint64_t seed) const
+    SphereRoadmap::Coverage SphereRoadmap::coverage(std::size_t samples, std::uint64_t seed) const
     {
         FreeStateSampler sampler(field_->scenePtr(), seed);
+        const Scene& scene = field_->scene();
+        Coverage c;
         std::size_t inside = 0;
-        for (std::size_t i = 0; i < samples; ++i)
-            inside += index_.contains(sampler.sample());
-        return samples ? static_cast<double>(inside) / static_cast<double>(samples) : 0.0;
+        for (; c.free < samples && c.draws < kCoverageDrawsPerSample * samples; ++c.draws)
+        {
+            const Eigen::VectorXd q = sampler.uniform();
+            if (scene.isValid(q))
+                ++c.free, inside += index_.contains(q);
+        }
+        c.fraction = c.free ? static_cast<double>(inside) / static_cast<double>(c.free) : 0.0;
+        return c;
     }
 }  // namespace ompl_hnt

@@ -84,7 +84,7 @@ namespace ompl_hnt
         std::vector<Eigen::VectorXd> centers;
         std::vector<double> radii;
         BuildStats stats;
-        std::size_t run = 0, free = 0;
+        std::size_t run = 0;
         const std::size_t maxSamples = std::max<std::size_t>(2000000, 400 * options.maxNodes);
         std::vector<Eigen::VectorXd> batch(kBatch);
         std::vector<double> clearance(kBatch);
@@ -101,7 +101,7 @@ namespace ompl_hnt
                 ++stats.samples;
                 if (!(clearance[i] > 0))
                     continue;
-                ++free;
+                ++stats.free;
                 const double r = std::min(scene.robot().freeRadius(clearance[i]), maxRadius);
                 if (index.contains(batch[i]))
                     ++stats.covered, ++run;
@@ -119,9 +119,10 @@ namespace ompl_hnt
                 stats.budgetReached = radii.size() >= options.maxNodes;
                 done = stats.budgetReached || run >= options.rejectionRun;
             }
-            if (free == 0 && stats.samples >= 100000)
+            if (stats.free == 0 && stats.samples >= 100000)
                 break;
         }
+        stats.sampleBudgetReached = !done && stats.samples >= maxSamples;
         if (radii.empty())
             throw ArgumentError("roadmap: scene '" + scene.name() +
                                 "' has no free space with clearance above " + std::to_string(minRadius) +

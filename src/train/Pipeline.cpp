@@ -32,7 +32,9 @@ namespace ompl_hnt
         {
             const auto start = std::chrono::steady_clock::now();
             Progress progress("pairs", o.pairs.pairs, o.progress);
-            data = std::make_shared<PairDataset>(PairGenerator(out.roadmap).generate(o.pairs, &progress));
+            const PairGenerator generator(out.roadmap);
+            out.freeEnds = generator.freeEnds(o.pairs);
+            data = std::make_shared<PairDataset>(generator.generate(o.pairs, &progress));
             out.pairSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         }
         out.pairs = data->size();

@@ -52,6 +52,28 @@ TEST(PairGenerator, BoundsHoldAgainstFastMarching)
     EXPECT_LT(ratio[50], 1.5);
 }
 
+// One free pocket of 4e-5 of the bounds: uniform free ends would cost 25,000 draws each (the default 80,000
+// ends took minutes); they are drawn inside the roadmap's spheres, free, and the plan says so.
+TEST(PairGenerator, FreeEndsInATinyPocketComeFromTheSpheres)
+{
+    const auto pocket = loadScene(std::string(OMPL_HNT_TEST_DATA) + "/pocket.json");
+    const auto rm = SphereRoadmap::build(std::make_shared<SpeedField>(pocket));
+    PairOptions o = few(2000);
+    o.freeShare = 1;
+    const PairGenerator generator(rm);
+    const PairGenerator::FreeEnds plan = generator.freeEnds(o);
+    EXPECT_TRUE(plan.insideSpheres);
+    EXPECT_LT(plan.freeShare, 1e-3);
+    const PairDataset data = generator.generate(o);
+    data.check();
+    for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(data.size()); ++i)
+    {
+        EXPECT_TRUE(pocket->isValid(data.start.col(i).cast<double>())) << i;
+        EXPECT_TRUE(pocket->isValid(data.goal.col(i).cast<double>())) << i;
+    }
+    EXPECT_FALSE(PairGenerator(rooms()).freeEnds(o).insideSpheres);
+}
+
 TEST(PairGenerator, EndsCarrySpeedAndLieInTheirSpheres)
 {
     const auto rm = rooms();

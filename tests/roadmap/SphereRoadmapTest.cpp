@@ -122,7 +122,7 @@ TEST(SphereRoadmap, ComponentsAndCoverageMatchTheScene)
     {
         const auto rm = roomsRoadmap(seed);
         EXPECT_EQ(rm->componentCount(), computeSceneStatistics(rm->field().scene()).components) << seed;
-        EXPECT_GE(rm->coverage(4000), 0.97) << seed;
+        EXPECT_GE(rm->coverage(4000).fraction, 0.97) << seed;
         EXPECT_FALSE(rm->stats().budgetReached);
     }
     test::TempDir dir;
@@ -136,6 +136,30 @@ TEST(SphereRoadmap, ComponentsAndCoverageMatchTheScene)
         (rm->centers()(0, i) < 5 ? left : right) = i;
     EXPECT_NE(rm->components()[left], rm->components()[right]);
     EXPECT_TRUE(std::isinf(rm->shortestTimes(left)[right]));
+}
+
+// One free pocket of 4e-5 of the bounds: the main phase ends at its sample budget and says so, and the
+// coverage estimate is bounded by draws (it had drawn until it found 10,000 free states: 250 million draws,
+// 40 s).
+TEST(SphereRoadmap, ATinyFreePocketEndsAtStatedBudgets)
+{
+    test::TempDir dir;
+    const auto pocket = loadScene(std::string(OMPL_HNT_TEST_DATA) + "/pocket.json");
+    const auto rm = SphereRoadmap::build(std::make_shared<SpeedField>(pocket));
+    EXPECT_TRUE(rm->stats().sampleBudgetReached);
+    EXPECT_FALSE(rm->stats().budgetReached);
+    const SphereRoadmap::Coverage c = rm->coverage(10000);
+    EXPECT_EQ(c.draws, SphereRoadmap::kCoverageDrawsPerSample * 10000);
+    EXPECT_GT(c.free, 0u);
+    EXPECT_LT(c.free, 10000u);
+    EXPECT_GT(c.fraction, 0.5);
+    EXPECT_LE(c.fraction, 1.0);
+    // An open scene ends by its rejection run, well inside the budget.
+    const auto open =
+        SphereRoadmap::build(std::make_shared<SpeedField>(test::jsonScene(dir, R"({"dimension": 2,
+        "bounds": [[0,10],[0,10]], "obstacles": [{"type": "box", "center": [5,5], "size": [1,1]}]})")));
+    EXPECT_FALSE(open->stats().sampleBudgetReached);
+    EXPECT_EQ(open->coverage(1000).free, 1000u);
 }
 
 TEST(SphereRoadmap, OpenSpaceIsCoveredByAFewNodes)
@@ -154,7 +178,7 @@ TEST(SphereRoadmap, OpenSpaceIsCoveredByAFewNodes)
         EXPECT_LE(rm->edges().size(), 50u) << json;
         EXPECT_FALSE(rm->stats().budgetReached) << json;
         EXPECT_EQ(rm->componentCount(), 1) << json;
-        EXPECT_DOUBLE_EQ(rm->coverage(2000), 1.0) << json;
+        EXPECT_DOUBLE_EQ(rm->coverage(2000).fraction, 1.0) << json;
     }
 }
 

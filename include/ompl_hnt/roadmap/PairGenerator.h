@@ -51,12 +51,28 @@ namespace ompl_hnt
         (near or far), perturb each uniformly inside its own free sphere, and bound the travel time with the
         roadmap: T_ub = t(q_s -> n_s) + d_G(n_s, n_g) + t(n_g -> q_g) and T_lb = max(|q_s - q_g|,
         d_G - t(q_s -> n_s) - t(n_g -> q_g)). PairOptions::freeShare of the pairs have both ends uniform in
-        free space instead, joined to the roadmap by straight segments. S* and grad S* come with both ends.
+        free space instead (in the roadmap's spheres where free space is too rare a draw: freeEnds()), joined
+        to the roadmap by straight segments. S* and grad S* come with both ends.
         Parallel (OpenMP), and the same seed gives the same pairs on any number of threads. */
     class PairGenerator
     {
       public:
         explicit PairGenerator(std::shared_ptr<const SphereRoadmap> roadmap);
+
+        /** \brief How generate() draws the ends of its free pairs. */
+        struct FreeEnds
+        {
+            /// d_min, as the planners and `eval` see free states, unless no uniform draw is that far from
+            /// contact (an arm whose links pass close to each other), then any free state
+            double clearance = 0;
+            double freeShare = 0;  ///< free share of the bounds, estimated from 20,000 uniform draws
+            /// Uniform in the roadmap's spheres instead of uniform in free space: the free space is so small
+            /// a share of the bounds that uniform ends would take over 10 million draws
+            bool insideSpheres = false;
+        };
+
+        /** \brief How generate(\e options) draws its 2 x freeShare x pairs free ends. */
+        FreeEnds freeEnds(const PairOptions& options) const;
 
         /** \brief Throws ArgumentError for 0 pairs or shares outside [0, 1]. */
         PairDataset generate(const PairOptions& options, Progress* progress = nullptr) const;

@@ -51,10 +51,14 @@ namespace ompl_hnt
         /** \brief Sampling statistics of build(). */
         struct BuildStats
         {
-            std::size_t samples = 0;        ///< uniform draws, valid or not
-            std::size_t covered = 0;        ///< free draws already inside a sphere
-            std::size_t tooClose = 0;       ///< free draws whose radius was below the minimum
-            bool budgetReached = false;     ///< stopped by maxNodes rather than by the rejection run
+            std::size_t samples = 0;     ///< uniform draws, valid or not
+            std::size_t free = 0;        ///< of them free (not saved in the file)
+            std::size_t covered = 0;     ///< free draws already inside a sphere
+            std::size_t tooClose = 0;    ///< free draws whose radius was below the minimum
+            bool budgetReached = false;  ///< stopped by maxNodes rather than by the rejection run
+            /// Stopped at the draw budget (2 million, or 400 per node of maxNodes) before the rejection run
+            /// or maxNodes: free space too small a share of the bounds to cover (not saved in the file)
+            bool sampleBudgetReached = false;
             std::size_t bridgeSamples = 0;  ///< draws of the bridge phase
             std::size_t bridges = 0;        ///< narrow nodes it added (joining components or detours)
             /// The bridge phase stopped at its budget of exact segment checks (as many as the main phase's
@@ -123,8 +127,21 @@ namespace ompl_hnt
             (format 2 and older). */
         bool fitsScene(const Scene& scene) const;
 
-        /** \brief Share of \e samples uniform free states that fall inside some sphere. */
-        double coverage(std::size_t samples = 10000, std::uint64_t seed = 12345) const;
+        /** \brief An estimate of the share of the free space inside some sphere. */
+        struct Coverage
+        {
+            double fraction = 0;    ///< free draws inside a sphere, of all free draws (0 when none was free)
+            std::size_t free = 0;   ///< free draws the estimate is from
+            std::size_t draws = 0;  ///< uniform draws made, free or not
+        };
+
+        /** \brief Draws allowed per free state asked for: where the free space is below 1 % of the bounds the
+            estimate is made from fewer free states than asked for. */
+        static constexpr std::size_t kCoverageDrawsPerSample = 100;
+
+        /** \brief Share of \e samples uniform free states that fall inside some sphere, from at most
+            kCoverageDrawsPerSample x \e samples uniform draws. */
+        Coverage coverage(std::size_t samples = 10000, std::uint64_t seed = 12345) const;
 
       private:
         SphereRoadmap(std::shared_ptr<const SpeedField> field, Eigen::MatrixXd centers,

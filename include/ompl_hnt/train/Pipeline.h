@@ -55,6 +55,7 @@ namespace ompl_hnt
         std::size_t pairs = 0;
         double pairSeconds =
             0;  ///< generating the pairs and their bounds (the roadmap's time is roadmap->stats())
+        PairGenerator::FreeEnds freeEnds;  ///< how the free pairs' ends were drawn
         TrainingReport report;
         TrainingReport priorReport;  ///< the prior's training (empty unless priorEpochs > 0)
         std::vector<ValidationPoint> validation;
