@@ -61,6 +61,7 @@ target_include_directories(ompl_hnt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${
 target_compile_definitions(ompl_hnt_tests PRIVATE OMPL_HNT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/data/robots"
                                                   OMPL_HNT_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
                                                   OMPL_HNT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                  OMPL_HNT_TEST_CACHE="${CMAKE_CURRENT_BINARY_DIR}/cache"
                                                   OMPL_HNT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(ompl_hnt_tests PRIVATE ompl_hnt GTest::gtest_main OpenMP::OpenMP_CXX fcl)
 # Tests over 5 s carry the label `slow`, so `ctest -LE slow` is a quick loop.

@@ -3,7 +3,10 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 
+#include <filesystem>
+
 #include "TestUtil.h"
+#include "ompl_hnt/model/ModelLoader.h"
 #include "ompl_hnt/ompl/HNTFields.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
 #include "ompl_hnt/roadmap/PairGenerator.h"
@@ -18,17 +21,47 @@ namespace ompl_hnt::test
     namespace og = ompl::geometric;
 
     /** A 2x2-room building with its roadmap and a briefly trained field, shared by the tests (a few
-        seconds to build). The planner must work with an imperfect field: guided inference leans on the
-        roadmap. */
+        seconds to build, 20 s under AddressSanitizer). The planner must work with an imperfect field: guided
+        inference leans on the roadmap. ctest runs each test in its own process, so the first one saves the
+        model and roadmap in the build tree (OMPL_HNT_TEST_CACHE, named for this test program's build) and
+        the others load them; a file that does not load (another process halfway through writing it) is
+        trained again. */
     struct Trained
     {
         std::shared_ptr<const Scene> scene = loadScene("gen:rooms2d?rows=2&cols=2&seed=3");
-        std::shared_ptr<const SpeedField> speed = std::make_shared<SpeedField>(scene);
-        std::shared_ptr<const SphereRoadmap> roadmap = SphereRoadmap::build(speed);
+        std::shared_ptr<const SpeedField> speed;
+        std::shared_ptr<const SphereRoadmap> roadmap;
         std::shared_ptr<const TimeField> field;
 
         Trained()
         {
+            const std::string cached = cachePath();
+            try
+            {
+                const LoadedModel loaded = loadModel(scene, cached);
+                speed = loaded.speed;
+                roadmap = loaded.roadmap;
+                field = loaded.field;
+                return;
+            }
+            catch (const std::exception&)
+            {
+            }
+            train();
+            TrainedField trained;
+            trained.model = field->model();
+            trained.roadmap = roadmap;
+            const std::filesystem::path dir = std::filesystem::path(cached).parent_path();
+            std::filesystem::create_directories(dir);
+            for (const auto& old : std::filesystem::directory_iterator(dir))  // earlier builds' files
+                std::filesystem::remove(old.path());
+            saveModel(trained, cached);
+        }
+
+        void train()
+        {
+            speed = std::make_shared<SpeedField>(scene);
+            roadmap = SphereRoadmap::build(speed);
             PairOptions po;
             po.pairs = 4000;
             po.sources = 64;
@@ -48,6 +81,14 @@ namespace ompl_hnt::test
             model.scene = scene->name();
             model.sceneFingerprint = scene->fingerprint();
             field = std::make_shared<TimeField>(std::move(model));
+        }
+
+        /** The cache file of this build of the test program: a rebuilt library relinks it, a new name. */
+        static std::string cachePath()
+        {
+            const auto built = std::filesystem::last_write_time("/proc/self/exe").time_since_epoch().count();
+            return std::string(OMPL_HNT_TEST_CACHE) + "/trained-building-" +
+                   std::to_string(static_cast<unsigned long long>(built)) + ".hnt";
         }
 
         static const Trained& get()
