@@ -10,6 +10,7 @@
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 
+#include "AnytimeImprovement.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/model/ModelLoader.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
@@ -115,6 +116,7 @@ namespace ompl_hnt
                                   &HNTFields::getRoadmapPath);
         declareParam<bool>("allow_other_scene", this, &HNTFields::setAllowOtherScene,
                            &HNTFields::getAllowOtherScene, "0,1");
+        declareParam<bool>("anytime", this, &HNTFields::setAnytime, &HNTFields::getAnytime, "0,1");
     }
 
     void HNTFields::setInference(const std::string& name)
@@ -362,7 +364,39 @@ namespace ompl_hnt
         const bool exact = lastResult_.reached && complete;
         if (!exact && (lastPath_->getStateCount() < 2 || !endsNearerTheGoal(*lastPath_)))
             return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
-        return addSolution(*this, lastPath_, exact);
+        const ob::PlannerStatus solved = addSolution(*this, lastPath_, exact);
+        if (solved == ob::PlannerStatus::EXACT_SOLUTION)
+            improve(ptc);
+        return solved;
+    }
+
+    void HNTFields::improve(const ob::PlannerTerminationCondition& ptc)
+    {
+        // Shortcuts shorten what adds up along a path; a maximin or minimax objective is not improved so.
+        if (!anytime_ || !pdef_->hasOptimizationObjective() ||
+            !costsAddUp(*pdef_->getOptimizationObjective()))
+            return;
+        const ob::OptimizationObjectivePtr& objective = pdef_->getOptimizationObjective();
+        // From the best exact path so far, this solve's or an earlier one's: solving again goes on improving.
+        auto path = std::make_shared<og::PathGeometric>(*lastPath_);
+        if (const auto earlier = std::dynamic_pointer_cast<og::PathGeometric>(pdef_->getSolutionPath());
+            earlier && pdef_->hasExactSolution() && earlier != lastPath_ &&
+            objective->isCostBetterThan(earlier->cost(objective), path->cost(objective)))
+            *path = *earlier;
+        const auto& report = pdef_->getIntermediateSolutionCallback();
+        improvePath(si_, objective, *path, ptc,
+                    [&](const og::PathGeometric& better, const ob::Cost& cost)
+                    {
+                        auto kept = std::make_shared<og::PathGeometric>(better);
+                        addSolution(*this, kept);
+                        lastPath_ = kept;
+                        if (report)
+                        {
+                            std::vector<const ob::State*> states(kept->getStates().begin(),
+                                                                 kept->getStates().end());
+                            report(this, states, cost);
+                        }
+                    });
     }
 
     bool HNTFields::endsNearerTheGoal(const og::PathGeometric& path) const

@@ -1,5 +1,7 @@
 #include "ompl_hnt/ompl/SceneSpace.h"
 
+#include <ompl/base/OptimizationObjective.h>
+
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include "ompl_hnt/Error.h"
@@ -160,6 +162,12 @@ namespace ompl_hnt
         solution.setPlannerName(planner.getName());
         if (!exact)
             solution.setApproximate(distance);
+        // Ranked by the objective among the problem's solutions, as OMPL's optimizing planners rank theirs.
+        if (const auto& objective = pdef->getOptimizationObjective())
+        {
+            const ob::Cost cost = path->cost(objective);
+            solution.setOptimized(objective, cost, objective->isSatisfied(cost));
+        }
         pdef->addSolutionPath(solution);
         return exact ? ob::PlannerStatus::EXACT_SOLUTION : ob::PlannerStatus::APPROXIMATE_SOLUTION;
     }

@@ -113,3 +113,49 @@ INSTANTIATE_TEST_SUITE_P(
                       HarnessCase{"RRTConnect", [](const ob::SpaceInformationPtr& si, const std::string&)
                                   { return ob::PlannerPtr(std::make_shared<og::RRTConnect>(si)); }}),
     [](const ::testing::TestParamInfo<HarnessCase>& info) { return info.param.name; });
+
+// Under an objective HNTFields goes on improving its first path within the solve, reporting each better path
+// to the problem's intermediate-solution callback, costs falling; with the objective already satisfied it
+// stops at the first path.
+TEST(OmplStyleHarnessAnytime, UnderAnObjectiveHNTFieldsImprovesItsFirstPathAndReportsEachBetterOne)
+{
+    TempDir dir;
+    const std::string model = savedModel(dir);
+    const auto [si, checker] = usersOwnSetup();
+    og::SimpleSetup ss(si);
+    auto planner = std::make_shared<HNTFields>(si);
+    planner->setModelPath(model);
+    ss.setPlanner(planner);
+    setFarQuery(ss, *Trained::get().scene);
+    const auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    ss.setOptimizationObjective(objective);
+    std::vector<double> reported;
+    ss.getProblemDefinition()->setIntermediateSolutionCallback(
+        [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost)
+        { reported.push_back(cost.value()); });
+    auto solveAfresh = [&]
+    {
+        ss.getProblemDefinition()->clearSolutionPaths();
+        reported.clear();
+        return ss.solve(1.0);
+    };
+    planner->setAnytime(false);
+    ASSERT_EQ(solveAfresh(), ob::PlannerStatus::EXACT_SOLUTION);
+    const double first = ss.getSolutionPath().length();
+    EXPECT_TRUE(reported.empty());
+
+    planner->setAnytime(true);
+    ASSERT_EQ(solveAfresh(), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_FALSE(reported.empty());
+    EXPECT_LT(reported.front(), first);
+    for (std::size_t k = 1; k < reported.size(); ++k)
+        EXPECT_LT(reported[k], reported[k - 1]) << k;
+    EXPECT_NEAR(ss.getSolutionPath().length(), reported.back(), 1e-9);
+    EXPECT_TRUE(ss.getSolutionPath().check());
+    EXPECT_EQ(checker->outside, 0u);
+
+    objective->setCostThreshold(ob::Cost(10 * first));
+    ASSERT_EQ(solveAfresh(), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(reported.empty());
+    EXPECT_NEAR(ss.getSolutionPath().length(), first, 1e-9);
+}

@@ -127,6 +127,15 @@ namespace ompl_hnt
         void setAllowOtherScene(bool allow);
         /** \brief Whether a model of another scene is accepted. */
         bool getAllowOtherScene() const { return allowOtherScene_; }
+        /** \brief After an exact path, under the problem's optimization objective, go on improving it (OMPL's
+            objective-aware random shortcuts, starting from the best exact path of this or an
+            earlier solve) until the time ends, the objective is satisfied or two rounds in a row gain under
+           0.1 %; each better path is added to the problem and reported to its intermediate-solution callback.
+            Objectives whose costs do not add up along a path (maximin clearance) are not improved. On by
+            default (parameter \c anytime); off, solve() returns its first path. */
+        void setAnytime(bool anytime) { anytime_ = anytime; }
+        /** \brief Whether solve() improves its first path under an objective. */
+        bool getAnytime() const { return anytime_; }
 
       private:
         void declareParams();
@@ -161,6 +170,8 @@ namespace ompl_hnt
                                                                     bool* complete) const;
         /** solve() without its timer. */
         ompl::base::PlannerStatus plan(const ompl::base::PlannerTerminationCondition& ptc);
+        /** The anytime improvement of the exact path just added (setAnytime()). */
+        void improve(const ompl::base::PlannerTerminationCondition& ptc);
         /** Whether the path's last state is nearer the goal (its distance) than its first. */
         bool endsNearerTheGoal(const ompl::geometric::PathGeometric& path) const;
 
@@ -169,6 +180,7 @@ namespace ompl_hnt
         InferenceOptions options_;
         std::string modelPath_, roadmapPath_;
         bool allowOtherScene_ = false;
+        bool anytime_ = true;
         std::string setupError_;
         std::exception_ptr setupFailure_;
         ompl::base::State *from_ = nullptr, *to_ = nullptr;  // scratch states for motion checks
