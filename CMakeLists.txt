@@ -154,6 +154,9 @@ add_executable(ompl-hnt
   cli/bench/QueryDetour.cpp cli/bench/PathRecheck.cpp cli/bench/UntrainedModel.cpp)
 target_include_directories(ompl-hnt PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 target_compile_options(ompl-hnt PRIVATE ${OMPL_HNT_WARNINGS})
+# CLI11 is header-only and most of each command's compile time: parsed once for all of them.
+target_precompile_headers(ompl-hnt PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <Eigen/Core>
+                          <ompl/geometric/SimpleSetup.h>)
 target_link_libraries(ompl-hnt PRIVATE ompl_hnt CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The installed program finds the installed library beside it (bin/../lib), wherever the prefix is.
 file(RELATIVE_PATH OMPL_HNT_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})

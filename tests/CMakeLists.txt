@@ -56,6 +56,9 @@ add_executable(ompl_hnt_tests
   render/ChartsTest.cpp
   render/ArmPicturesTest.cpp)
 target_compile_options(ompl_hnt_tests PRIVATE ${OMPL_HNT_WARNINGS})
+# The headers nearly every suite includes, parsed once for all of them.
+target_precompile_headers(ompl_hnt_tests PRIVATE <gtest/gtest.h> <Eigen/Dense> <ompl/geometric/SimpleSetup.h>
+                          <filesystem> <random>)
 # src/ for the tests of library-internal pieces (inference/PathRelaxation.h).
 target_include_directories(ompl_hnt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(ompl_hnt_tests PRIVATE OMPL_HNT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/data/robots"
