@@ -79,6 +79,14 @@ function(ompl_hnt_layer layer)
   target_include_directories(ompl_hnt_layer_${layer} PRIVATE ${root} ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(ompl_hnt_layer_${layer} PRIVATE ${OMPL_HNT_WARNINGS})
   target_link_libraries(ompl_hnt_layer_${layer} PRIVATE Eigen3::Eigen ompl_hnt_ompl ${OMPL_HNT_PRIVATE_DEPENDENCIES})
+  # Eigen and the standard headers every layer includes, compiled once (util's) for all of them: system
+  # headers only, so the layers' include roots still decide what a layer sees of ompl_hnt.
+  if(layer STREQUAL "util")
+    target_precompile_headers(ompl_hnt_layer_util PRIVATE <Eigen/Core> <Eigen/Geometry> <algorithm> <cmath>
+                              <functional> <memory> <string> <vector>)
+  else()
+    target_precompile_headers(ompl_hnt_layer_${layer} REUSE_FROM ompl_hnt_layer_util)
+  endif()
   set(OMPL_HNT_LAYER_OBJECTS ${OMPL_HNT_LAYER_OBJECTS} $<TARGET_OBJECTS:ompl_hnt_layer_${layer}> PARENT_SCOPE)
 endfunction()
 
@@ -131,7 +139,7 @@ set_target_properties(ompl_hnt PROPERTIES LINK_DEPENDS ${PROJECT_SOURCE_DIR}/cma
 if(OMPL_HNT_NATIVE AND OMPL_HNT_HAS_MARCH_NATIVE)
   # GCC 12 reports false "maybe uninitialized" values inside its own AVX-512 intrinsics as Eigen uses them.
   set_source_files_properties(src/nn/NativeProducts.cpp src/robot/SphereRake.cpp PROPERTIES
-    COMPILE_OPTIONS "-march=native;-Wno-maybe-uninitialized;-Wno-uninitialized")
+    COMPILE_OPTIONS "-march=native;-Wno-maybe-uninitialized;-Wno-uninitialized" SKIP_PRECOMPILE_HEADERS ON)
 endif()
 set_target_properties(ompl_hnt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                                           EXPORT_NAME ompl_hnt)
