@@ -125,7 +125,7 @@ ompl_hnt_layer(inference BELOW util geometry robot scene field roadmap nn SOURCE
   src/inference/FieldInference.cpp src/inference/PathRelaxation.cpp src/inference/PathShortcut.cpp)
 ompl_hnt_layer(ompl BELOW util geometry robot scene field roadmap nn model inference SOURCES
   src/ompl/SceneValidityChecker.cpp src/ompl/ClearanceMotionValidator.cpp src/ompl/SceneSpace.cpp
-  src/ompl/FMMPlanner.cpp src/ompl/AnytimeImprovement.cpp src/ompl/HNTFields.cpp src/ompl/HNTFieldsSetup.cpp src/ompl/TimeFieldObjective.cpp
+  src/ompl/FMMPlanner.cpp src/ompl/AnytimeImprovement.cpp src/ompl/SamplingFallback.cpp src/ompl/HNTFields.cpp src/ompl/HNTFieldsSetup.cpp src/ompl/TimeFieldObjective.cpp
   src/ompl/TravelTimeObjective.cpp src/ompl/RoadmapSphereSampler.cpp)
 ompl_hnt_layer(render BELOW util geometry robot scene field roadmap nn SOURCES
   src/render/Picture.cpp src/render/FieldPictures.cpp src/render/Charts.cpp src/render/ArmPictures.cpp)
@@ -139,8 +139,11 @@ set_target_properties(ompl_hnt PROPERTIES LINK_DEPENDS ${PROJECT_SOURCE_DIR}/cma
 if(OMPL_HNT_NATIVE AND OMPL_HNT_HAS_MARCH_NATIVE)
   # GCC 12 reports false "maybe uninitialized" values inside its own AVX-512 intrinsics as Eigen uses them.
   set_source_files_properties(src/nn/NativeProducts.cpp src/robot/SphereRake.cpp PROPERTIES
-    COMPILE_OPTIONS "-march=native;-Wno-maybe-uninitialized;-Wno-uninitialized" SKIP_PRECOMPILE_HEADERS ON)
+    COMPILE_OPTIONS "-march=native;-Wno-maybe-uninitialized;-Wno-uninitialized")
 endif()
+# NativeProducts.cpp includes Eigen under another name, SphereRake.cpp none: the layers' shared header is not
+# theirs.
+set_source_files_properties(src/nn/NativeProducts.cpp src/robot/SphereRake.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 set_target_properties(ompl_hnt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                                           EXPORT_NAME ompl_hnt)
 target_include_directories(ompl_hnt PUBLIC

@@ -171,7 +171,8 @@ namespace ompl_hnt::cli
             "threads included), own_time_median_s (HNTFields' own solve()), time_mean_s, time_sd_s, "
             "length_mean, length_ratio_fmm_mean, cost_mean, cost_ratio_fmm_mean, "
             "first_solution_median_s, collisions (successful paths that a finer FCL check finds "
-            "in collision), hard, batched_time_per_query_s; queries, requests, invalid_requests, "
+            "in collision), hard, batched_time_per_query_s, sampled_by_fallback (HNTFields paths its "
+            "RRT-Connect fallback found); queries, requests, invalid_requests, "
             "redrawn_across_components, min_detour, redrawn_direct_queries, "
             "motion_check, recheck)");
         cmd->callback(

@@ -28,6 +28,8 @@ namespace ompl_hnt::cli
             o.firstSolution = real("time to first solution REAL");
         if (has("rescues INTEGER"))
             o.rescues = std::stoi(run.at("rescues INTEGER"));
+        if (has("sampled INTEGER"))
+            o.sampled = yes("sampled INTEGER");
         if (has("own time REAL"))
             o.ownTime = real("own time REAL");
         if (has("collides BOOLEAN"))
@@ -56,7 +58,7 @@ namespace ompl_hnt::cli
                                  const std::vector<std::size_t>& subset, const std::vector<RunOutcome>* fmm)
     {
         std::vector<double> times, ownTimes, lengths, lengthRatios, costs, costRatios, firsts;
-        std::size_t successes = 0, told = 0, rescued = 0, rechecked = 0, collisions = 0;
+        std::size_t successes = 0, told = 0, rescued = 0, rechecked = 0, collisions = 0, sampled = 0;
         for (const std::size_t q : subset)
         {
             const RunOutcome& o = outcomes[q];
@@ -70,6 +72,7 @@ namespace ompl_hnt::cli
                 continue;
             ++successes;
             collisions += o.collides.value_or(false);
+            sampled += o.sampled;
             lengths.push_back(o.length);
             if (o.cost)
                 costs.push_back(*o.cost);
@@ -100,6 +103,8 @@ namespace ompl_hnt::cli
             j["rescue_rate"] = double(rescued) / double(told);
         if (!ownTimes.empty())
             j["own_time_median_s"] = median(ownTimes);
+        if (sampled)
+            j["sampled_by_fallback"] = sampled;
         return j;
     }
 

@@ -20,6 +20,7 @@ namespace ompl_hnt::cli
         std::optional<double> cost;  ///< under the problem's objective, where measured
         std::optional<double> firstSolution;  ///< when an anytime planner first had a solution
         std::optional<int> rescues;           ///< HNTFields: times the roadmap finished the field's plan
+        bool sampled = false;                 ///< HNTFields: its sampling fallback found the path
         std::optional<bool> collides;  ///< whether the reference check finds the path in collision, where run
         std::optional<double>
             ownTime;  ///< HNTFields: its own solve() duration, without OMPL's per-run threads

@@ -11,6 +11,7 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 
 #include "AnytimeImprovement.h"
+#include "SamplingFallback.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/model/ModelLoader.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
@@ -117,6 +118,7 @@ namespace ompl_hnt
         declareParam<bool>("allow_other_scene", this, &HNTFields::setAllowOtherScene,
                            &HNTFields::getAllowOtherScene, "0,1");
         declareParam<bool>("anytime", this, &HNTFields::setAnytime, &HNTFields::getAnytime, "0,1");
+        declareParam<bool>("fallback", this, &HNTFields::setFallback, &HNTFields::getFallback, "0,1");
     }
 
     void HNTFields::setInference(const std::string& name)
@@ -326,6 +328,7 @@ namespace ompl_hnt
 
     ob::PlannerStatus HNTFields::plan(const ob::PlannerTerminationCondition& ptc)
     {
+        sampled_ = false;
         checkValidity();
         if (!setupError_.empty())
         {
@@ -360,8 +363,18 @@ namespace ompl_hnt
         lastPath_ = validPrefix(lastResult_.path, &complete);
         if (!complete)
             OMPL_WARN("%s: the path failed re-validation; keeping its valid prefix", getName().c_str());
+        bool exact = lastResult_.reached && complete;
+        const bool guidedOrField =
+            options_.inference == Inference::Guided || options_.inference == Inference::Field;
+        if (!exact && fallback_ && guidedOrField && !ptc)
+        {
+            if (auto path = sampleFallbackPath(si_, *pdef_, ptc))
+            {
+                lastPath_ = path;
+                exact = sampled_ = true;
+            }
+        }
         // An approximate solution only where it ends nearer the goal than its start is.
-        const bool exact = lastResult_.reached && complete;
         if (!exact && (lastPath_->getStateCount() < 2 || !endsNearerTheGoal(*lastPath_)))
             return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
         const ob::PlannerStatus solved = addSolution(*this, lastPath_, exact);
@@ -414,6 +427,7 @@ namespace ompl_hnt
         data.properties["mpc steps INTEGER"] = std::to_string(lastResult_.steps);
         data.properties["fallbacks INTEGER"] = std::to_string(lastResult_.fallbacks);
         data.properties["rescues INTEGER"] = std::to_string(lastResult_.rescues);
+        data.properties["sampled INTEGER"] = std::to_string(sampled_ ? 1 : 0);
         data.properties["rejected rollouts INTEGER"] = std::to_string(lastResult_.rejected);
         char seconds[32];
         std::snprintf(seconds, sizeof seconds, "%.9g", lastSolveSeconds_);

@@ -39,6 +39,56 @@ TEST(HNTFields, ReportsItsMpcStepsInPlannerDataAndBenchmarkRuns)
         EXPECT_TRUE(run.count("mpc steps INTEGER"));
 }
 
+// The user's checker blocks the narrowest point of the route the roadmap knows (a door, in the user's world
+// the model was not trained for): the guided walk cannot pass, and HNTFields falls back to RRT-Connect on the
+// user's SpaceInformation, which finds the way through the other doors (issue 48); without the fallback, no
+// path.
+TEST(HNTFields, WhereTheGuidedWalkFailsItFallsBackToSamplingAndSolves)
+{
+    const Trained& t = Trained::get();
+    const auto [open, watcher] = usersOwnSetup();
+    og::SimpleSetup first(open);
+    first.setPlanner(planner(open));
+    setFarQuery(first, *t.scene);
+    ASSERT_EQ(first.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    Eigen::Vector2d narrowest = Eigen::Vector2d::Zero();
+    double least = std::numeric_limits<double>::infinity();
+    for (const ob::State* s : first.getSolutionPath().getStates())
+    {
+        const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+        const Eigen::Vector2d q(v->values[0], v->values[1]);
+        if (t.scene->clearance(q) < least)
+            least = t.scene->clearance(q), narrowest = q;
+    }
+    const auto [si, checker] = usersOwnSetup();
+    si->setStateValidityChecker(
+        [checker = checker, narrowest](const ob::State* s)
+        {
+            const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+            return checker->isValid(s) &&
+                   (Eigen::Vector2d(v->values[0], v->values[1]) - narrowest).norm() > 1.5;
+        });
+    si->setup();
+    for (const bool fallback : {false, true})
+    {
+        og::SimpleSetup ss(si);
+        auto p = planner(si);
+        p->setFallback(fallback);
+        ss.setPlanner(p);
+        setFarQuery(ss, *t.scene);
+        const bool exact = ss.solve(fallback ? 5.0 : 1.0) == ob::PlannerStatus::EXACT_SOLUTION;
+        ob::PlannerData data(si);
+        p->getPlannerData(data);
+        EXPECT_EQ(exact, fallback);
+        EXPECT_EQ(data.properties["sampled INTEGER"], fallback ? "1" : "0");
+        if (exact)
+        {
+            EXPECT_TRUE(ss.getSolutionPath().check());
+        }
+    }
+    EXPECT_EQ(checker->outside, 0u);
+}
+
 TEST(HNTFields, GuidedTakesTheStraightMotionWhenTheGoalIsInSight)
 {
     const Trained& t = Trained::get();

@@ -136,6 +136,14 @@ namespace ompl_hnt
         void setAnytime(bool anytime) { anytime_ = anytime; }
         /** \brief Whether solve() improves its first path under an objective. */
         bool getAnytime() const { return anytime_; }
+        /** \brief Guided and field inference: when no path reached its goal (start and goal in different
+            roadmap components, a walk that failed), run OMPL's RRT-Connect on the SpaceInformation for the
+            rest of the time, so HNTFields does not fail where a sampling planner succeeds. On by default
+            (parameter \c fallback); the planner data's "sampled" property is 1 when it found the path. The
+            pure field modes (mpc, gradient) never fall back: they measure the field alone. */
+        void setFallback(bool fallback) { fallback_ = fallback; }
+        /** \brief Whether guided and field inference fall back to RRT-Connect. */
+        bool getFallback() const { return fallback_; }
 
       private:
         void declareParams();
@@ -181,6 +189,8 @@ namespace ompl_hnt
         std::string modelPath_, roadmapPath_;
         bool allowOtherScene_ = false;
         bool anytime_ = true;
+        bool fallback_ = true;
+        bool sampled_ = false;  // the last solve's path came from the sampling fallback
         std::string setupError_;
         std::exception_ptr setupFailure_;
         ompl::base::State *from_ = nullptr, *to_ = nullptr;  // scratch states for motion checks
