@@ -33,6 +33,8 @@ add_test(NAME cli_fmm_png_query_path COMMAND ${CLI} fmm "gen:rooms2d?rows=2&cols
 add_exit_test(cli_bad_map 2 ${CLI} info ${DATA}/bad_width.map)
 add_exit_test(cli_missing_scene 2 ${CLI} info ${DATA}/does_not_exist.map)
 add_exit_test(cli_unknown_generator_parameter 2 ${CLI} info "gen:rooms2d?rooms=3")
+add_refusal_test(cli_generator_room_too_small_for_its_walls "room=3.5 is too small for wall=2 and door=0.5"
+                 ${CLI} info "gen:building3d?wall=2&door=0.5&room=3.5")
 add_exit_test(cli_goal_in_collision 2 ${CLI} fmm "gen:rooms2d?rows=2&cols=2&seed=1" --goal 0.1,0.1)
 add_exit_test(cli_goal_out_of_bounds 2 ${CLI} fmm ${DATA}/empty10.json --goal 11,5)
 add_exit_test(cli_goal_wrong_dimension 2 ${CLI} fmm ${DATA}/empty10.json --goal 1,1,1)
@@ -63,6 +65,11 @@ add_refusal_test(cli_info_robot_radius_negative "--robot-radius: '-1' is not a n
                  "gen:rooms2d?rows=2&cols=2&seed=1" --robot-radius -1)
 
 add_exit_test(cli_malformed_json 2 ${CLI} info ${DATA}/malformed.json)
+# One free pocket of 4e-5 of the bounds: the roadmap says it stopped at its sample budget (it had drawn for 40 s
+# to estimate its coverage).
+add_test(NAME cli_roadmap_tiny_pocket_states_its_budget COMMAND ${CLI} roadmap ${DATA}/pocket.json)
+set_tests_properties(cli_roadmap_tiny_pocket_states_its_budget PROPERTIES TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "stopped at the sample budget")
 add_test(NAME cli_roadmap_json COMMAND ${CLI} roadmap "gen:rooms2d?rows=2&cols=2&seed=1" --json
          --out ${CMAKE_CURRENT_BINARY_DIR}/rooms.hntr --png ${CMAKE_CURRENT_BINARY_DIR}/roadmap.png)
 set_tests_properties(cli_roadmap_json PROPERTIES
