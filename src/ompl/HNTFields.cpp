@@ -393,7 +393,7 @@ namespace ompl_hnt
         // From the best exact path so far, this solve's or an earlier one's: solving again goes on improving.
         auto path = std::make_shared<og::PathGeometric>(*lastPath_);
         if (const auto earlier = std::dynamic_pointer_cast<og::PathGeometric>(pdef_->getSolutionPath());
-            earlier && pdef_->hasExactSolution() && earlier != lastPath_ &&
+            earlier && pdef_->hasExactSolution() && earlier != lastPath_ && solvesTheProblem(*earlier) &&
             objective->isCostBetterThan(earlier->cost(objective), path->cost(objective)))
             *path = *earlier;
         const auto& report = pdef_->getIntermediateSolutionCallback();
@@ -410,6 +410,18 @@ namespace ompl_hnt
                             report(this, states, cost);
                         }
                     });
+    }
+
+    bool HNTFields::solvesTheProblem(const og::PathGeometric& path) const
+    {
+        // A path of the problem before its start states changed (ProblemDefinition keeps its solutions) is
+        // not one to improve.
+        bool fromAStart = false;
+        if (path.getStateCount() == 0)
+            return false;
+        for (unsigned i = 0; i < pdef_->getStartStateCount() && !fromAStart; ++i)
+            fromAStart = si_->equalStates(path.getState(0), pdef_->getStartState(i));
+        return fromAStart && pdef_->getGoal()->isSatisfied(path.getState(path.getStateCount() - 1));
     }
 
     bool HNTFields::endsNearerTheGoal(const og::PathGeometric& path) const
