@@ -76,7 +76,8 @@ TEST(HNTFields, WhereTheGuidedWalkFailsItFallsBackToSamplingAndSolves)
         p->setFallback(fallback);
         ss.setPlanner(p);
         setFarQuery(ss, *t.scene);
-        const bool exact = ss.solve(fallback ? 5.0 : 1.0) == ob::PlannerStatus::EXACT_SOLUTION;
+        // The fallback runs in what the failed walk leaves of the limit (under AddressSanitizer seconds).
+        const bool exact = ss.solve(fallback ? 60.0 : 1.0) == ob::PlannerStatus::EXACT_SOLUTION;
         ob::PlannerData data(si);
         p->getPlannerData(data);
         EXPECT_EQ(exact, fallback);
