@@ -4,6 +4,8 @@
 
 #include <ompl/geometric/PathSimplifier.h>
 
+#include "ompl_hnt/ompl/SceneSpace.h"
+
 namespace ompl_hnt
 {
     namespace ob = ompl::base;
@@ -16,6 +18,19 @@ namespace ompl_hnt
         constexpr double kConverged = 1e-3;
         constexpr unsigned kFlatRounds = 2;
         constexpr unsigned kAttemptsPerState = 10;
+
+        // A path of the problem before its start states changed (ProblemDefinition keeps its solutions) is
+        // not one to improve.
+        bool solvesTheProblem(const ob::SpaceInformation& si, const ob::ProblemDefinition& pdef,
+                              const og::PathGeometric& path)
+        {
+            if (path.getStateCount() == 0)
+                return false;
+            bool fromAStart = false;
+            for (unsigned i = 0; i < pdef.getStartStateCount() && !fromAStart; ++i)
+                fromAStart = si.equalStates(path.getState(0), pdef.getStartState(i));
+            return fromAStart && pdef.getGoal()->isSatisfied(path.getState(path.getStateCount() - 1));
+        }
     }  // namespace
 
     unsigned improvePath(const ob::SpaceInformationPtr& si, const ob::OptimizationObjectivePtr& objective,
@@ -46,5 +61,34 @@ namespace ompl_hnt
             better(path, cost);
         }
         return rounds;
+    }
+
+    std::shared_ptr<og::PathGeometric> improveSolution(const ob::Planner& planner,
+                                                       const std::shared_ptr<og::PathGeometric>& first,
+                                                       const ob::PlannerTerminationCondition& ptc)
+    {
+        const ob::SpaceInformationPtr& si = planner.getSpaceInformation();
+        const ob::ProblemDefinitionPtr& pdef = planner.getProblemDefinition();
+        const ob::OptimizationObjectivePtr& objective = pdef->getOptimizationObjective();
+        og::PathGeometric path(*first);
+        if (const auto earlier = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
+            earlier && pdef->hasExactSolution() && earlier != first &&
+            solvesTheProblem(*si, *pdef, *earlier) &&
+            objective->isCostBetterThan(earlier->cost(objective), path.cost(objective)))
+            path = *earlier;
+        std::shared_ptr<og::PathGeometric> best = first;
+        const auto& report = pdef->getIntermediateSolutionCallback();
+        improvePath(
+            si, objective, path, ptc,
+            [&](const og::PathGeometric& better, const ob::Cost& cost)
+            {
+                best = std::make_shared<og::PathGeometric>(better);
+                addSolution(planner, best);
+                if (report)
+                    report(&planner,
+                           std::vector<const ob::State*>(best->getStates().begin(), best->getStates().end()),
+                           cost);
+            });
+        return best;
     }
 }  // namespace ompl_hnt

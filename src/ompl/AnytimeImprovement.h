@@ -4,6 +4,7 @@
 #include <memory>
 
 #include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/Planner.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -24,4 +25,13 @@ namespace ompl_hnt
                          const ompl::base::OptimizationObjectivePtr& objective,
                          ompl::geometric::PathGeometric& path,
                          const ompl::base::PlannerTerminationCondition& ptc, const BetterPath& better);
+
+    /** The anytime improvement of \e planner's exact path \e first, just added to its problem, under the
+        problem's objective: improvePath() from the best exact path the problem holds (this solve's or an
+        earlier one's that runs from a current start state into the goal), each better path added to the
+       problem and reported to its intermediate-solution callback. Returns the best path (\e first if none was
+       better). */
+    std::shared_ptr<ompl::geometric::PathGeometric> improveSolution(
+        const ompl::base::Planner& planner, const std::shared_ptr<ompl::geometric::PathGeometric>& first,
+        const ompl::base::PlannerTerminationCondition& ptc);
 }  // namespace ompl_hnt

@@ -378,50 +378,12 @@ namespace ompl_hnt
         if (!exact && (lastPath_->getStateCount() < 2 || !endsNearerTheGoal(*lastPath_)))
             return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
         const ob::PlannerStatus solved = addSolution(*this, lastPath_, exact);
-        if (solved == ob::PlannerStatus::EXACT_SOLUTION)
-            improve(ptc);
+        // Anytime: shortcuts shorten what adds up along a path; maximin and minimax objectives are left
+        // alone.
+        const auto& objective = pdef_->getOptimizationObjective();
+        if (solved == ob::PlannerStatus::EXACT_SOLUTION && anytime_ && objective && costsAddUp(*objective))
+            lastPath_ = improveSolution(*this, lastPath_, ptc);
         return solved;
-    }
-
-    void HNTFields::improve(const ob::PlannerTerminationCondition& ptc)
-    {
-        // Shortcuts shorten what adds up along a path; a maximin or minimax objective is not improved so.
-        if (!anytime_ || !pdef_->hasOptimizationObjective() ||
-            !costsAddUp(*pdef_->getOptimizationObjective()))
-            return;
-        const ob::OptimizationObjectivePtr& objective = pdef_->getOptimizationObjective();
-        // From the best exact path so far, this solve's or an earlier one's: solving again goes on improving.
-        auto path = std::make_shared<og::PathGeometric>(*lastPath_);
-        if (const auto earlier = std::dynamic_pointer_cast<og::PathGeometric>(pdef_->getSolutionPath());
-            earlier && pdef_->hasExactSolution() && earlier != lastPath_ && solvesTheProblem(*earlier) &&
-            objective->isCostBetterThan(earlier->cost(objective), path->cost(objective)))
-            *path = *earlier;
-        const auto& report = pdef_->getIntermediateSolutionCallback();
-        improvePath(si_, objective, *path, ptc,
-                    [&](const og::PathGeometric& better, const ob::Cost& cost)
-                    {
-                        auto kept = std::make_shared<og::PathGeometric>(better);
-                        addSolution(*this, kept);
-                        lastPath_ = kept;
-                        if (report)
-                        {
-                            std::vector<const ob::State*> states(kept->getStates().begin(),
-                                                                 kept->getStates().end());
-                            report(this, states, cost);
-                        }
-                    });
-    }
-
-    bool HNTFields::solvesTheProblem(const og::PathGeometric& path) const
-    {
-        // A path of the problem before its start states changed (ProblemDefinition keeps its solutions) is
-        // not one to improve.
-        bool fromAStart = false;
-        if (path.getStateCount() == 0)
-            return false;
-        for (unsigned i = 0; i < pdef_->getStartStateCount() && !fromAStart; ++i)
-            fromAStart = si_->equalStates(path.getState(0), pdef_->getStartState(i));
-        return fromAStart && pdef_->getGoal()->isSatisfied(path.getState(path.getStateCount() - 1));
     }
 
     bool HNTFields::endsNearerTheGoal(const og::PathGeometric& path) const

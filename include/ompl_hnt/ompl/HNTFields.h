@@ -178,10 +178,6 @@ namespace ompl_hnt
                                                                     bool* complete) const;
         /** solve() without its timer. */
         ompl::base::PlannerStatus plan(const ompl::base::PlannerTerminationCondition& ptc);
-        /** The anytime improvement of the exact path just added (setAnytime()). */
-        void improve(const ompl::base::PlannerTerminationCondition& ptc);
-        /** Whether \e path runs from one of the problem's start states into its goal. */
-        bool solvesTheProblem(const ompl::geometric::PathGeometric& path) const;
         /** Whether the path's last state is nearer the goal (its distance) than its first. */
         bool endsNearerTheGoal(const ompl::geometric::PathGeometric& path) const;
 
