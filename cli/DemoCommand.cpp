@@ -112,29 +112,30 @@ namespace ompl_hnt::cli
             const double z = speed.scene().dimension() == 3 ? queries.back().goal[2] : 0.0;
             const std::vector<std::string> files{o.out + "/scene.png", o.out + "/roadmap.png",
                                                  o.out + "/field.png", o.out + "/paths.png"};
-            auto scene = drawSpeedField(speed, z);
-            scene->title(speed.scene().name() + ": the speed field S*");
-            scene->save(files[0]);
-            auto withRoadmap = drawSpeedField(speed, z);
-            drawRoadmap(*withRoadmap, roadmap);
-            withRoadmap->title(std::to_string(roadmap.size()) + " roadmap spheres and their edges");
-            withRoadmap->legend("sphere", {0.8, 0.8, 0.8}, 0);
-            withRoadmap->legend("edge", {0.95, 0.7, 0.55}, 1);
-            withRoadmap->save(files[1]);
+            const auto speedPicture = drawSpeedField(speed, z);
+            Picture scene(*speedPicture);
+            scene.title(speed.scene().name() + ": the speed field S*");
+            scene.save(files[0]);
+            Picture withRoadmap(*speedPicture);
+            drawRoadmap(withRoadmap, roadmap);
+            withRoadmap.title(std::to_string(roadmap.size()) + " roadmap spheres and their edges");
+            withRoadmap.legend("sphere", {0.8, 0.8, 0.8}, 0);
+            withRoadmap.legend("edge", {0.95, 0.7, 0.55}, 1);
+            withRoadmap.save(files[1]);
             // The FMM planner keeps the field of the last goal it solved: draw that query.
             drawLearnedBesideFmm(field, speed, queries.back().goal)->save(files[2]);
-            auto paths = drawSpeedField(speed, z);
+            Picture paths(*speedPicture);
             if (fmm.timeGrid())
-                drawTimeContours(*paths, *fmm.timeGrid(), z);
+                drawTimeContours(paths, *fmm.timeGrid(), z);
             const std::vector<Colour> colours{{1.0, 0.35, 0.1}, {0.1, 0.8, 1.0}, {0.9, 0.9, 0.9}};
             const std::vector<std::string> names{"HNTFields", "RRTConnect", "FMM"};
             for (std::size_t p = 0; p < outcomes.size(); ++p)
             {
-                drawPath(*paths, outcomes[p].back().path, colours[p], p == 0);
-                paths->legend(names[p], colours[p], static_cast<int>(p));
+                drawPath(paths, outcomes[p].back().path, colours[p], p == 0);
+                paths.legend(names[p], colours[p], static_cast<int>(p));
             }
-            paths->title("the last query's paths over S*, with FMM's T contours");
-            paths->save(files[3]);
+            paths.title("the last query's paths over S*, with FMM's T contours");
+            paths.save(files[3]);
             return files;
         }
 

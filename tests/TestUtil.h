@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <random>
 #include <string>
 
@@ -49,6 +50,13 @@ namespace ompl_hnt::test
         for (const auto& r : rows)
             text += r + "\n";
         return text;
+    }
+
+    /** The bytes of the file at \e path (empty where it cannot be read). */
+    inline std::string fileBytes(const std::string& path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     }
 
     /** Width and height from a PNG's IHDR chunk (big-endian, bytes 16 to 23). */

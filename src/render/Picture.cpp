@@ -71,6 +71,22 @@ namespace ompl_hnt
         cairo_paint(cairo_->context);
     }
 
+    Picture::Picture(const Picture& other)
+        : lo_(other.lo_),
+          scale_(other.scale_),
+          width_(other.width_),
+          height_(other.height_),
+          margins_(other.margins_),
+          cairo_(std::make_unique<Cairo>())
+    {
+        cairo_surface_flush(other.cairo_->surface);
+        cairo_->surface =
+            cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_ + margins_.right, height_ + margins_.top);
+        cairo_->context = cairo_create(cairo_->surface);
+        cairo_set_source_surface(cairo_->context, other.cairo_->surface, 0, 0);
+        cairo_paint(cairo_->context);
+    }
+
     Picture::~Picture()
     {
         cairo_destroy(cairo_->context);

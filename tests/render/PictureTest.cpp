@@ -30,3 +30,20 @@ TEST(Picture, AMapFigureKeepsTitleLegendAndColourBarOutsideTheDrawing)
     EXPECT_THROW(Picture(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), 100, Margins{-1, 0}), ArgumentError);
     EXPECT_THROW(plain.save(dir.path("no/such/dir/x.png")), FileError);
 }
+
+TEST(Picture, ACopyStartsFromWhatWasDrawnAndIsDrawnOnAlone)
+{
+    test::TempDir dir;
+    Picture original(Eigen::Vector2d(0, 0), Eigen::Vector2d(20, 10), 200, mapFigureMargins());
+    original.paint([](const Eigen::Vector2d& p) { return viridis(p.x() / 20); });
+    original.colourBar("speed", 0.1, 1.0);
+    const Picture copy(original);
+    Picture drawnOn(original);
+    drawnOn.rectangle(Eigen::Vector2d(2, 2), Eigen::Vector2d(8, 8), {1, 0, 0});
+    original.save(dir.path("original.png"));
+    copy.save(dir.path("copy.png"));
+    drawnOn.save(dir.path("drawn-on.png"));
+    EXPECT_EQ(test::fileBytes(dir.path("copy.png")), test::fileBytes(dir.path("original.png")));
+    EXPECT_NE(test::fileBytes(dir.path("drawn-on.png")), test::fileBytes(dir.path("original.png")));
+    EXPECT_EQ(test::pngSize(dir.path("copy.png")), test::pngSize(dir.path("original.png")));
+}

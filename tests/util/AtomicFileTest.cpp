@@ -14,12 +14,6 @@ using namespace ompl_hnt;
 
 namespace
 {
-    std::string contents(const std::string& path)
-    {
-        std::ifstream in(path, std::ios::binary);
-        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    }
-
     std::size_t filesIn(const std::filesystem::path& dir)
     {
         return static_cast<std::size_t>(
@@ -32,7 +26,7 @@ TEST(AtomicFile, ReplacesTheFileOnlyWhenTheWriterSucceeds)
     test::TempDir dir;
     const std::string path = dir.file("out.txt", "old");
     writeStreamAtomically(path, [](std::ostream& out) { out << "new"; });
-    EXPECT_EQ(contents(path), "new");
+    EXPECT_EQ(test::fileBytes(path), "new");
 
     EXPECT_THROW(writeStreamAtomically(path,
                                        [](std::ostream& out)
@@ -41,11 +35,11 @@ TEST(AtomicFile, ReplacesTheFileOnlyWhenTheWriterSucceeds)
                                            throw std::runtime_error("writer failed");
                                        }),
                  std::exception);
-    EXPECT_EQ(contents(path), "new");
+    EXPECT_EQ(test::fileBytes(path), "new");
     EXPECT_EQ(filesIn(dir.root()), 1u) << "the temporary file is removed";
 
     writeFileAtomically(path, [](const std::string& temp) { std::ofstream(temp) << "by path"; });
-    EXPECT_EQ(contents(path), "by path");
+    EXPECT_EQ(test::fileBytes(path), "by path");
     EXPECT_EQ(filesIn(dir.root()), 1u);
 }
 
@@ -57,7 +51,7 @@ TEST(AtomicFile, RemovesTheTemporariesOfKilledWritersButNotOfLiveOnes)
     const std::string live = dir.file("model.hnt.tmp-" + std::to_string(::getpid()) + "-999", "writing");
     const std::string other = dir.file("other.hnt.tmp-4194305-0", "not ours");
     writeStreamAtomically(path, [](std::ostream& out) { out << "new"; });
-    EXPECT_EQ(contents(path), "new");
+    EXPECT_EQ(test::fileBytes(path), "new");
     EXPECT_FALSE(std::filesystem::exists(killed));
     EXPECT_TRUE(std::filesystem::exists(live));
     EXPECT_TRUE(std::filesystem::exists(other));

@@ -13,12 +13,6 @@ namespace
 {
     constexpr char kMagic[9] = "TESTFIL1";
 
-    std::string bytes(const std::string& path)
-    {
-        std::ifstream in(path, std::ios::binary);
-        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    }
-
     void expectRefused(const std::string& path, std::uint32_t version, const std::string& why)
     {
         try
@@ -65,7 +59,7 @@ TEST(BinaryFile, RefusesEveryTruncationByteFlipForeignMagicAndOtherVersion)
     w.putString("x");
     const std::string good = dir.path("good.bin");
     w.save(good, kMagic, 1);
-    const std::string text = bytes(good);
+    const std::string text = test::fileBytes(good);
 
     for (std::size_t n = 0; n < text.size(); ++n)
         expectRefused(dir.file("cut.bin", text.substr(0, n)), 1, "truncated to " + std::to_string(n));

@@ -36,7 +36,9 @@ namespace ompl_hnt
         Picture(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int maxPixels = 800,
                 Margins margins = {});
         ~Picture();
-        Picture(const Picture&) = delete;
+        /** \brief A picture of its own holding what \e other has drawn so far (a raster painted once, then
+            drawn over in several ways). */
+        Picture(const Picture& other);
         Picture& operator=(const Picture&) = delete;
 
         /** \brief The drawing's size in pixels (the PNG adds the margins). */
