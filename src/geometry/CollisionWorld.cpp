@@ -5,6 +5,7 @@
 #include "geometry/FclGeometry.h"
 #include "geometry/PrimitiveDistance.h"
 #include "ompl_hnt/Error.h"
+#include "ompl_hnt/geometry/Bounds.h"
 
 namespace ompl_hnt
 {
@@ -17,6 +18,9 @@ namespace ompl_hnt
         for (std::size_t i = 0; i < obstacles_.size(); ++i)
         {
             const Obstacle& o = obstacles_[i];
+            if (!(o.reach() <= Bounds::kLargestCoordinate))
+                throw ArgumentError("obstacle " + std::to_string(i) + " " +
+                                    Bounds::kBeyondTheLargestCoordinate);
             std::shared_ptr<fcl::CollisionGeometryd> geometry;
             try
             {

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "ompl_hnt/Error.h"
+#include "ompl_hnt/geometry/Bounds.h"
 #include "ompl_hnt/geometry/MeshLoader.h"
 
 namespace ompl_hnt
@@ -66,8 +67,13 @@ namespace ompl_hnt
         for (auto& v : mesh.vertices)
             v = v.cwiseProduct(scale) + position;
         for (const auto& v : mesh.vertices)
+        {
             if (!v.allFinite())
                 throw FileError(path, "mesh has non-finite vertices");
+            if (v.cwiseAbs().maxCoeff() > Bounds::kLargestCoordinate)
+                throw FileError(path, "mesh vertex (" + formatPoint(v) + ") with scale (" +
+                                          formatPoint(scale) + ") " + Bounds::kBeyondTheLargestCoordinate);
+        }
         return mesh;
     }
 }  // namespace ompl_hnt

@@ -106,6 +106,19 @@ namespace ompl_hnt::urdf_model
                 }
             }
 
+            TriangleMesh loadLinkMesh(const std::string& path, const Eigen::Vector3d& scale,
+                                      const std::string& link) const
+            {
+                try
+                {
+                    return loadMesh(path, scale, Eigen::Vector3d::Zero());
+                }
+                catch (const FileError& e)
+                {
+                    throw FileError(urdfPath_, "link '" + link + "': " + e.what());
+                }
+            }
+
             Geometry mesh(const urdf::Mesh& m, const Eigen::Isometry3d& local, const std::string& link)
             {
                 const Eigen::Vector3d scale(m.scale.x, m.scale.y, m.scale.z);
@@ -118,8 +131,7 @@ namespace ompl_hnt::urdf_model
                 auto& cached = meshes_[key.str()];
                 if (!cached.shape)
                 {
-                    auto triangles =
-                        std::make_shared<TriangleMesh>(loadMesh(path, scale, Eigen::Vector3d::Zero()));
+                    auto triangles = std::make_shared<TriangleMesh>(loadLinkMesh(path, scale, link));
                     cached.shape = makeFclGeometry(3, Obstacle::triangleMesh(triangles));
                     cached.vertices = triangles->vertices;
                 }

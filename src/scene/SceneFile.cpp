@@ -112,7 +112,7 @@ namespace ompl_hnt
                     f.fail(field, "empty or inverted interval");
                 if (std::abs(pair[0]) > Bounds::kLargestCoordinate ||
                     std::abs(pair[1]) > Bounds::kLargestCoordinate)
-                    f.fail(field, "reaches beyond +-1e6 (the largest coordinate a scene may have)");
+                    f.fail(field, Bounds::kBeyondTheLargestCoordinate);
                 lo[static_cast<Eigen::Index>(i)] = pair[0];
                 hi[static_cast<Eigen::Index>(i)] = pair[1];
             }
@@ -158,8 +158,15 @@ namespace ompl_hnt
             const Eigen::Vector3d position = o.contains("position")
                                                  ? f.vector(o.at("position"), 3, field + ".position")
                                                  : Eigen::Vector3d::Zero();
-            return Obstacle::triangleMesh(
-                std::make_shared<const TriangleMesh>(loadMesh(meshPath.string(), scale, position)));
+            try
+            {
+                return Obstacle::triangleMesh(
+                    std::make_shared<const TriangleMesh>(loadMesh(meshPath.string(), scale, position)));
+            }
+            catch (const FileError& e)
+            {
+                f.fail(field + ".path", e.what());
+            }
         }
 
         Obstacle parseObstacle(const Fields& f, const json& o, const std::string& field, std::size_t dim)
@@ -224,7 +231,12 @@ namespace ompl_hnt
             if (!list.is_array())
                 f.fail("obstacles", "expected an array");
             for (std::size_t i = 0; i < list.size(); ++i)
-                obstacles.push_back(parseObstacle(f, list[i], "obstacles[" + std::to_string(i) + "]", dim));
+            {
+                const std::string field = "obstacles[" + std::to_string(i) + "]";
+                obstacles.push_back(parseObstacle(f, list[i], field, dim));
+                if (!(obstacles.back().reach() <= Bounds::kLargestCoordinate))
+                    f.fail(field, Bounds::kBeyondTheLargestCoordinate);
+            }
         }
         return std::make_shared<Scene>(
             path, std::move(bounds),

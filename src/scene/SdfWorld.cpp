@@ -224,10 +224,17 @@ namespace ompl_hnt
                                         "' not found (model:// URIs are looked "
                                         "up beside the file, in its parent folders, GZ_SIM_RESOURCE_PATH and "
                                         "SDF_PATH)");
-                TriangleMesh triangles = loadMesh(file, scale, Eigen::Vector3d::Zero());
-                for (Eigen::Vector3d& v : triangles.vertices)
-                    v = pose * v;
-                return Obstacle::triangleMesh(std::make_shared<const TriangleMesh>(std::move(triangles)));
+                try
+                {
+                    TriangleMesh triangles = loadMesh(file, scale, Eigen::Vector3d::Zero());
+                    for (Eigen::Vector3d& v : triangles.vertices)
+                        v = pose * v;
+                    return Obstacle::triangleMesh(std::make_shared<const TriangleMesh>(std::move(triangles)));
+                }
+                catch (const FileError& e)
+                {
+                    throw FileError(path_, what + ": " + e.what());
+                }
             }
 
             void add(const Obstacle& o, const std::string& what)
@@ -236,6 +243,8 @@ namespace ompl_hnt
                                     std::isfinite(o.height) && o.rotation.allFinite();
                 if (!finite)
                     throw FileError(path_, what + ": a pose or size that is not finite");
+                if (!(o.reach() <= Bounds::kLargestCoordinate))
+                    throw FileError(path_, what + ": " + Bounds::kBeyondTheLargestCoordinate);
                 result_.obstacles.push_back(o);
             }
 

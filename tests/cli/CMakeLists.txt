@@ -65,6 +65,13 @@ add_refusal_test(cli_info_robot_radius_negative "--robot-radius: '-1' is not a n
                  "gen:rooms2d?rows=2&cols=2&seed=1" --robot-radius -1)
 
 add_exit_test(cli_malformed_json 2 ${CLI} info ${DATA}/malformed.json)
+# A box near 1e155 crashed FCL's box tree (its squared distances overflow).
+add_refusal_test(cli_info_obstacle_beyond_the_largest_coordinate
+                 "far_box.json: obstacles\\[2\\]: reaches beyond +-1e6" ${CLI} info ${DATA}/far_box.json)
+# Vertices beyond the largest coordinate overflow FCL's fit of the mesh's boxes (its Jacobi warning on stderr).
+add_refusal_test(cli_info_mesh_scaled_beyond_the_largest_coordinate
+                 "mesh_scaled_too_far.json: obstacles\\[0\\].path: .*plate.stl: mesh vertex .* with scale (1e+200,.*reaches beyond +-1e6"
+                 ${CLI} info ${DATA}/mesh_scaled_too_far.json)
 # One free pocket of 4e-5 of the bounds: the roadmap says it stopped at its sample budget (it had drawn for 40 s
 # to estimate its coverage).
 add_test(NAME cli_roadmap_tiny_pocket_states_its_budget COMMAND ${CLI} roadmap ${DATA}/pocket.json)

@@ -49,6 +49,24 @@ TEST(CollisionWorld, RejectsBadShapes)
     EXPECT_THROW(CollisionWorld(4, {}), ArgumentError);
 }
 
+TEST(CollisionWorld, AnObstacleReachingBeyondTheLargestCoordinateIsRefused)
+{
+    // Boxes near 1e155 crashed FCL's box tree (squared distances overflow); far short of that, the rule is
+    // the scene's own largest coordinate.
+    const std::vector<Obstacle> near{Obstacle::box({1, 1, 1}, {1, 1, 1}),
+                                     Obstacle::box({3, 1, 1}, {1, 1, 1})};
+    for (const Obstacle& far : {Obstacle::box({1e155, 0, 0}, {1, 1, 1}), Obstacle::sphere({0, 0, 0}, 2e6),
+                                Obstacle::cylinder({0, 0, 0}, 1, 1e300 * 1e10)})
+    {
+        std::vector<Obstacle> obstacles = near;
+        obstacles.push_back(far);
+        EXPECT_THROW(CollisionWorld(3, obstacles), ArgumentError);
+    }
+    EXPECT_NO_THROW(CollisionWorld(3, near));
+    EXPECT_DOUBLE_EQ(Obstacle::sphere({-5, 2, 0}, 1).reach(), 6.0);
+    EXPECT_NEAR(Obstacle::box({1, 0, 0}, {2, 2, 2}).reach(), 1 + std::sqrt(3.0), 1e-12);
+}
+
 TEST(CollisionWorld, MapClearancesAgreeWithBruteForceOverCells)
 {
     test::TempDir dir;

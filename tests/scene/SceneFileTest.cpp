@@ -86,6 +86,29 @@ TEST(SceneFile, LoadsStlMeshRelativeToTheSceneFile)
         {"scene.json", "obstacles[0].scale"});
 }
 
+TEST(SceneFile, ObstaclesBeyondTheLargestCoordinateAreRefusedAMeshNamingItsScale)
+{
+    // Vertices of 1e200 would overflow FCL's covariance of the triangles (its Jacobi warning on stderr).
+    TempDir dir;
+    dir.file("plate.stl", test::unitPlateStl());
+    expectFileError(
+        [&]
+        {
+            test::jsonScene(dir, R"({"dimension": 3, "bounds": [[0,10],[0,10],[0,10]],
+                "obstacles": [{"type": "mesh", "path": "plate.stl", "scale": 1e200}]})");
+        },
+        {"scene.json", "obstacles[0].path", "plate.stl", "scale (1e+200,1e+200,1e+200)", "beyond +-1e6"});
+    EXPECT_NO_THROW(loadMesh(dir.path("plate.stl"), Eigen::Vector3d::Constant(1e5), Eigen::Vector3d::Zero()));
+    expectFileError(
+        [&]
+        {
+            test::jsonScene(dir, R"({"dimension": 3, "bounds": [[0,10],[0,10],[0,10]], "obstacles": [
+                {"type": "box", "center": [1,1,1], "size": [1,1,1]}, {"type": "box", "center": [3,1,1], "size": [1,1,1]},
+                {"type": "box", "center": [1e155,0,0], "size": [1,1,1]}]})");
+        },
+        {"scene.json", "obstacles[2]", "reaches beyond +-1e6"});
+}
+
 TEST(SceneFile, RefusesDeepNestingAndNumbersOutOfRange)
 {
     TempDir dir;

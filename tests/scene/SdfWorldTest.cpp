@@ -149,6 +149,13 @@ TEST(SdfWorld, BadFilesNameTheElementOrTheLine)
         {"nomesh.sdf", "collision 'm'", "model://nope/x.stl", "not found"});
     expectFileError([&] { loadSdfObstacles(dir.file("empty.sdf", world(""))); },
                     {"empty.sdf", "no collision"});
+    expectFileError(
+        [&]
+        {
+            loadSdfObstacles(dir.file(
+                "far.sdf", world(box("a", "0 0 0 0 0 0", "1 1 1") + box("b", "1e200 0 0 0 0 0", "1 1 1"))));
+        },
+        {"far.sdf", "collision 'b'", "reaches beyond +-1e6"});
 }
 
 TEST(SdfWorld, TheTurtleBot3HouseLoadsWithItsWallsDoorsAndFurniture)

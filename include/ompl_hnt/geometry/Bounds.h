@@ -12,6 +12,9 @@ namespace ompl_hnt
         /** \brief The largest magnitude of a coordinate: beyond it squared distances and grid sizes lose
             meaning (and overflow near 1e154). */
         static constexpr double kLargestCoordinate = 1e6;
+        /** \brief How errors say that something passes kLargestCoordinate. */
+        static constexpr const char* kBeyondTheLargestCoordinate =
+            "reaches beyond +-1e6 (the largest coordinate a scene may have)";
 
         Bounds() = default;
 

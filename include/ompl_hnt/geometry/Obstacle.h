@@ -41,5 +41,10 @@ namespace ompl_hnt
         static Obstacle sphere(const Eigen::Vector3d& center, double radius);
         static Obstacle cylinder(const Eigen::Vector3d& center, double radius, double height);
         static Obstacle triangleMesh(std::shared_ptr<const TriangleMesh> mesh);
+
+        /** \brief A bound on the largest |coordinate| of any of its points (NaN where a number is not
+            finite): a scene refuses an obstacle that reaches beyond Bounds::kLargestCoordinate, whose squared
+            distances would overflow FCL's box tree. */
+        double reach() const;
     };
 }  // namespace ompl_hnt
