@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "ompl_hnt/Error.h"
+#include "ompl_hnt/geometry/Bounds.h"
 #include "ompl_hnt/robot/UrdfRobot.h"
 
 namespace ompl_hnt
@@ -129,6 +130,8 @@ namespace ompl_hnt
                                       : Obstacle::sphere(Eigen::Vector3d::Zero(), d[0]);
             o.center = pose.translation();
             o.rotation = pose.linear();
+            if (!(o.reach() <= Bounds::kLargestCoordinate))
+                r.fail(shape, "object '" + id + "': " + Bounds::kBeyondTheLargestCoordinate);
             return o;
         }
 

@@ -95,6 +95,10 @@ goal_constraints:
             [&] { loadPlanningScene(sceneWith("{type: cylinder, dimensions: [-1, 0.5]}")); });
         EXPECT_NE(cylinder.find(".yaml:"), std::string::npos) << cylinder;
         EXPECT_NE(cylinder.find("cylinder dimensions must be positive"), std::string::npos) << cylinder;
+        EXPECT_NE(
+            errorOf<FileError>([&] { loadPlanningScene(sceneWith("{type: sphere, dimensions: [1e200]}")); })
+                .find("object 'thing': reaches beyond +-1e6"),
+            std::string::npos);
         EXPECT_NE(errorOf<FileError>([&] { loadPlanningScene(dir.file("m.yaml", "world: [1, 2\n")); })
                       .find("malformed YAML"),
                   std::string::npos);
