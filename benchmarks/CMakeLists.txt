@@ -1,5 +1,5 @@
 foreach(bench stage_costs step_costs roadmap_bench suite_pictures fmm_agreement direction_failures collision_costs
-    rescue_map arm_query_costs)
+    rescue_map arm_query_costs users_problem)
   add_executable(ompl_hnt_${bench})
   target_compile_options(ompl_hnt_${bench} PRIVATE ${OMPL_HNT_WARNINGS})
   target_link_libraries(ompl_hnt_${bench} PRIVATE ompl_hnt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
@@ -12,6 +12,7 @@ target_sources(ompl_hnt_fmm_agreement PRIVATE FmmAgreement.cpp)
 target_sources(ompl_hnt_direction_failures PRIVATE DirectionFailures.cpp)
 target_sources(ompl_hnt_collision_costs PRIVATE CollisionCosts.cpp)
 target_sources(ompl_hnt_arm_query_costs PRIVATE ArmQueryCosts.cpp)
+target_sources(ompl_hnt_users_problem PRIVATE UsersProblem.cpp)
 target_compile_definitions(ompl_hnt_collision_costs PRIVATE OMPL_HNT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/data/robots")
 # The rescue map plans on bench's untrained control too, so it builds the CLI's UntrainedModel.
 target_sources(ompl_hnt_rescue_map PRIVATE RescueMap.cpp ${PROJECT_SOURCE_DIR}/cli/bench/UntrainedModel.cpp)

@@ -49,6 +49,7 @@ add_executable(ompl_hnt_tests
   ompl/HNTFieldsTest.cpp
   ompl/HNTFieldsSetupTest.cpp
   ompl/OmplStyleHarnessTest.cpp
+  ompl/SpaceInformationSceneTest.cpp
   ompl/TimeFieldObjectiveTest.cpp
   ompl/TravelTimeObjectiveTest.cpp
   ompl/RoadmapSphereSamplerTest.cpp
@@ -86,7 +87,7 @@ set(OMPL_HNT_LAYER_CHECKS
   "nn ompl_hnt/nn/TimeField.h ompl_hnt/field/SpeedField.h"
   "model ompl_hnt/model/ModelLoader.h ompl_hnt/train/Pipeline.h"
   "inference ompl_hnt/inference/FieldInference.h ompl_hnt/ompl/HNTFields.h"
-  "ompl ompl_hnt/ompl/HNTFields.h ompl_hnt/train/Trainer.h"
+  "ompl ompl_hnt/ompl/HNTFields.h ompl_hnt/render/Picture.h"
   "render ompl_hnt/render/FieldPictures.h ompl_hnt/train/Trainer.h")
 foreach(check ${OMPL_HNT_LAYER_CHECKS})
   separate_arguments(check)

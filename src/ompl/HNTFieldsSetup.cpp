@@ -5,6 +5,7 @@
 #include "ompl_hnt/ompl/HNTFields.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
 #include "ompl_hnt/ompl/SceneValidityChecker.h"
+#include "ompl_hnt/ompl/SpaceInformationScene.h"
 #include "ompl_hnt/scene/SceneLoader.h"
 
 namespace ompl_hnt
@@ -41,7 +42,8 @@ namespace ompl_hnt
         std::shared_ptr<const Scene> named;
         try
         {
-            named = loadScene(model.scene);
+            // A model trained on a SpaceInformation (trainTimeField(si)) is checked against this one.
+            named = model.scene == kSpaceInformationSceneName ? makeScene(si_) : loadScene(model.scene);
         }
         catch (const Error& e)
         {
@@ -50,7 +52,13 @@ namespace ompl_hnt
                                 "the model names cannot be loaded (" +
                                 e.what() + ")" + advice);
         }
-        if (model.sceneFingerprint == 0 || named->fingerprint() != model.sceneFingerprint)
+        const bool matches = model.sceneFingerprint != 0 && named->fingerprint() == model.sceneFingerprint;
+        if (!matches && model.scene == kSpaceInformationSceneName)
+            throw ArgumentError(getName() +
+                                ": the model was trained on a SpaceInformation whose bounds or validity "
+                                "checker differ from this one's (trainTimeField(si) on this one trains one "
+                                "for it)");
+        if (!matches)
             throw ArgumentError(getName() +
                                 ": the validity checker is not a SceneValidityChecker, and the scene '" +
                                 model.scene + "' the model names is not the one it was trained on" + advice);

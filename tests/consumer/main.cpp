@@ -11,6 +11,7 @@
 
 #include <ompl_hnt/ompl/HNTFields.h>
 #include <ompl_hnt/ompl/SceneSpace.h>
+#include <ompl_hnt/ompl/SpaceInformationScene.h>
 #include <ompl_hnt/scene/SceneLoader.h>
 #include <ompl_hnt/train/ModelFiles.h>
 
@@ -83,6 +84,11 @@ namespace
         }
         ss.setStartAndGoalStates(start, goal);
         expect(ss.solve(10.0) == ob::PlannerStatus::EXACT_SOLUTION, "SimpleSetup plans with HNTFields");
+        {
+            const auto usersScene = ompl_hnt::makeScene(ss.getSpaceInformation());
+            expect(usersScene->isValid(Eigen::Vector2d(2, 2)) && !usersScene->isValid(Eigen::Vector2d(-1, 2)),
+                   "makeScene(si) checks validity through the user's checker and the bounds");
+        }
 
         std::vector<ompl_hnt::Query> queries = {{Eigen::Vector2d(2, 2), Eigen::Vector2d(17, 17)},
                                                 {Eigen::Vector2d(17, 2), Eigen::Vector2d(2, 17)}};
