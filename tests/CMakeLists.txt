@@ -24,6 +24,7 @@ add_executable(ompl_hnt_tests
   scene/GeneratorsTest.cpp
   scene/MotionCheckTest.cpp
   scene/FreeStateSamplerTest.cpp
+  scene/FreeSpaceComponentsTest.cpp
   field/SpeedFieldTest.cpp
   field/FastMarchingTest.cpp
   roadmap/SphereIndexTest.cpp

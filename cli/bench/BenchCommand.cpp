@@ -79,6 +79,7 @@ namespace ompl_hnt::cli
                 {"queries", queries.size()},
                 {"hard_queries", hard.size()},
                 {"redrawn_across_components", set.redrawnAcrossComponents},
+                {"roadmap_split_queries", set.roadmapSplit},
                 {"min_detour", o.minDetour},
                 {"redrawn_direct_queries", set.tooDirect},
                 {"requests", set.requests},
@@ -173,7 +174,9 @@ namespace ompl_hnt::cli
             "first_solution_median_s, collisions (successful paths that a finer FCL check finds "
             "in collision), hard, batched_time_per_query_s, sampled_by_fallback (HNTFields paths its "
             "RRT-Connect fallback found); queries, requests, invalid_requests, "
-            "redrawn_across_components, min_detour, redrawn_direct_queries, "
+            "redrawn_across_components (random pairs whose ends no path joins), roadmap_split_queries "
+            "(random queries the roadmap does not join in one component), min_detour, "
+            "redrawn_direct_queries, "
             "motion_check, recheck)");
         cmd->callback(
             [o, cmd]

@@ -1,13 +1,22 @@
 #include "BenchQueries.h"
 
+#include <ompl/base/ScopedState.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+
 #include "QueryDetour.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/field/SpeedField.h"
 #include "ompl_hnt/model/ModelLoader.h"
+#include "ompl_hnt/ompl/SceneSpace.h"
+#include "ompl_hnt/scene/FreeSpaceComponents.h"
 #include "ompl_hnt/scene/FreeStateSampler.h"
 
 namespace ompl_hnt::cli
 {
+    namespace ob = ompl::base;
+    namespace og = ompl::geometric;
+
     namespace
     {
         ModelLoadOptions roadmapOf(const BenchOptions& o)
@@ -17,13 +26,48 @@ namespace ompl_hnt::cli
             return load;
         }
 
-        /** \e count random queries whose ends lie in one component of free space (as the model's roadmap
-            sees it: both join nodes of one component) and whose detour is at least \e minDetour; pairs across
-            components, which no planner can solve, are drawn again and counted in
-           set.redrawnAcrossComponents, pairs too direct in set.tooDirect. */
-        void addRandomQueries(const Scene& scene, FreeStateSampler& sampler, const SphereRoadmap& roadmap,
-                              std::size_t count, double minDetour, QuerySet& set)
+        /** Whether a path joins q's ends, by the free space's own pieces where they are computed (maps, 2D
+            and 3D scenes) and else by a sampling search: OMPL's RRT-Connect on the scene for up to 1 s. */
+        class Connectivity
         {
+          public:
+            explicit Connectivity(const std::shared_ptr<const Scene>& scene) : pieces_(*scene)
+            {
+                if (!pieces_.available())
+                    si_ = makeSpaceInformation(scene);
+            }
+
+            bool joins(const Query& q) const
+            {
+                if (pieces_.available())
+                {
+                    const int c = pieces_.componentOf(q.start);
+                    return c >= 0 && c == pieces_.componentOf(q.goal);
+                }
+                og::SimpleSetup ss(si_);
+                ss.setPlanner(std::make_shared<og::RRTConnect>(si_));
+                ob::ScopedState<> start(si_), goal(si_);
+                vectorToState(*si_->getStateSpace(), q.start, start.get());
+                vectorToState(*si_->getStateSpace(), q.goal, goal.get());
+                ss.setStartAndGoalStates(start, goal);
+                return ss.solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION;
+            }
+
+          private:
+            FreeSpaceComponents pieces_;
+            ob::SpaceInformationPtr si_;
+        };
+
+        /** \e count random queries whose ends a path joins (Connectivity) and whose detour is at least
+            \e minDetour; pairs across pieces of the free space, which no planner can solve, are drawn again
+            and counted in set.redrawnAcrossComponents, pairs too direct in set.tooDirect. The queries whose
+            ends the roadmap does not join in one component are counted in set.roadmapSplit: every planner
+            plans them too, HNTFields by its sampling fallback. */
+        void addRandomQueries(const std::shared_ptr<const Scene>& scene, FreeStateSampler& sampler,
+                              const SphereRoadmap& roadmap, std::size_t count, double minDetour,
+                              QuerySet& set)
+        {
+            const Connectivity connectivity(scene);
             auto component = [&](const Eigen::VectorXd& q)
             {
                 const auto node = roadmap.join(q);
@@ -32,15 +76,14 @@ namespace ompl_hnt::cli
             for (std::size_t added = 0; added < count;)
             {
                 Query q{sampler.sample(), sampler.sample()};
-                const int c = component(q.start);
-                if (c < 0 || c != component(q.goal))
+                if (!connectivity.joins(q))
                 {
                     if (++set.redrawnAcrossComponents > 100 * count)
                         throw ArgumentError("bench: in " + std::to_string(set.redrawnAcrossComponents) +
-                                            " random start-goal pairs the roadmap joined few ends in one "
-                                            "component; is the model's roadmap for this scene?");
+                                            " random start-goal pairs few had both ends in one piece of the "
+                                            "free space; give --request files");
                 }
-                else if (minDetour > 1 && queryDetour(scene, roadmap, q) < minDetour)
+                else if (minDetour > 1 && queryDetour(*scene, roadmap, q) < minDetour)
                 {
                     if (++set.tooDirect > 1000 * count)
                         throw ArgumentError(
@@ -50,6 +93,8 @@ namespace ompl_hnt::cli
                 }
                 else
                 {
+                    const int c = component(q.start);
+                    set.roadmapSplit += c < 0 || c != component(q.goal);
                     set.queries.push_back(std::move(q));
                     ++added;
                 }
@@ -82,7 +127,7 @@ namespace ompl_hnt::cli
     }  // namespace
 
     /** The queries: the --request files (with --queries the first of them), topped up (or, without
-        them, made up) with random ones inside one roadmap component to --queries. */
+        them, made up) with random ones whose ends a path joins to --queries. */
     QuerySet benchQueries(const BenchOptions& o, const std::shared_ptr<const Scene>& scene)
     {
         QuerySet set;
@@ -97,7 +142,7 @@ namespace ompl_hnt::cli
         if (set.queries.size() < wanted)
         {
             FreeStateSampler sampler(scene, o.seed, SpeedField(scene).dMin());
-            addRandomQueries(*scene, sampler, *loadModel(scene, o.sources.model, roadmapOf(o)).roadmap,
+            addRandomQueries(scene, sampler, *loadModel(scene, o.sources.model, roadmapOf(o)).roadmap,
                              wanted - set.queries.size(), o.minDetour, set);
         }
         if (set.queries.empty())

@@ -1,10 +1,13 @@
 #include "ompl_hnt/geometry/Components.h"
 
+#include <algorithm>
+
 #include "ompl_hnt/util/UnionFind.h"
 
 namespace ompl_hnt
 {
-    int countConnectedComponents(const std::vector<int>& counts, const std::vector<std::uint8_t>& free)
+    std::vector<int> labelConnectedComponents(const std::vector<int>& counts,
+                                              const std::vector<std::uint8_t>& free)
     {
         UnionFind sets(free.size());
         std::size_t stride = 1;
@@ -19,9 +22,22 @@ namespace ompl_hnt
             }
             stride *= static_cast<std::size_t>(count);
         }
+        std::vector<int> labels(free.size(), -1);
         int components = 0;
         for (std::size_t i = 0; i < free.size(); ++i)
-            components += free[i] && sets.find(i) == i;
-        return components;
+            if (free[i])
+            {
+                const std::size_t root = sets.find(i);
+                if (labels[root] < 0)
+                    labels[root] = components++;
+                labels[i] = labels[root];
+            }
+        return labels;
+    }
+
+    int countConnectedComponents(const std::vector<int>& counts, const std::vector<std::uint8_t>& free)
+    {
+        const std::vector<int> labels = labelConnectedComponents(counts, free);
+        return labels.empty() ? 0 : *std::max_element(labels.begin(), labels.end()) + 1;
     }
 }  // namespace ompl_hnt

@@ -327,6 +327,16 @@ add_test(NAME cli_bench_draws_queries_within_one_component COMMAND ${CLI} bench 
          --model ${CMAKE_CURRENT_BINARY_DIR}/split.hnt --queries 10 --planners FMM --json)
 set_tests_properties(cli_bench_draws_queries_within_one_component PROPERTIES FIXTURES_REQUIRED split_model
   PASS_REGULAR_EXPRESSION "\"success_rate\": 1\\.0.*\"redrawn_across_components\": [1-9]")
+# A roadmap of 4 nodes in 2 components of a connected building: bench draws its queries by the free space, so
+# some cross the roadmap's split; HNTFields solves them (its sampling fallback) and bench counts them.
+add_test(NAME cli_train_split_roadmap COMMAND ${CLI} train "gen:rooms2d?rows=2&cols=2&seed=1" --nodes 4 --pairs 2000
+         --epochs 1 --batch 500 --width 8 --blocks 1 --out ${CMAKE_CURRENT_BINARY_DIR}/split4.hnt)
+set_tests_properties(cli_train_split_roadmap PROPERTIES FIXTURES_SETUP split_roadmap
+                     PASS_REGULAR_EXPRESSION "with 2 components")
+add_test(NAME cli_bench_draws_queries_by_the_free_space COMMAND ${CLI} bench "gen:rooms2d?rows=2&cols=2&seed=1"
+         --model ${CMAKE_CURRENT_BINARY_DIR}/split4.hnt --queries 10 --planners HNTFields --json)
+set_tests_properties(cli_bench_draws_queries_by_the_free_space PROPERTIES FIXTURES_REQUIRED split_roadmap
+  PASS_REGULAR_EXPRESSION "\"success_rate\": 1\\.0.*\"redrawn_across_components\": 0,.*\"roadmap_split_queries\": [1-9]")
 # An output never overwrites an input: the scene, the model, or the roadmap beside it.
 configure_file(${DATA}/empty10.json ${CMAKE_CURRENT_BINARY_DIR}/victim.json COPYONLY)
 add_refusal_test(cli_png_would_overwrite_the_scene "would overwrite the input scene" ${CLI} fmm

@@ -4,12 +4,12 @@
 #include <ompl/geometric/SimpleSetup.h>
 
 #include "TestUtil.h"
-#include "train/SmallTraining.h"
 #include "ompl_hnt/ompl/HNTFields.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
 #include "ompl_hnt/ompl/SpaceInformationScene.h"
 #include "ompl_hnt/train/ModelFiles.h"
 #include "ompl_hnt/util/Random.h"
+#include "train/SmallTraining.h"
 
 using namespace ompl_hnt;
 namespace ob = ompl::base;
