@@ -349,23 +349,19 @@ namespace ompl_hnt
         if (queries.empty())
             return status;
 
-        const std::vector<InferenceResult> results = planBatch(queries, ptc);
-        // The cheapest path (in the objective, else length) that reached its goal, else the one that ends
-        // nearest its goal.
-        std::vector<double> score(results.size());
-        for (std::size_t i = 0; i < results.size(); ++i)
-            score[i] = results[i].reached ? pathCost(results[i].path)
-                                          : 1e300 + (results[i].path.back() - queries[i].goal).norm();
-        const auto best =
-            static_cast<std::size_t>(std::min_element(score.begin(), score.end()) - score.begin());
-        lastResult_ = results[best];
-        bool complete = false;
-        lastPath_ = validPrefix(lastResult_.path, &complete);
-        if (!complete)
-            OMPL_WARN("%s: the path failed re-validation; keeping its valid prefix", getName().c_str());
-        bool exact = lastResult_.reached && complete;
         const bool guidedOrField =
             options_.inference == Inference::Guided || options_.inference == Inference::Field;
+        bool exact = false;
+        if (fallback_ && guidedOrField && !roadmapJoinsAQuery(*roadmap_, queries))
+        {
+            // No route to follow: the sampling fallback gets all the time.
+            lastResult_ = {};
+            lastResult_.path = {queries.front().start};
+            bool complete = false;
+            lastPath_ = validPrefix(lastResult_.path, &complete);
+        }
+        else
+            exact = walk(queries, ptc);
         if (!exact && fallback_ && guidedOrField && !ptc)
         {
             if (auto path = sampleFallbackPath(si_, *pdef_, ptc))
@@ -384,6 +380,25 @@ namespace ompl_hnt
         if (solved == ob::PlannerStatus::EXACT_SOLUTION && anytime_ && objective && costsAddUp(*objective))
             lastPath_ = improveSolution(*this, lastPath_, ptc);
         return solved;
+    }
+
+    bool HNTFields::walk(const std::vector<Query>& queries, const ob::PlannerTerminationCondition& ptc)
+    {
+        const std::vector<InferenceResult> results = planBatch(queries, ptc);
+        // The cheapest path (in the objective, else length) that reached its goal, else the one that ends
+        // nearest its goal.
+        std::vector<double> score(results.size());
+        for (std::size_t i = 0; i < results.size(); ++i)
+            score[i] = results[i].reached ? pathCost(results[i].path)
+                                          : 1e300 + (results[i].path.back() - queries[i].goal).norm();
+        const auto best =
+            static_cast<std::size_t>(std::min_element(score.begin(), score.end()) - score.begin());
+        lastResult_ = results[best];
+        bool complete = false;
+        lastPath_ = validPrefix(lastResult_.path, &complete);
+        if (!complete)
+            OMPL_WARN("%s: the path failed re-validation; keeping its valid prefix", getName().c_str());
+        return lastResult_.reached && complete;
     }
 
     bool HNTFields::endsNearerTheGoal(const og::PathGeometric& path) const

@@ -43,6 +43,35 @@ TEST(HNTFields, ReportsItsMpcStepsInPlannerDataAndBenchmarkRuns)
 // the model was not trained for): the guided walk cannot pass, and HNTFields falls back to RRT-Connect on the
 // user's SpaceInformation, which finds the way through the other doors (issue 48); without the fallback, no
 // path.
+TEST(HNTFields, EndsThatTheRoadmapDoesNotJoinGoStraightToTheSamplingFallback)
+{
+    const Trained& t = Trained::get();
+    SphereRoadmapOptions tiny;
+    tiny.maxNodes = 4;  // the building's rooms in more than one component
+    const auto split = SphereRoadmap::build(t.speed, tiny);
+    ASSERT_GT(split->componentCount(), 1);
+    FreeStateSampler sampler(t.scene, 9, t.speed->dMin());
+    Query across{};
+    for (bool found = false; !found;)
+    {
+        across = {sampler.sample(), sampler.sample()};
+        const auto a = split->join(across.start), b = split->join(across.goal);
+        found = a && b && split->components()[*a] != split->components()[*b];
+    }
+    const auto si = makeSpaceInformation(t.scene);
+    og::SimpleSetup ss(si);
+    const auto p = std::make_shared<HNTFields>(si, t.field, split);
+    ss.setPlanner(p);
+    ss.setStartAndGoalStates(state(si, across.start[0], across.start[1]),
+                             state(si, across.goal[0], across.goal[1]));
+    ASSERT_EQ(ss.solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(ss.getSolutionPath().check());
+    ob::PlannerData data(si);
+    p->getPlannerData(data);
+    EXPECT_EQ(data.properties["sampled INTEGER"], "1");
+    EXPECT_EQ(data.properties["mpc steps INTEGER"], "0") << "it walked where the roadmap has no route";
+}
+
 TEST(HNTFields, WhereTheGuidedWalkFailsItFallsBackToSamplingAndSolves)
 {
     const Trained& t = Trained::get();

@@ -176,6 +176,9 @@ namespace ompl_hnt
                                             ompl::base::PlannerStatus* status);
         std::shared_ptr<ompl::geometric::PathGeometric> validPrefix(const std::vector<Eigen::VectorXd>& path,
                                                                     bool* complete) const;
+        /** Plans \e queries by the chosen inference, keeps the best result and its valid prefix (lastResult_,
+            lastPath_); whether that reaches a goal. */
+        bool walk(const std::vector<Query>& queries, const ompl::base::PlannerTerminationCondition& ptc);
         /** solve() without its timer. */
         ompl::base::PlannerStatus plan(const ompl::base::PlannerTerminationCondition& ptc);
         /** Whether the path's last state is nearer the goal (its distance) than its first. */
