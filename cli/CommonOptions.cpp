@@ -99,6 +99,37 @@ namespace ompl_hnt::cli
             ->capture_default_str();
     }
 
+    void addRoadmapGrowthOption(CLI::App& cmd, double& growSeconds)
+    {
+        cmd.add_option(
+               "--grow-seconds", growSeconds,
+               "Seconds the roadmap may spend growing past --nodes (doubling it, up to 16 x) while that "
+               "joins its components; 0: a fixed budget")
+            ->capture_default_str()
+            ->check(CLI::Range(0.0, 1e6));
+    }
+
+    std::string componentsNote(const SphereRoadmap& roadmap)
+    {
+        const int n = roadmap.componentCount();
+        if (n <= 1)
+            return "";
+        const auto& s = roadmap.stats();
+        const std::string components = std::to_string(n) + " roadmap components";
+        if (!roadmap.componentsMayJoin())
+            return components + ", believed truly separate: " +
+                   (s.freeSpacePieces >= 0 ? "as many as the free space's pieces"
+                                           : "the free space was covered without a connection between them");
+        const std::string pieces =
+            s.freeSpacePieces >= 0 ? "the free space is in " + std::to_string(s.freeSpacePieces) + " piece(s)"
+                                   : "above 3D the free space's pieces are not computed";
+        return components + " (" + std::to_string(roadmap.size()) + " nodes" +
+               (s.growthRounds ? " after growing" : "") + "), perhaps merely unjoined: " + pieces +
+               "; the field learns no travel times between them (HNTFields' sampling fallback plans across "
+               "them), and a larger --nodes" +
+               (s.freeSpacePieces >= 0 ? " or --grow-seconds" : "") + " may join them";
+    }
+
     Query loadRequest(const Scene& scene, const std::string& path)
     {
         const auto* robot = dynamic_cast<const UrdfRobot*>(&scene.robot());

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "ompl_hnt/roadmap/SphereRoadmap.h"
 #include "ompl_hnt/scene/Query.h"
 #include "ompl_hnt/scene/Scene.h"
 
@@ -41,6 +42,14 @@ namespace ompl_hnt::cli
     /** \brief Adds --motion-check exact|discrete[:RESOLUTION] (MotionCheck::parse; loadCliScene applies it),
         \e what saying which motions it checks. */
     void addMotionCheckOption(CLI::App& cmd, std::string& motionCheck, const std::string& what);
+
+    /** \brief Adds --grow-seconds: how long the roadmap may grow past its node budget while that joins its
+        components (SphereRoadmapOptions::growSeconds). */
+    void addRoadmapGrowthOption(CLI::App& cmd, double& growSeconds);
+
+    /** \brief What a roadmap's components say, for a warning: empty for one component; else whether they are
+        believed truly separate or may be merely unjoined (and which options would join them). */
+    std::string componentsNote(const SphereRoadmap& roadmap);
 
     /** \brief Start and goal of a MoveIt motion-plan request file, for the arm of \e scene; throws
         ArgumentError when the scene has no URDF robot. */

@@ -61,7 +61,9 @@ namespace ompl_hnt::cli
                                    {"sample_budget_reached", s.sampleBudgetReached},
                                    {"bridges", s.bridges},
                                    {"bridge_samples", s.bridgeSamples},
-                                   {"bridge_budget_reached", s.bridgeBudgetReached}};
+                                   {"bridge_budget_reached", s.bridgeBudgetReached},
+                                   {"growth_rounds", s.growthRounds},
+                                   {"components_may_join", roadmap->componentsMayJoin()}};
                 if (!o.out.empty())
                     out["out"] = o.out;
                 std::cout << jsonText(out) << "\n";
@@ -86,6 +88,10 @@ namespace ompl_hnt::cli
                             s.bridgeBudgetReached ? ", stopped at the budget of exact segment checks "
                                                     "(a fragmented scene)"
                                                   : "");
+            if (s.growthRounds)
+                std::printf("growth      %zu doubling(s) of the node budget\n", s.growthRounds);
+            if (const std::string note = componentsNote(*roadmap); !note.empty())
+                std::printf("            %s\n", note.c_str());
             if (!o.out.empty())
                 std::printf("saved       %s\n", o.out.c_str());
             if (!o.png.empty())
@@ -103,6 +109,7 @@ namespace ompl_hnt::cli
         cmd->add_option("--nodes", o->build.maxNodes, "Node budget")
             ->capture_default_str()
             ->check(CLI::Range(1, 10000000));
+        addRoadmapGrowthOption(*cmd, o->build.growSeconds);
         cmd->add_option("--rejections", o->build.rejectionRun,
                         "Stop after this many consecutive samples that are already covered")
             ->capture_default_str()

@@ -64,15 +64,9 @@ namespace ompl_hnt::cli
                         "ompl-hnt: warning: training %sdiverged after %zu steps; saved the last good "
                         "weights to %s\n",
                         r == &report ? "" : "the prior ", r->steps, o.out.c_str());
-            // Between the components of a roadmap the field learns no travel-time bounds: on Moving AI's
-            // 32room_000 the default 5,000 nodes left 33 and the times were 56 % off, 20,000 joined them.
-            if (trained.roadmap->stats().budgetReached && trained.roadmap->componentCount() > 1)
-                std::fprintf(
-                    stderr,
-                    "ompl-hnt: warning: the roadmap reached its node budget (--nodes %zu) with %d "
-                    "components; the field learns no travel times between them: if the free space is "
-                    "connected, a larger --nodes joins them\n",
-                    p.roadmap.maxNodes, trained.roadmap->componentCount());
+            // Between the components of a roadmap the field learns no travel-time bounds.
+            if (const std::string note = componentsNote(*trained.roadmap); !note.empty())
+                std::fprintf(stderr, "ompl-hnt: warning: %s\n", note.c_str());
             if (trained.roadmap->stats().sampleBudgetReached)
                 std::fprintf(
                     stderr,
@@ -130,6 +124,7 @@ namespace ompl_hnt::cli
         cmd->add_option("--nodes", o->pipeline.roadmap.maxNodes, "Roadmap node budget")
             ->capture_default_str()
             ->check(CLI::Range(1, 10000000));
+        addRoadmapGrowthOption(*cmd, o->pipeline.roadmap.growSeconds);
         cmd->add_option("--epochs", o->pipeline.trainer.epochs, "Passes over the pairs")
             ->capture_default_str()
             ->check(CLI::Range(1, 1000000));

@@ -35,9 +35,9 @@ namespace demo
         return argc > i && std::string(argv[i]) != "-" ? argv[i] : fallback;
     }
 
-    /** \brief HNTFields with a small field trained on \e scene (a roadmap of \e nodes nodes, 32 Fourier
-        frequencies, two blocks, ten epochs): seconds for a small scene, minutes for a mobile manipulator,
-       where `ompl-hnt train` spends many. */
+    /** \brief HNTFields with a small field trained on \e scene (a roadmap of \e nodes nodes, not grown, 32
+       Fourier frequencies, two blocks, ten epochs): seconds for a small scene, minutes for a mobile
+       manipulator, where `ompl-hnt train` spends many. */
     inline std::shared_ptr<ompl_hnt::HNTFields> smallTrainedPlanner(
         const ompl::base::SpaceInformationPtr& si, const std::shared_ptr<const ompl_hnt::Scene>& scene,
         std::size_t nodes, std::size_t pairs)
@@ -45,6 +45,7 @@ namespace demo
         using namespace ompl_hnt;
         PipelineOptions o;
         o.roadmap.maxNodes = nodes;
+        o.roadmap.growSeconds = 0;  // a demo's small field: its node budget as given, not grown
         o.pairs.pairs = pairs;
         o.architecture.frequencies = 32;
         o.architecture.blocks = 2;

@@ -15,6 +15,7 @@
 
 #include "SphereRoadmapGraph.h"
 #include "ompl_hnt/Error.h"
+#include "ompl_hnt/scene/FreeSpaceComponents.h"
 #include "ompl_hnt/scene/FreeStateSampler.h"
 #include "ompl_hnt/util/Progress.h"
 #include "ompl_hnt/util/UnionFind.h"
@@ -64,6 +65,50 @@ namespace ompl_hnt
     std::shared_ptr<const SphereRoadmap> SphereRoadmap::build(std::shared_ptr<const SpeedField> field,
                                                               const SphereRoadmapOptions& options,
                                                               Progress* progress)
+    {
+        if (!(options.growSeconds >= 0) || !std::isfinite(options.growSeconds))
+            throw ArgumentError("roadmap: the growth time must be finite and >= 0 seconds");
+        const auto start = std::chrono::steady_clock::now();
+        auto elapsed = [&]
+        { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+        std::shared_ptr<SphereRoadmap> roadmap = buildOnce(field, options, progress);
+        auto stoppedByABudget = [](const BuildStats& s) { return s.budgetReached || s.bridgeBudgetReached; };
+        int pieces = -1;
+        if (roadmap->componentCount() > 1 && stoppedByABudget(roadmap->stats_) &&
+            field->scene().dimension() <= 3)
+            pieces = FreeSpaceComponents(field->scene()).count();
+        SphereRoadmapOptions grown = options;
+        std::size_t rounds = 0;
+        bool stillJoining = pieces >= 0 && roadmap->componentCount() > pieces;
+        while (stillJoining && grown.maxNodes < SphereRoadmapOptions::kGrowthLimit * options.maxNodes &&
+               elapsed() < options.growSeconds)
+        {
+            grown.maxNodes *= 2;
+            std::shared_ptr<SphereRoadmap> next = buildOnce(field, grown, nullptr);
+            ++rounds;
+            const bool joined = next->componentCount() < roadmap->componentCount();
+            roadmap = std::move(next);
+            stillJoining = joined && roadmap->componentCount() > pieces && stoppedByABudget(roadmap->stats_);
+        }
+        roadmap->stats_.growthRounds = rounds;
+        roadmap->stats_.growthBudgetReached = stillJoining;
+        roadmap->stats_.freeSpacePieces = pieces;
+        roadmap->stats_.seconds = elapsed();
+        return roadmap;
+    }
+
+    bool SphereRoadmap::componentsMayJoin() const
+    {
+        if (componentCount_ <= 1)
+            return false;
+        if (stats_.freeSpacePieces >= 0)
+            return componentCount_ > stats_.freeSpacePieces;
+        return stats_.budgetReached || stats_.bridgeBudgetReached;
+    }
+
+    std::shared_ptr<SphereRoadmap> SphereRoadmap::buildOnce(std::shared_ptr<const SpeedField> field,
+                                                            const SphereRoadmapOptions& options,
+                                                            Progress* progress)
     {
         if (!field)
             throw ArgumentError("roadmap: no speed field");

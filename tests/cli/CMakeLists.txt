@@ -86,11 +86,20 @@ add_exit_test(cli_roadmap_zero_nodes 2 ${CLI} roadmap ${DATA}/empty10.json --nod
 add_exit_test(cli_roadmap_no_free_space 2 ${CLI} roadmap ${DATA}/solid.json)
 add_exit_test(cli_roadmap_bad_bridge_detour 2 ${CLI} roadmap ${DATA}/empty10.json --bridge-detour 0.5)
 set(TRAIN_ARGS "gen:rooms2d?rows=2&cols=2&seed=1" --pairs 2000 --nodes 2000 --epochs 2 --batch 500 --width 8 --blocks 1)
-# A roadmap split at its budget is said (the field learns nothing between its components).
+# A roadmap split at its budget is said (the field learns nothing between its components); growing past the
+# budget joins it; components no connection joins are said to be separate.
 add_test(NAME cli_train_warns_of_a_split_roadmap COMMAND ${CLI} train "gen:rooms2d?rows=3&cols=3&seed=1" --nodes 20
-  --pairs 200 --epochs 1 --batch 100 --width 8 --blocks 1 --out ${CMAKE_CURRENT_BINARY_DIR}/few_nodes.hnt --json)
+  --grow-seconds 0 --pairs 200 --epochs 1 --batch 100 --width 8 --blocks 1 --out ${CMAKE_CURRENT_BINARY_DIR}/few_nodes.hnt
+  --json)
 set_tests_properties(cli_train_warns_of_a_split_roadmap PROPERTIES
-  PASS_REGULAR_EXPRESSION "reached its node budget \\(--nodes 20\\) with [2-9] components.*\"roadmap_components\": [2-9]")
+  PASS_REGULAR_EXPRESSION "[2-9] roadmap components .*perhaps merely unjoined.*\"roadmap_components\": [2-9]")
+add_test(NAME cli_roadmap_grows_until_its_components_join COMMAND ${CLI} roadmap "gen:rooms2d?rows=3&cols=3&seed=1"
+  --nodes 20 --json)
+set_tests_properties(cli_roadmap_grows_until_its_components_join PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"components\": 1,.*\"growth_rounds\": [1-9]")
+add_test(NAME cli_roadmap_says_components_are_separate COMMAND ${CLI} roadmap ${DATA}/split.map)
+set_tests_properties(cli_roadmap_says_components_are_separate PROPERTIES
+  PASS_REGULAR_EXPRESSION "2 roadmap components, believed truly separate")
 add_test(NAME cli_train_json COMMAND ${CLI} train ${TRAIN_ARGS} --out ${CMAKE_CURRENT_BINARY_DIR}/small.hnt --json)
 set_tests_properties(cli_train_json PROPERTIES FIXTURES_SETUP small_model
   PASS_REGULAR_EXPRESSION "\"epochs\": 2,.*\"final_loss\".*\"mode\": \"full\".*\"pairs\": 2000.*\"step_ms\".*\"train_time_s\"")
@@ -329,10 +338,10 @@ set_tests_properties(cli_bench_draws_queries_within_one_component PROPERTIES FIX
   PASS_REGULAR_EXPRESSION "\"success_rate\": 1\\.0.*\"redrawn_across_components\": [1-9]")
 # A roadmap of 4 nodes in 2 components of a connected building: bench draws its queries by the free space, so
 # some cross the roadmap's split; HNTFields solves them (its sampling fallback) and bench counts them.
-add_test(NAME cli_train_split_roadmap COMMAND ${CLI} train "gen:rooms2d?rows=2&cols=2&seed=1" --nodes 4 --pairs 2000
+add_test(NAME cli_train_split_roadmap COMMAND ${CLI} train "gen:rooms2d?rows=2&cols=2&seed=1" --nodes 4 --grow-seconds 0 --pairs 2000
          --epochs 1 --batch 500 --width 8 --blocks 1 --out ${CMAKE_CURRENT_BINARY_DIR}/split4.hnt)
 set_tests_properties(cli_train_split_roadmap PROPERTIES FIXTURES_SETUP split_roadmap
-                     PASS_REGULAR_EXPRESSION "with 2 components")
+                     PASS_REGULAR_EXPRESSION "2 roadmap components .*perhaps merely unjoined")
 add_test(NAME cli_bench_draws_queries_by_the_free_space COMMAND ${CLI} bench "gen:rooms2d?rows=2&cols=2&seed=1"
          --model ${CMAKE_CURRENT_BINARY_DIR}/split4.hnt --queries 10 --planners HNTFields --json)
 set_tests_properties(cli_bench_draws_queries_by_the_free_space PROPERTIES FIXTURES_REQUIRED split_roadmap

@@ -48,6 +48,7 @@ TEST(HNTFields, EndsThatTheRoadmapDoesNotJoinGoStraightToTheSamplingFallback)
     const Trained& t = Trained::get();
     SphereRoadmapOptions tiny;
     tiny.maxNodes = 4;  // the building's rooms in more than one component
+    tiny.growSeconds = 0;
     const auto split = SphereRoadmap::build(t.speed, tiny);
     ASSERT_GT(split->componentCount(), 1);
     FreeStateSampler sampler(t.scene, 9, t.speed->dMin());

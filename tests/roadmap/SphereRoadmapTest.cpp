@@ -230,6 +230,27 @@ TEST(SphereRoadmap, BridgesAPassageTooNarrowForTheMinimumRadius)
         EXPECT_LE(rm->radii()[i], slit->clearance(rm->centers().col(i)) + 1e-12);
 }
 
+TEST(SphereRoadmap, ABudgetThatSplitsAConnectedSceneGrowsUntilItsComponentsJoin)
+{
+    const auto field = std::make_shared<SpeedField>(loadScene("gen:rooms2d?rows=3&cols=3&seed=1"));
+    SphereRoadmapOptions fixed;
+    fixed.maxNodes = 20;
+    fixed.growSeconds = 0;
+    const auto split = SphereRoadmap::build(field, fixed);
+    ASSERT_GT(split->componentCount(), 1);
+    EXPECT_EQ(split->stats().freeSpacePieces, 1);
+    EXPECT_TRUE(split->componentsMayJoin());
+    EXPECT_EQ(split->stats().growthRounds, 0u);
+
+    SphereRoadmapOptions growing = fixed;
+    growing.growSeconds = 60;
+    const auto joined = SphereRoadmap::build(field, growing);
+    EXPECT_EQ(joined->componentCount(), 1);
+    EXPECT_GE(joined->stats().growthRounds, 1u);
+    EXPECT_LE(joined->size(), SphereRoadmapOptions::kGrowthLimit * fixed.maxNodes + joined->stats().bridges);
+    EXPECT_FALSE(joined->componentsMayJoin());
+}
+
 TEST(SphereRoadmap, BridgesEveryOneCellDoorOfAMovingAIRoomsMap)
 {
     // 64 rooms of 63 x 63 cells, walls one cell thick on every 64th row and column with one-cell doors

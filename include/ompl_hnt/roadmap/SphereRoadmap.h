@@ -29,6 +29,14 @@ namespace ompl_hnt
         double bridgeSampleFactor = 8.0;
         /// A narrow draw that shortcuts a graph route this many times longer is kept (>= 1).
         double bridgeDetour = 2.0;
+        /// When a roadmap of 2 or 3 dimensions ends with more components than its free space has pieces
+        /// (FreeSpaceComponents) because a budget stopped it (maxNodes, or the bridge phase's segment
+        /// checks), it is built again with twice the node budget while that joins components, up to
+        /// kGrowthLimit x maxNodes and until this many seconds have gone into it (0: never grows). Above
+        /// three dimensions the pieces are unknown and it does not grow: HNTFields' sampling fallback plans
+        /// across them.
+        double growSeconds = 60.0;
+        static constexpr std::size_t kGrowthLimit = 16;
         std::uint64_t seed = 1;
     };
 
@@ -64,6 +72,15 @@ namespace ompl_hnt
             /// The bridge phase stopped at its budget of exact segment checks (as many as the main phase's
             /// draws) before its draws ran out: a fragmented scene (not saved in the file)
             bool bridgeBudgetReached = false;
+            /// Builds with a doubled node budget after the first (SphereRoadmapOptions::growSeconds; not
+            /// saved)
+            std::size_t growthRounds = 0;
+            /// Several components were left while doublings still joined some: the growth limit or its time
+            /// stopped it, and they may be merely unjoined, not separate (not saved in the file)
+            bool growthBudgetReached = false;
+            /// The free space's pieces (FreeSpaceComponents) where the build needed them: a roadmap of 2 or 3
+            /// dimensions stopped by a budget in several components; else -1 (not saved in the file)
+            int freeSpacePieces = -1;
             double seconds = 0;
         };
 
@@ -94,6 +111,11 @@ namespace ompl_hnt
         /** \brief Component id of every node (0 .. componentCount()-1). */
         const std::vector<int>& components() const { return components_; }
         int componentCount() const { return componentCount_; }
+        /** \brief Whether the components may be merely unjoined: more of them than the free space has pieces,
+            or, where its pieces are unknown, a budget stopped the build. False for one component and where
+            they are believed truly separate (as many as the free space's pieces, or the free space covered
+            without a connection). */
+        bool componentsMayJoin() const;
         const BuildStats& stats() const { return stats_; }
         const SphereIndex& index() const { return index_; }
 
@@ -146,6 +168,10 @@ namespace ompl_hnt
       private:
         SphereRoadmap(std::shared_ptr<const SpeedField> field, Eigen::MatrixXd centers,
                       Eigen::VectorXd radii);
+        /** One build at options.maxNodes (build() grows it). */
+        static std::shared_ptr<SphereRoadmap> buildOnce(std::shared_ptr<const SpeedField> field,
+                                                        const SphereRoadmapOptions& options,
+                                                        Progress* progress);
         void connect(std::size_t neighbours);
         void bridge(FreeStateSampler& draws, const SphereRoadmapOptions& options, double minRadius,
                     BuildStats& stats);
