@@ -121,8 +121,9 @@ namespace ompl_hnt::cli
                    (s.freeSpacePieces >= 0 ? "as many as the free space's pieces"
                                            : "the free space was covered without a connection between them");
         const std::string pieces =
-            s.freeSpacePieces >= 0 ? "the free space is in " + std::to_string(s.freeSpacePieces) + " piece(s)"
-                                   : "above 3D the free space's pieces are not computed";
+            s.freeSpacePieces >= 0
+                ? "the free space is in " + std::to_string(s.freeSpacePieces) + " piece(s)"
+                : "its free space's pieces were not computed (an arm, or --grow-seconds 0)";
         return components + " (" + std::to_string(roadmap.size()) + " nodes" +
                (s.growthRounds ? " after growing" : "") + "), perhaps merely unjoined: " + pieces +
                "; the field learns no travel times between them (HNTFields' sampling fallback plans across "

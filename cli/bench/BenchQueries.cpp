@@ -4,6 +4,8 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
+#include <optional>
+
 #include "QueryDetour.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/field/SpeedField.h"
@@ -26,23 +28,26 @@ namespace ompl_hnt::cli
             return load;
         }
 
-        /** Whether a path joins q's ends, by the free space's own pieces where they are computed (maps, 2D
-            and 3D scenes) and else by a sampling search: OMPL's RRT-Connect on the scene for up to 1 s. */
+        /** Whether a path joins q's ends, by the free space's own pieces where they cost little (a point
+            robot's scene: FreeSpaceComponents::cheapFor) and else by a sampling search: OMPL's RRT-Connect on
+            the scene for up to 1 s. */
         class Connectivity
         {
           public:
-            explicit Connectivity(const std::shared_ptr<const Scene>& scene) : pieces_(*scene)
+            explicit Connectivity(const std::shared_ptr<const Scene>& scene)
             {
-                if (!pieces_.available())
+                if (FreeSpaceComponents::cheapFor(*scene))
+                    pieces_.emplace(*scene);
+                else
                     si_ = makeSpaceInformation(scene);
             }
 
             bool joins(const Query& q) const
             {
-                if (pieces_.available())
+                if (pieces_)
                 {
-                    const int c = pieces_.componentOf(q.start);
-                    return c >= 0 && c == pieces_.componentOf(q.goal);
+                    const int c = pieces_->componentOf(q.start);
+                    return c >= 0 && c == pieces_->componentOf(q.goal);
                 }
                 og::SimpleSetup ss(si_);
                 ss.setPlanner(std::make_shared<og::RRTConnect>(si_));
@@ -54,7 +59,7 @@ namespace ompl_hnt::cli
             }
 
           private:
-            FreeSpaceComponents pieces_;
+            std::optional<FreeSpaceComponents> pieces_;
             ob::SpaceInformationPtr si_;
         };
 

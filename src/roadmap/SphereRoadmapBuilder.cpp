@@ -74,8 +74,8 @@ namespace ompl_hnt
         std::shared_ptr<SphereRoadmap> roadmap = buildOnce(field, options, progress);
         auto stoppedByABudget = [](const BuildStats& s) { return s.budgetReached || s.bridgeBudgetReached; };
         int pieces = -1;
-        if (roadmap->componentCount() > 1 && stoppedByABudget(roadmap->stats_) &&
-            field->scene().dimension() <= 3)
+        if (roadmap->componentCount() > 1 && stoppedByABudget(roadmap->stats_) && options.growSeconds > 0 &&
+            FreeSpaceComponents::cheapFor(field->scene()))
             pieces = FreeSpaceComponents(field->scene()).count();
         SphereRoadmapOptions grown = options;
         std::size_t rounds = 0;

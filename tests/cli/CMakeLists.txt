@@ -343,7 +343,7 @@ add_test(NAME cli_train_split_roadmap COMMAND ${CLI} train "gen:rooms2d?rows=2&c
 set_tests_properties(cli_train_split_roadmap PROPERTIES FIXTURES_SETUP split_roadmap
                      PASS_REGULAR_EXPRESSION "2 roadmap components .*perhaps merely unjoined")
 add_test(NAME cli_bench_draws_queries_by_the_free_space COMMAND ${CLI} bench "gen:rooms2d?rows=2&cols=2&seed=1"
-         --model ${CMAKE_CURRENT_BINARY_DIR}/split4.hnt --queries 10 --planners HNTFields --json)
+         --model ${CMAKE_CURRENT_BINARY_DIR}/split4.hnt --queries 10 --planners HNTFields --batched none --json)
 set_tests_properties(cli_bench_draws_queries_by_the_free_space PROPERTIES FIXTURES_REQUIRED split_roadmap
   PASS_REGULAR_EXPRESSION "\"success_rate\": 1\\.0.*\"redrawn_across_components\": 0,.*\"roadmap_split_queries\": [1-9]")
 # An output never overwrites an input: the scene, the model, or the roadmap beside it.

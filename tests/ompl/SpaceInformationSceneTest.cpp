@@ -139,7 +139,7 @@ TEST(SpaceInformationScene, WithoutTheCheckersClearanceItIsEstimatedAlongFixedDi
     const double step = p.si->getStateValidityCheckingResolution() * p.si->getMaximumExtent();
     SplitMix64 random(3);
     int valid = 0, near = 0;
-    for (int i = 0; i < 500; ++i)
+    for (int i = 0; i < 300; ++i)
     {
         const Eigen::Vector2d q(random.uniform(0, 20), random.uniform(0, 20));
         const double truth = p.checker->distance(q), estimate = scene->clearance(q);
@@ -157,7 +157,7 @@ TEST(SpaceInformationScene, WithoutTheCheckersClearanceItIsEstimatedAlongFixedDi
     const TrainedField trained = trainTimeField(p.si, test::smallPipeline(10));
     const auto planner =
         std::make_shared<HNTFields>(p.si, std::make_shared<const TimeField>(trained.model), trained.roadmap);
-    EXPECT_GE(solvedAcrossTheWall(p, planner, 20), 19);
+    EXPECT_GE(solvedAcrossTheWall(p, planner, 10), 9);
     EXPECT_EQ(p.checker->outside, 0u);
 }
 

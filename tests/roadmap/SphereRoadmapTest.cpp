@@ -238,7 +238,7 @@ TEST(SphereRoadmap, ABudgetThatSplitsAConnectedSceneGrowsUntilItsComponentsJoin)
     fixed.growSeconds = 0;
     const auto split = SphereRoadmap::build(field, fixed);
     ASSERT_GT(split->componentCount(), 1);
-    EXPECT_EQ(split->stats().freeSpacePieces, 1);
+    EXPECT_EQ(split->stats().freeSpacePieces, -1);  // not needed: it may not grow
     EXPECT_TRUE(split->componentsMayJoin());
     EXPECT_EQ(split->stats().growthRounds, 0u);
 
@@ -246,6 +246,7 @@ TEST(SphereRoadmap, ABudgetThatSplitsAConnectedSceneGrowsUntilItsComponentsJoin)
     growing.growSeconds = 60;
     const auto joined = SphereRoadmap::build(field, growing);
     EXPECT_EQ(joined->componentCount(), 1);
+    EXPECT_EQ(joined->stats().freeSpacePieces, 1);
     EXPECT_GE(joined->stats().growthRounds, 1u);
     EXPECT_LE(joined->size(), SphereRoadmapOptions::kGrowthLimit * fixed.maxNodes + joined->stats().bridges);
     EXPECT_FALSE(joined->componentsMayJoin());

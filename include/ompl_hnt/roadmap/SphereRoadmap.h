@@ -29,12 +29,11 @@ namespace ompl_hnt
         double bridgeSampleFactor = 8.0;
         /// A narrow draw that shortcuts a graph route this many times longer is kept (>= 1).
         double bridgeDetour = 2.0;
-        /// When a roadmap of 2 or 3 dimensions ends with more components than its free space has pieces
-        /// (FreeSpaceComponents) because a budget stopped it (maxNodes, or the bridge phase's segment
-        /// checks), it is built again with twice the node budget while that joins components, up to
-        /// kGrowthLimit x maxNodes and until this many seconds have gone into it (0: never grows). Above
-        /// three dimensions the pieces are unknown and it does not grow: HNTFields' sampling fallback plans
-        /// across them.
+        /// When a point robot's roadmap (2D or 3D: FreeSpaceComponents::cheapFor) ends with more components
+        /// than its free space has pieces because a budget stopped it (maxNodes, or the bridge phase's
+        /// segment checks), it is built again with twice the node budget while that joins components, up to
+        /// kGrowthLimit x maxNodes and until this many seconds have gone into it (0: never grows, the pieces
+        /// not computed). An arm's roadmap does not grow: HNTFields' sampling fallback plans across it.
         double growSeconds = 60.0;
         static constexpr std::size_t kGrowthLimit = 16;
         std::uint64_t seed = 1;
@@ -78,8 +77,8 @@ namespace ompl_hnt
             /// Several components were left while doublings still joined some: the growth limit or its time
             /// stopped it, and they may be merely unjoined, not separate (not saved in the file)
             bool growthBudgetReached = false;
-            /// The free space's pieces (FreeSpaceComponents) where the build needed them: a roadmap of 2 or 3
-            /// dimensions stopped by a budget in several components; else -1 (not saved in the file)
+            /// The free space's pieces (FreeSpaceComponents) where the build needed them to grow: a point
+            /// robot's roadmap stopped by a budget in several components; else -1 (not saved in the file)
             int freeSpacePieces = -1;
             double seconds = 0;
         };

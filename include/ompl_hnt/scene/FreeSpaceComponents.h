@@ -20,6 +20,10 @@ namespace ompl_hnt
       public:
         explicit FreeSpaceComponents(const Scene& scene, int resolution = 0);
 
+        /** \brief Whether the pieces of \e scene cost little: a point robot's scene of 2 or 3 dimensions
+            (milliseconds); an arm's grid takes a collision check per node (96^3 of them for three joints). */
+        static bool cheapFor(const Scene& scene);
+
         bool available() const { return !labels_.empty(); }
         /** \brief How many pieces (0 when not available). */
         int count() const { return count_; }
