@@ -208,7 +208,8 @@ set_tests_properties(cli_bench_unknown_model_label PROPERTIES FIXTURES_REQUIRED 
 set(ROBOTS ${PROJECT_SOURCE_DIR}/data/robots)
 set(ARM ${ROBOTS}/planar3_scene.yaml --robot ${ROBOTS}/planar3.urdf)
 set(ARM_MODEL ${CMAKE_CURRENT_BINARY_DIR}/arm.hnt)
-add_test(NAME cli_arm_info COMMAND ${CLI} info ${ARM} --json)
+# A 32^3 grid of the joint space: the default 96^3 costs 900,000 collision checks (30 s under AddressSanitizer).
+add_test(NAME cli_arm_info COMMAND ${CLI} info ${ARM} --resolution 32 --json)
 set_tests_properties(cli_arm_info PROPERTIES PASS_REGULAR_EXPRESSION "\"dimension\": 3.*\"robot\": \"URDF robot 'planar3'")
 add_test(NAME cli_arm_train COMMAND ${CLI} train ${ARM} --nodes 300 --pairs 4000 --epochs 5 --width 32 --blocks 2
                                     --out ${ARM_MODEL} --json)
