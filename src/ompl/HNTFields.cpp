@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
@@ -75,14 +74,6 @@ namespace ompl_hnt
         if (to_)
             si_->freeState(to_);
         freeRoadmapStates();
-    }
-
-    void HNTFields::freeRoadmapStates() const
-    {
-        for (ob::State* s : roadmapStates_)
-            si_->freeState(s);
-        roadmapStates_.clear();
-        statesOfRoadmap_ = nullptr;
     }
 
     void HNTFields::declareParams()
@@ -408,44 +399,6 @@ namespace ompl_hnt
         goal.isSatisfied(path.getState(0), &start);
         goal.isSatisfied(path.getState(path.getStateCount() - 1), &end);
         return end < start;
-    }
-
-    void HNTFields::getPlannerData(ob::PlannerData& data) const
-    {
-        ob::Planner::getPlannerData(data);
-        data.properties["mpc steps INTEGER"] = std::to_string(lastResult_.steps);
-        data.properties["fallbacks INTEGER"] = std::to_string(lastResult_.fallbacks);
-        data.properties["rescues INTEGER"] = std::to_string(lastResult_.rescues);
-        data.properties["sampled INTEGER"] = std::to_string(sampled_ ? 1 : 0);
-        data.properties["rejected rollouts INTEGER"] = std::to_string(lastResult_.rejected);
-        char seconds[32];
-        std::snprintf(seconds, sizeof seconds, "%.9g", lastSolveSeconds_);
-        data.properties["own time REAL"] = seconds;
-        if (lastPath_)
-            addPathToPlannerData(*lastPath_, data);
-        addRoadmapToPlannerData(data);
-    }
-
-    void HNTFields::addRoadmapToPlannerData(ob::PlannerData& data) const
-    {
-        if (!roadmap_)
-            return;
-        if (statesOfRoadmap_ != roadmap_.get())  // the node states live until the roadmap changes
-        {
-            freeRoadmapStates();
-            for (std::size_t i = 0; i < roadmap_->size(); ++i)
-            {
-                roadmapStates_.push_back(si_->allocState());
-                vectorToState(*si_->getStateSpace(), roadmap_->centers().col(static_cast<Eigen::Index>(i)),
-                              roadmapStates_.back());
-            }
-            statesOfRoadmap_ = roadmap_.get();
-        }
-        std::vector<unsigned> index(roadmapStates_.size());
-        for (std::size_t i = 0; i < index.size(); ++i)
-            index[i] = data.addVertex(ob::PlannerDataVertex(roadmapStates_[i], kRoadmapVertexTag));
-        for (const SphereRoadmap::Edge& e : roadmap_->edges())
-            data.addEdge(index[e.a], index[e.b], ob::PlannerDataEdge(), ob::Cost(e.time));
     }
 
     ob::PlannerAllocator hntFieldsAllocator(const std::string& modelPath, const std::string& roadmapPath)
