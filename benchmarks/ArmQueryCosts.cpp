@@ -1,8 +1,10 @@
 // What one arm query costs HNTFields itself: its solve() on one MoveIt request, repeated, without OMPL's
-// Benchmark around it (whose per-run threads add about a millisecond), timed by the planner's own clock; the
-// program to run under `perf record` for where a query's time goes.
-// Usage: ompl_hnt_arm_query_costs URDF SRDF SCENE.yaml REQUEST.yaml MODEL.hnt [--motion-check CHECK (exact)]
+// Benchmark around it (whose per-run threads add about a millisecond), timed by the planner's own clock, with
+// how often the sampling fallback ran and the mean MPC steps (of the first 100); the program to run under
+// `perf record` for where a query's time goes. Usage: ompl_hnt_arm_query_costs URDF SRDF SCENE.yaml
+// REQUEST.yaml MODEL.hnt [--motion-check CHECK (exact)]
 //        [--solves N (300)] [--set PARAM=VALUE]...   (prints the solve times' deciles and the path, as JSON)
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
@@ -23,6 +25,8 @@ using namespace ompl_hnt;
 
 namespace
 {
+    /// The first solves, whose sampling fallbacks and MPC steps are counted.
+    constexpr int kCountedSolves = 100;
     struct Options
     {
         std::string urdf, srdf, scene, request, model, check = "exact";
@@ -88,7 +92,8 @@ int main(int argc, char** argv)
         planner->setup();
         planner->rethrowSetupError();
         std::vector<double> times;
-        int exact = 0;
+        int exact = 0, sampled = 0;
+        long steps = 0;
         for (int i = 0; i < o.solves; ++i)
         {
             planner->clear();
@@ -97,9 +102,21 @@ int main(int argc, char** argv)
             exact += planner->solve(ompl::base::timedPlannerTerminationCondition(10.0)) ==
                      ompl::base::PlannerStatus::EXACT_SOLUTION;
             times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+            if (i >= kCountedSolves)
+                continue;  // the planner data exports the roadmap: costly beside a solve under perf
+            ompl::base::PlannerData data(si);
+            planner->getPlannerData(data);
+            sampled += data.properties["sampled INTEGER"] == "1";
+            steps += std::stol(data.properties["mpc steps INTEGER"]);
         }
         std::sort(times.begin(), times.end());
-        nlohmann::json out{{"solves", o.solves}, {"exact_solutions", exact}, {"motion_check", o.check}};
+        nlohmann::json out{
+            {"solves", o.solves},
+            {"exact_solutions", exact},
+            {"counted_solves", std::min(o.solves, kCountedSolves)},
+            {"sampling_fallbacks", sampled},
+            {"mpc_steps_mean", static_cast<double>(steps) / std::min(o.solves, kCountedSolves)},
+            {"motion_check", o.check}};
         for (int k = 0; k <= 10; ++k)
             out["solve_s_deciles"].push_back(times[std::min(times.size() - 1, times.size() * k / 10)]);
         if (pdef->hasSolution())

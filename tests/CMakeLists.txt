@@ -48,6 +48,7 @@ add_executable(ompl_hnt_tests
   ompl/ClearanceMotionValidatorTest.cpp
   ompl/PlannerConformanceTest.cpp
   ompl/HNTFieldsTest.cpp
+  ompl/MotionMemoTest.cpp
   ompl/HNTFieldsSetupTest.cpp
   ompl/OmplStyleHarnessTest.cpp
   ompl/SpaceInformationSceneTest.cpp

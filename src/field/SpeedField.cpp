@@ -77,7 +77,11 @@ namespace ompl_hnt
         if (checkFree && scene_->blockedInside(a, b))
             return kInf;
         if (checkFree && scene_->motionCheck().isDiscrete())
-            return scene_->isSegmentValid(a, b) ? integrate(a, b, false, limit) : kInf;
+        {
+            // The time first: a segment slower than the limit needs no check.
+            const double time = integrate(a, b, false, limit);
+            return time < kInf && scene_->isSegmentValid(a, b) ? time : kInf;
+        }
         // A robot that answers one configuration at a time traces the segment once, certifying and
         // integrating together; one with a batched core integrates in batches, then certifies in batches.
         if (scene_->robot().batchWidth(scene_->world()) == 1)

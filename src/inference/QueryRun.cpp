@@ -70,9 +70,12 @@ namespace ompl_hnt
         }
         catch (const ArgumentError& e)
         {
-            // Without a route the pure field is all there is.
-            result_.note = std::string("no roadmap route, planned with mpc: ") + e.what();
+            // Without a route the pure field is all there is, unless the caller has a search of its own.
+            result_.note = std::string(o_.mpcWithoutRoute ? "no roadmap route, planned with mpc: "
+                                                          : "no roadmap route: ") +
+                           e.what();
             mode_ = Inference::Mpc;
+            done_ = !o_.mpcWithoutRoute;
         }
     }
 
@@ -120,9 +123,16 @@ namespace ompl_hnt
     void QueryRun::requestGuided(RolloutBatch& batch)
     {
         Front& f = fronts_.front();
-        // The anchor (last subgoal in sight) moves forward as far as the view reaches.
-        while (anchor_ + 1 < waypoints_.size() && context_.valid(f.x, waypoints_[anchor_ + 1]))
-            ++anchor_;
+        // The anchor (the furthest subgoal in sight) moves forward. A check that passes costs the motion's
+        // whole length, one that fails rarely more than a batch: once the next subgoal is in sight, the view
+        // is tried from the route's far end back.
+        if (anchor_ + 1 < waypoints_.size() && context_.valid(f.x, waypoints_[anchor_ + 1]))
+        {
+            std::size_t far = waypoints_.size() - 1;
+            while (far > anchor_ + 1 && !context_.valid(f.x, waypoints_[far]))
+                --far;
+            anchor_ = far;
+        }
         if (anchor_ + 1 == waypoints_.size())
         {
             if (!f.x.isApprox(goal_, 0.0))

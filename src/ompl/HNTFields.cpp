@@ -10,6 +10,7 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 
 #include "AnytimeImprovement.h"
+#include "MotionMemo.h"
 #include "SamplingFallback.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/model/ModelLoader.h"
@@ -52,7 +53,8 @@ namespace ompl_hnt
         }
     }  // namespace
 
-    HNTFields::HNTFields(const ob::SpaceInformationPtr& si) : ob::Planner(si, "HNTFields")
+    HNTFields::HNTFields(const ob::SpaceInformationPtr& si)
+        : ob::Planner(si, "HNTFields"), motions_(std::make_unique<MotionMemo>())
     {
         declareParams();
     }
@@ -147,43 +149,60 @@ namespace ompl_hnt
 
     bool HNTFields::motionValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const
     {
+        if (const std::optional<bool> known = motions_->find(a, b))
+            return *known;
         const ob::StateSpace& space = *si_->getStateSpace();
         vectorToState(space, a, from_);
         vectorToState(space, b, to_);
         // The user's checker never sees a state outside the bounds (a grid checker would read past its
         // grid): a rollout or a gradient step that leaves them is refused here. Motions between states inside
         // the box of the bounds stay inside it.
-        return space.satisfiesBounds(from_) && space.satisfiesBounds(to_) && si_->checkMotion(from_, to_);
+        const bool valid =
+            space.satisfiesBounds(from_) && space.satisfiesBounds(to_) && si_->checkMotion(from_, to_);
+        motions_->add(a, b, valid);
+        return valid;
     }
 
     std::vector<InferenceResult> HNTFields::planBatch(const std::vector<Query>& queries,
                                                       const ob::PlannerTerminationCondition& ptc) const
     {
+        return planQueries(queries, ptc, true);
+    }
+
+    std::vector<InferenceResult> HNTFields::planQueries(const std::vector<Query>& queries,
+                                                        const ob::PlannerTerminationCondition& ptc,
+                                                        bool mpcWithoutRoute) const
+    {
         if (!setup_)
             throw ArgumentError(getName() + ": call setup() before planBatch()");
         if (!setupError_.empty())
             throw ArgumentError(getName() + ": setup() failed: " + setupError_);
-        std::vector<InferenceResult> results =
-            infer(queries, ptc,
-                  [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return motionValid(a, b); });
-        certify(queries, ptc, results);
+        motions_->clear(field_->dimension());  // the validator may have changed since the last call
+        std::vector<InferenceResult> results = infer(
+            queries, ptc,
+            [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return motionValid(a, b); },
+            mpcWithoutRoute);
+        certify(queries, ptc, mpcWithoutRoute, results);
         return results;
     }
 
     std::vector<InferenceResult> HNTFields::infer(const std::vector<Query>& queries,
                                                   const ob::PlannerTerminationCondition& ptc,
-                                                  FieldInference::MotionCheck check) const
+                                                  FieldInference::MotionCheck check,
+                                                  bool mpcWithoutRoute) const
     {
         // With a scene the free C-space ball (inside the bounds) certifies short motions at once.
         FieldInference::Clearance clearance;
         if (const Scene* s = scene())
             clearance = [s](const Eigen::VectorXd& q) { return s->freeBall(q); };
-        const FieldInference inference(field_, roadmap_, std::move(check), options_, clearance, motionCost());
+        InferenceOptions options = options_;
+        options.mpcWithoutRoute = mpcWithoutRoute;
+        const FieldInference inference(field_, roadmap_, std::move(check), options, clearance, motionCost());
         return inference.plan(queries, [&] { return ptc(); });
     }
 
     void HNTFields::certify(const std::vector<Query>& queries, const ob::PlannerTerminationCondition& ptc,
-                            std::vector<InferenceResult>& results) const
+                            bool mpcWithoutRoute, std::vector<InferenceResult>& results) const
     {
         const Scene* s = scene();
         if (!s || !s->motionCheck().isDiscrete())
@@ -206,10 +225,11 @@ namespace ompl_hnt
             }
         if (again.empty())
             return;
-        const std::vector<InferenceResult> replanned =
-            infer(again, ptc,
-                  [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b)
-                  { return motionValid(a, b) && exact->isSegmentValid(a, b); });
+        const std::vector<InferenceResult> replanned = infer(
+            again, ptc,
+            [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b)
+            { return motionValid(a, b) && exact->isSegmentValid(a, b); },
+            mpcWithoutRoute);
         for (std::size_t k = 0; k < again.size(); ++k)
             if (replanned[k].reached)  // else the discrete check's path stands
             {
@@ -342,17 +362,7 @@ namespace ompl_hnt
 
         const bool guidedOrField =
             options_.inference == Inference::Guided || options_.inference == Inference::Field;
-        bool exact = false;
-        if (fallback_ && guidedOrField && !roadmapJoinsAQuery(*roadmap_, queries))
-        {
-            // No route to follow: the sampling fallback gets all the time.
-            lastResult_ = {};
-            lastResult_.path = {queries.front().start};
-            bool complete = false;
-            lastPath_ = validPrefix(lastResult_.path, &complete);
-        }
-        else
-            exact = walk(queries, ptc);
+        bool exact = walk(queries, ptc);
         if (!exact && fallback_ && guidedOrField && !ptc)
         {
             if (auto path = sampleFallbackPath(si_, *pdef_, ptc))
@@ -375,7 +385,8 @@ namespace ompl_hnt
 
     bool HNTFields::walk(const std::vector<Query>& queries, const ob::PlannerTerminationCondition& ptc)
     {
-        const std::vector<InferenceResult> results = planBatch(queries, ptc);
+        // With the sampling fallback after it, a query without a roadmap route leaves the search to it.
+        const std::vector<InferenceResult> results = planQueries(queries, ptc, !fallback_);
         // The cheapest path (in the objective, else length) that reached its goal, else the one that ends
         // nearest its goal.
         std::vector<double> score(results.size());

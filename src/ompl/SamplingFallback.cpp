@@ -26,15 +26,4 @@ namespace ompl_hnt
         og::PathSimplifier(si, problem.getGoal()).reduceVertices(*path);
         return path;
     }
-
-    bool roadmapJoinsAQuery(const SphereRoadmap& roadmap, const std::vector<Query>& queries)
-    {
-        for (const Query& q : queries)
-        {
-            const auto start = roadmap.join(q.start), goal = roadmap.join(q.goal);
-            if (start && goal && roadmap.components()[*start] == roadmap.components()[*goal])
-                return true;
-        }
-        return false;
-    }
 }  // namespace ompl_hnt

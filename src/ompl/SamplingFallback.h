@@ -7,11 +7,6 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 
-#include <vector>
-
-#include "ompl_hnt/roadmap/SphereRoadmap.h"
-#include "ompl_hnt/scene/Query.h"
-
 namespace ompl_hnt
 {
     /** The complete fallback of guided and field inference: OMPL's RRT-Connect from \e problem's start states
@@ -21,8 +16,4 @@ namespace ompl_hnt
     std::shared_ptr<ompl::geometric::PathGeometric> sampleFallbackPath(
         const ompl::base::SpaceInformationPtr& si, const ompl::base::ProblemDefinition& problem,
         const ompl::base::PlannerTerminationCondition& ptc);
-
-    /** Whether \e roadmap joins the start and goal of one of \e queries to nodes of one component: where none
-        is, guided and field inference have no route to follow and the fallback is the whole search. */
-    bool roadmapJoinsAQuery(const SphereRoadmap& roadmap, const std::vector<Query>& queries);
 }  // namespace ompl_hnt

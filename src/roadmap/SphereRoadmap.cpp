@@ -5,6 +5,7 @@
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 #include "SphereRoadmapGraph.h"
 #include "ompl_hnt/Error.h"
@@ -46,46 +47,79 @@ namespace ompl_hnt
     std::vector<std::uint32_t> SphereRoadmap::nearest(const Eigen::Ref<const Eigen::VectorXd>& q,
                                                       std::size_t k) const
     {
-        std::vector<std::pair<double, std::uint32_t>> byDistance;
-        for (std::uint32_t i = 0; i < size(); ++i)
-            byDistance.emplace_back((centers_.col(i) - q).squaredNorm(), i);
-        k = std::min(k, byDistance.size());
-        std::partial_sort(byDistance.begin(), byDistance.begin() + static_cast<std::ptrdiff_t>(k),
-                          byDistance.end());
-        std::vector<std::uint32_t> ids(k);
-        for (std::size_t m = 0; m < k; ++m)
-            ids[m] = byDistance[m].second;
+        // Every centre's squared distance in one vectorised pass, then the k smallest in order.
+        thread_local Eigen::RowVectorXd squared;
+        squared = (centers_.colwise() - q).colwise().squaredNorm();
+        std::vector<std::uint32_t> ids(size());
+        std::iota(ids.begin(), ids.end(), 0u);
+        k = std::min(k, ids.size());
+        const auto closer = [&](std::uint32_t a, std::uint32_t b)
+        { return squared[a] < squared[b] || (squared[a] == squared[b] && a < b); };
+        std::nth_element(ids.begin(), ids.begin() + static_cast<std::ptrdiff_t>(k), ids.end(), closer);
+        ids.resize(k);
+        std::sort(ids.begin(), ids.end(), closer);
         return ids;
+    }
+
+    std::optional<std::uint32_t> SphereRoadmap::quickestHolding(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                                double* time) const
+    {
+        // q and the centre of a ball holding it are joined inside that ball: no check.
+        std::optional<std::uint32_t> best;
+        *time = kInf;
+        index_.forEachContaining(q,
+                                 [&](std::uint32_t i)
+                                 {
+                                     if ((q - centers_.col(i)).norm() >= *time)
+                                         return;
+                                     const double t = field_->segmentTime(q, centers_.col(i));
+                                     if (t < *time)
+                                     {
+                                         *time = t;
+                                         best = i;
+                                     }
+                                 });
+        return best;
+    }
+
+    std::optional<std::uint32_t> SphereRoadmap::entry(const Eigen::Ref<const Eigen::VectorXd>& q) const
+    {
+        double time = kInf;
+        if (const auto holding = quickestHolding(q, &time))
+            return holding;
+        const Scene& scene = field_->scene();
+        if (!scene.bounds().contains(q))
+            return std::nullopt;
+        for (const std::uint32_t i : nearest(q, 64))
+            if (scene.isSegmentValid(q, centers_.col(i)))
+                return i;
+        return std::nullopt;
     }
 
     std::optional<std::uint32_t> SphereRoadmap::join(const Eigen::Ref<const Eigen::VectorXd>& q,
                                                      double* time) const
     {
-        std::optional<std::uint32_t> best;
         double bestTime = kInf;
-        // S* <= 1, so a segment takes at least its length: one no shorter than the best time is skipped,
-        // and a walk stops once it is slower.
-        auto consider = [&](std::uint32_t i, bool knownFree)
-        {
-            if ((q - centers_.col(i)).norm() >= bestTime)
-                return;
-            const double t = knownFree ? field_->segmentTime(q, centers_.col(i))
-                                       : field_->freeSegmentTime(q, centers_.col(i), bestTime);
-            if (t < bestTime)
-            {
-                bestTime = t;
-                best = i;
-            }
-        };
-        // q and the centre of a ball holding it are joined inside that ball.
-        index_.forEachContaining(q, [&](std::uint32_t i) { consider(i, true); });
+        std::optional<std::uint32_t> best = quickestHolding(q, &bestTime);
         if (!best)
         {
             // The 16 nearest first; a query in a narrow passage (an arm's goal inside a box) may need more,
-            // so widen by 16 at a time up to 64 while none is reachable.
+            // so widen by 16 at a time up to 64 while none is reachable. S* <= 1, so a segment takes at
+            // least its length: one no shorter than the best time is skipped, and a walk stops once it is
+            // slower.
             const std::vector<std::uint32_t> near = nearest(q, 64);
             for (std::size_t m = 0; m < near.size() && !(best && m % 16 == 0); ++m)
-                consider(near[m], false);
+            {
+                const auto c = centers_.col(near[m]);
+                if ((q - c).norm() >= bestTime)
+                    continue;
+                const double t = field_->freeSegmentTime(q, c, bestTime);
+                if (t < bestTime)
+                {
+                    bestTime = t;
+                    best = near[m];
+                }
+            }
         }
         if (time)
             *time = bestTime;
@@ -143,7 +177,7 @@ namespace ompl_hnt
     {
         auto joined = [&](const Eigen::Ref<const Eigen::VectorXd>& q, const char* what)
         {
-            const auto node = join(q);
+            const auto node = entry(q);
             if (!node)
                 throw ArgumentError(
                     std::string(what) + " (" + formatPoint(q) +

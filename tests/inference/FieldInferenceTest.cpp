@@ -106,8 +106,9 @@ TEST(FieldInference, ShortcuttingDropsStatesWithoutLengtheningThePath)
     InferenceOptions raw;
     raw.shortcut = false;
     const Query q = acrossTheBuilding();
-    const InferenceResult plain = planOne(Inference::Guided, q, raw);
-    const InferenceResult shortcut = planOne(Inference::Guided, q);
+    // MPC's path, dense (the guided walk's is the route's few corners already).
+    const InferenceResult plain = planOne(Inference::Field, q, raw);
+    const InferenceResult shortcut = planOne(Inference::Field, q);
     ASSERT_TRUE(plain.reached && shortcut.reached);
     EXPECT_LT(shortcut.path.size(), plain.path.size());
     auto length = [](const std::vector<Eigen::VectorXd>& p)

@@ -1,6 +1,9 @@
+#include <algorithm>
+#include <array>
 #include <numeric>
 
 #include <gtest/gtest.h>
+#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -437,6 +440,54 @@ TEST(HNTFields, TheUsersCheckerNeverSeesAStateOutsideTheBounds)
         }
     EXPECT_EQ(checker->outside, 0u) << "states outside the bounds handed to the user's checker";
     EXPECT_GT(solved, 0u);
+}
+
+namespace
+{
+    /** OMPL's discrete motion validator, recording every motion it is asked to check. */
+    class RecordingMotionValidator : public ob::DiscreteMotionValidator
+    {
+      public:
+        using ob::DiscreteMotionValidator::DiscreteMotionValidator;
+
+        bool checkMotion(const ob::State* s1, const ob::State* s2) const override
+        {
+            const auto* a = s1->as<ob::RealVectorStateSpace::StateType>();
+            const auto* b = s2->as<ob::RealVectorStateSpace::StateType>();
+            asked.push_back({a->values[0], a->values[1], b->values[0], b->values[1]});
+            return ob::DiscreteMotionValidator::checkMotion(s1, s2);
+        }
+
+        mutable std::vector<std::array<double, 4>> asked;
+    };
+}  // namespace
+
+// The straight motion, a route's entry, the walk's view, its shortcuts and the final re-validation ask for
+// some motions more than once: each is asked of the user's validator once per solve.
+TEST(HNTFields, NoMotionIsAskedOfTheUsersValidatorTwiceInOneSolve)
+{
+    const Trained& t = Trained::get();
+    const auto [si, checker] = usersOwnSetup();
+    const auto validator = std::make_shared<RecordingMotionValidator>(si);
+    si->setMotionValidator(validator);
+    FreeStateSampler sampler(t.scene, 21, t.speed->dMin());
+    std::size_t solved = 0;
+    for (int q = 0; q < 10; ++q)
+    {
+        og::SimpleSetup ss(si);
+        auto p = planner(si);
+        p->setFallback(false);  // RRT-Connect asks what it likes
+        ss.setPlanner(p);
+        const Eigen::VectorXd start = sampler.sample(), goal = sampler.sample();
+        ss.setStartAndGoalStates(state(si, start[0], start[1]), state(si, goal[0], goal[1]));
+        validator->asked.clear();
+        solved += ss.solve(5.0) == ob::PlannerStatus::EXACT_SOLUTION;
+        auto asked = validator->asked;
+        ASSERT_FALSE(asked.empty());
+        std::sort(asked.begin(), asked.end());
+        EXPECT_EQ(std::adjacent_find(asked.begin(), asked.end()), asked.end()) << "query " << q;
+    }
+    EXPECT_EQ(solved, 10u);
 }
 
 TEST(HNTFields, WhereNoStateButTheStartAndGoalIsValidItReturnsNoPath)

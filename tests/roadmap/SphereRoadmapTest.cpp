@@ -11,6 +11,7 @@
 #include "TestUtil.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/roadmap/SphereRoadmap.h"
+#include "ompl_hnt/scene/FreeStateSampler.h"
 #include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/scene/SceneStatistics.h"
 
@@ -378,6 +379,38 @@ TEST(SphereRoadmap, RoutesJoinBothEndsAndRefuseUnreachableOnes)
                   std::string::npos)
             << e.what();
     }
+}
+
+// A route's end enters by the quickest sphere holding it, else by the nearest node in sight.
+TEST(SphereRoadmap, ARouteEntersByASphereHoldingItsEndElseByTheNearestNodeInSight)
+{
+    const auto rm = roomsRoadmap();
+    const Scene& scene = rm->field().scene();
+    FreeStateSampler sampler(rm->field().scenePtr(), 5);
+    std::size_t held = 0, inSight = 0;
+    for (int k = 0; k < 400; ++k)
+    {
+        const Eigen::VectorXd q = sampler.sample();
+        const auto node = rm->entry(q);
+        ASSERT_TRUE(node) << "every free state of the rooms sees a node";
+        const auto centre = rm->centers().col(*node);
+        bool inside = false;
+        for (std::uint32_t i = 0; i < rm->size(); ++i)
+            inside = inside || (q - rm->centers().col(i)).norm() < rm->radii()[i];
+        if (inside)
+        {
+            ++held;
+            EXPECT_LT((q - centre).norm(), rm->radii()[*node]);
+            continue;
+        }
+        ++inSight;
+        ASSERT_TRUE(scene.isSegmentValid(q, centre));
+        for (std::uint32_t i = 0; i < rm->size(); ++i)
+            if ((q - rm->centers().col(i)).norm() < (q - centre).norm())
+                EXPECT_FALSE(scene.isSegmentValid(q, rm->centers().col(i))) << "a nearer node is in sight";
+    }
+    EXPECT_GT(held, 0u);
+    EXPECT_GT(inSight, 0u);
 }
 
 TEST(SphereRoadmap, FormatOneFilesStillLoadAndStatisticsSurviveSaving)

@@ -46,6 +46,9 @@ namespace ompl_hnt
         bool shortcut = true;
         std::size_t relaxSweeps = 40;
         std::uint64_t seed = 1;  ///< of the MPC's action noise: the same seed, the same paths
+        /// Guided: a query whose ends the roadmap joins to no common component is walked by MPC on T alone;
+        /// false: it fails at once (for a caller with a complete search of its own; not a planner parameter)
+        bool mpcWithoutRoute = true;
 
         /** \brief Throws ArgumentError naming the first value outside its parameter's range. */
         void check() const;

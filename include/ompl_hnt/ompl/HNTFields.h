@@ -27,6 +27,8 @@ namespace ompl_hnt
        via Sparse Roadmap (H-NTFields), arXiv:2604.13204, 2026.
        <a href="https://arxiv.org/abs/2604.13204">[arXiv]</a>
     */
+    class MotionMemo;
+
     class HNTFields : public ompl::base::Planner
     {
       public:
@@ -160,14 +162,18 @@ namespace ompl_hnt
             scene \e model names, if it is the one the model was trained in; else throws ArgumentError. */
         std::shared_ptr<const Scene> sceneOfModel(const TimeFieldModel& model) const;
         bool motionValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
+        /** planBatch(); a query without a roadmap route is walked by MPC only where \e mpcWithoutRoute. */
+        std::vector<InferenceResult> planQueries(const std::vector<Query>& queries,
+                                                 const ompl::base::PlannerTerminationCondition& ptc,
+                                                 bool mpcWithoutRoute) const;
         /** The inference of \e queries with motions checked by \e check. */
         std::vector<InferenceResult> infer(const std::vector<Query>& queries,
                                            const ompl::base::PlannerTerminationCondition& ptc,
-                                           FieldInference::MotionCheck check) const;
+                                           FieldInference::MotionCheck check, bool mpcWithoutRoute) const;
         /** Plans again, under the exact check too, the reached paths of \e results that it does not
             certify, where the scene checks motions discretely. */
         void certify(const std::vector<Query>& queries, const ompl::base::PlannerTerminationCondition& ptc,
-                     std::vector<InferenceResult>& results) const;
+                     bool mpcWithoutRoute, std::vector<InferenceResult>& results) const;
         /** The problem objective's cost of the motion a -> b (null without an objective). */
         FieldInference::MotionCost motionCost() const;
         double pathCost(const std::vector<Eigen::VectorXd>& path) const;
@@ -195,6 +201,7 @@ namespace ompl_hnt
         std::string setupError_;
         std::exception_ptr setupFailure_;
         ompl::base::State *from_ = nullptr, *to_ = nullptr;  // scratch states for motion checks
+        std::unique_ptr<MotionMemo> motions_;                // the validator's verdicts in this solve
         void addRoadmapToPlannerData(ompl::base::PlannerData& data) const;
         void freeRoadmapStates() const;
         mutable std::vector<ompl::base::State*> roadmapStates_;   // the roadmap's nodes, for planner data

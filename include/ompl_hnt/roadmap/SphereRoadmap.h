@@ -134,9 +134,15 @@ namespace ompl_hnt
         std::optional<std::uint32_t> join(const Eigen::Ref<const Eigen::VectorXd>& q,
                                           double* time = nullptr) const;
 
-        /** \brief The quickest roadmap route from \e start to \e goal as node indices, both ends joined by
-            straight free segments (see join()). Throws ArgumentError naming the end that reaches no node
-            ("outside every component"), or when start and goal lie in different components. */
+        /** \brief The node a route enters or leaves the roadmap by at \e q: the quickest centre of a sphere
+            holding \e q (as join()), else the nearest of the 64 nearest nodes whose straight segment from
+            \e q is free (checked, not timed: a planner shortens what follows anyway). Nothing when none is.
+         */
+        std::optional<std::uint32_t> entry(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+
+        /** \brief The quickest roadmap route from \e start to \e goal as node indices, both ends joined to
+            it by straight free segments (see entry()). Throws ArgumentError naming the end that reaches no
+            node ("outside every component"), or when start and goal lie in different components. */
         std::vector<std::uint32_t> route(const Eigen::Ref<const Eigen::VectorXd>& start,
                                          const Eigen::Ref<const Eigen::VectorXd>& goal) const;
 
@@ -175,6 +181,10 @@ namespace ompl_hnt
         void bridge(FreeStateSampler& draws, const SphereRoadmapOptions& options, double minRadius,
                     BuildStats& stats);
         void addNode(const Eigen::VectorXd& center, double radius);
+        /** The quickest centre of a sphere holding \e q, its segment's time in \e time (+inf: none holds q).
+         */
+        std::optional<std::uint32_t> quickestHolding(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                     double* time) const;
         /** \brief Each node's predecessor on the quickest route from \e from, final for the nodes of the
             route to \e to (A* with the straight distance as the bound, stopping at \e to). */
         std::vector<std::uint32_t> quickestPredecessors(std::uint32_t from, std::uint32_t to) const;
