@@ -10,6 +10,7 @@
 #include "FirstSolutionClock.h"
 #include "Measures.h"
 #include "ompl_hnt/model/ModelLoader.h"
+#include "ompl_hnt/ompl/HNTFields.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
 #include "ompl_hnt/util/AtomicFile.h"
 #include "ompl_hnt/util/Progress.h"
@@ -20,10 +21,14 @@ namespace ompl_hnt::cli
     {
         namespace og = ompl::geometric;
 
+        /** The run's path: HNTFields' own (the bench reports its length, not that of OMPL's simplification of
+            it), else the problem's solution (simplified, for a sampling planner, as its length is). */
         Path solutionPath(const ob::PlannerPtr& planner, std::size_t dimension)
         {
             Path path;
-            const auto solution = planner->getProblemDefinition()->getSolutionPath();
+            std::shared_ptr<const ob::Path> solution = planner->getProblemDefinition()->getSolutionPath();
+            if (const auto hnt = std::dynamic_pointer_cast<const HNTFields>(planner))
+                solution = hnt->lastPath();
             if (const auto* geometric = dynamic_cast<const og::PathGeometric*>(solution.get()))
                 for (std::size_t i = 0; i < geometric->getStateCount(); ++i)
                     path.push_back(stateToVector(geometric->getState(i), dimension));

@@ -158,7 +158,8 @@ namespace ompl_hnt
         const bool satisfied =
             pdef->getGoal()->isSatisfied(path->getState(path->getStateCount() - 1), &distance);
         const bool exact = mayBeExact && satisfied;
-        ob::PlannerSolution solution(path);
+        // A copy: a caller may simplify the problem's solution in place, the planner's own path stays.
+        ob::PlannerSolution solution(std::make_shared<ompl::geometric::PathGeometric>(*path));
         solution.setPlannerName(planner.getName());
         if (!exact)
             solution.setApproximate(distance);

@@ -147,11 +147,8 @@ namespace ompl_hnt
 
     std::vector<std::uint32_t> SphereRoadmap::quickestPredecessors(std::uint32_t from, std::uint32_t to) const
     {
-        // S* <= 1, so an edge takes at least its length: the straight distance to the goal (a little less,
-        // for the quadrature's rounding) never overestimates, and A* stops once the goal is settled.
-        const Eigen::VectorXd goal = centers_.col(to);
-        const auto lowerBound = [&](std::size_t v)
-        { return (1.0 - 1e-9) * (centers_.col(static_cast<Eigen::Index>(v)) - goal).norm(); };
+        // A* stops once the goal is settled.
+        const auto lowerBound = [&](std::size_t v) { return timeBound(v, to); };
         std::vector<std::uint32_t> previous(size());
         std::vector<double> times(size(), kInf), estimates(size(), kInf);
         const auto index = boost::get(boost::vertex_index, graph_->csr);
@@ -170,6 +167,22 @@ namespace ompl_hnt
         {
         }
         return previous;
+    }
+
+    double SphereRoadmap::timeBound(std::size_t v, std::size_t goal) const
+    {
+        // S* <= 1, so an edge takes at least its length: the straight distance never overestimates; nor
+        // does a landmark's difference of times (both a little less, for the rounding of sums and
+        // quadrature).
+        double bound =
+            (centers_.col(static_cast<Eigen::Index>(v)) - centers_.col(static_cast<Eigen::Index>(goal)))
+                .norm();
+        const double *tv = landmarkTimes_.data() + v * landmarks_,
+                     *tg = landmarkTimes_.data() + goal * landmarks_;
+        for (std::size_t l = 0; l < landmarks_; ++l)
+            if (tv[l] < kInf && tg[l] < kInf)
+                bound = std::max(bound, std::abs(tv[l] - tg[l]));
+        return (1.0 - 1e-9) * bound;
     }
 
     std::vector<std::uint32_t> SphereRoadmap::route(const Eigen::Ref<const Eigen::VectorXd>& start,

@@ -387,5 +387,26 @@ namespace ompl_hnt
                 label[root] = componentCount_++;
             components_[i] = label[root];
         }
+        placeLandmarks();
+    }
+
+    void SphereRoadmap::placeLandmarks()
+    {
+        landmarks_ = std::min(kLandmarks, size());
+        landmarkTimes_.assign(size() * landmarks_, kInf);
+        std::vector<double> nearestLandmark(size(), kInf);  // the least time from a landmark placed so far
+        std::uint32_t next = 0;
+        for (std::size_t l = 0; l < landmarks_; ++l)
+        {
+            const std::vector<double> times = shortestTimes(next);
+            for (std::size_t v = 0; v < size(); ++v)
+            {
+                landmarkTimes_[v * landmarks_ + l] = times[v];
+                nearestLandmark[v] = std::min(nearestLandmark[v], times[v]);
+            }
+            // Unreached nodes (another component) count as the slowest.
+            next = static_cast<std::uint32_t>(
+                std::max_element(nearestLandmark.begin(), nearestLandmark.end()) - nearestLandmark.begin());
+        }
     }
 }  // namespace ompl_hnt

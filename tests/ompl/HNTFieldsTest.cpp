@@ -490,6 +490,28 @@ TEST(HNTFields, NoMotionIsAskedOfTheUsersValidatorTwiceInOneSolve)
     EXPECT_EQ(solved, 10u);
 }
 
+// OMPL's Benchmark and SimpleSetup simplify the problem's solution in place: the planner's own path stays as
+// it found it (the bench rechecks that one, whose length it reports).
+TEST(HNTFields, SimplifyingTheSolutionLeavesThePlannersOwnPathAlone)
+{
+    const Trained& t = Trained::get();
+    const auto si = makeSpaceInformation(t.scene);
+    og::SimpleSetup ss(si);
+    const auto p = planner(si, "field");  // MPC's dense path leaves OMPL something to simplify
+    p->params().setParam("shortcut", "0");
+    ss.setPlanner(p);
+    setFarQuery(ss, *t.scene);
+    ASSERT_EQ(ss.solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_TRUE(p->lastPath());
+    const std::size_t found = p->lastPath()->getStateCount();
+    const double length = p->lastPath()->length();
+    EXPECT_EQ(ss.getSolutionPath().getStateCount(), found);
+    ss.simplifySolution();
+    EXPECT_LT(ss.getSolutionPath().getStateCount(), found);
+    EXPECT_EQ(p->lastPath()->getStateCount(), found);
+    EXPECT_EQ(p->lastPath()->length(), length);
+}
+
 TEST(HNTFields, WhereNoStateButTheStartAndGoalIsValidItReturnsNoPath)
 {
     // Nothing between start and goal is free: no path at all, exact or approximate, in any mode, even with

@@ -77,6 +77,9 @@ namespace ompl_hnt
         std::vector<InferenceResult> planBatch(const std::vector<Query>& queries,
                                                const ompl::base::PlannerTerminationCondition& ptc) const;
 
+        /** \brief The path the last solve() found, as it found it (null before one): the problem's solution
+            is a copy, which a caller may simplify in place, as OMPL's Benchmark and SimpleSetup do. */
+        std::shared_ptr<const ompl::geometric::PathGeometric> lastPath() const { return lastPath_; }
         /** \brief The time field (null before setup() when given by \c model_path). */
         const std::shared_ptr<const TimeField>& timeField() const { return field_; }
         /** \brief The roadmap that guides the inference (null when none is needed or loaded yet). */

@@ -186,12 +186,20 @@ namespace ompl_hnt
         std::optional<std::uint32_t> quickestHolding(const Eigen::Ref<const Eigen::VectorXd>& q,
                                                      double* time) const;
         /** \brief Each node's predecessor on the quickest route from \e from, final for the nodes of the
-            route to \e to (A* with the straight distance as the bound, stopping at \e to). */
+            route to \e to (A* bounded below by the straight distance and the landmarks, stopping at \e to).
+         */
         std::vector<std::uint32_t> quickestPredecessors(std::uint32_t from, std::uint32_t to) const;
-        /** \brief The k nodes with centres nearest to q, nearest first (brute force: called off hot paths).
+        /** \brief The k nodes with centres nearest to q, nearest first (one vectorised pass over the
+         * centres).
          */
         std::vector<std::uint32_t> nearest(const Eigen::Ref<const Eigen::VectorXd>& q, std::size_t k) const;
-        void finish();  // adjacency and components from edges_
+        void finish();  // adjacency, components and landmarks from edges_
+        /** Graph times from kLandmarks nodes spread farthest-first (each the node slowest to reach from those
+            before; one in each component first): by the triangle inequality |t_L(v) - t_L(goal)| bounds v's
+            time to the goal from below, which the straight distance alone does badly where routes detour. */
+        void placeLandmarks();
+        /** A lower bound on the graph time from node \e v to node \e goal. */
+        double timeBound(std::size_t v, std::size_t goal) const;
 
         std::shared_ptr<const SpeedField> field_;
         Eigen::MatrixXd centers_;
@@ -203,6 +211,10 @@ namespace ompl_hnt
         std::vector<std::vector<std::pair<std::uint32_t, double>>> adjacency_;
         std::vector<int> components_;
         int componentCount_ = 0;
+        static constexpr std::size_t kLandmarks = 8;
+        std::vector<double>
+            landmarkTimes_;  // node-major: node v's times from the landmarks (+inf: unreached)
+        std::size_t landmarks_ = 0;
         BuildStats stats_;
         std::uint64_t sceneFingerprint_ =
             0;  // of the scene it was built in; 0: an old file did not record it
