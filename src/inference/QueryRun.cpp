@@ -7,6 +7,12 @@
 
 namespace ompl_hnt
 {
+    namespace
+    {
+        /// Subgoals past the next one in sight that the view tries (a long route's far end is out of sight).
+        constexpr std::size_t kLookAhead = 8;
+    }  // namespace
+
     QueryRun::QueryRun(const InferenceContext& context, const Query& query, std::size_t index)
         : context_(context), o_(context.options), goal_(query.goal)
     {
@@ -120,19 +126,26 @@ namespace ompl_hnt
 
     // ---- guided -----------------------------------------------------------------------------------------
 
+    void QueryRun::advanceAnchor(const Eigen::VectorXd& x)
+    {
+        // A check that passes costs the motion's whole length, one that fails rarely more than a batch: once
+        // the next subgoal is in sight, the view is tried from the route's far end back. From the anchor
+        // itself the next one is taken to be in sight (the roadmap joined them) until nothing farther is.
+        const std::size_t next = anchor_ + 1;
+        const bool atAnchor = x.isApprox(waypoints_[anchor_], 0.0);
+        if (next == waypoints_.size() || !(atAnchor || context_.valid(x, waypoints_[next])))
+            return;
+        std::size_t far = std::min(waypoints_.size() - 1, next + kLookAhead);
+        while (far > next && !context_.valid(x, waypoints_[far]))
+            --far;
+        if (far > next || !atAnchor || context_.valid(x, waypoints_[next]))
+            anchor_ = far;
+    }
+
     void QueryRun::requestGuided(RolloutBatch& batch)
     {
         Front& f = fronts_.front();
-        // The anchor (the furthest subgoal in sight) moves forward. A check that passes costs the motion's
-        // whole length, one that fails rarely more than a batch: once the next subgoal is in sight, the view
-        // is tried from the route's far end back.
-        if (anchor_ + 1 < waypoints_.size() && context_.valid(f.x, waypoints_[anchor_ + 1]))
-        {
-            std::size_t far = waypoints_.size() - 1;
-            while (far > anchor_ + 1 && !context_.valid(f.x, waypoints_[far]))
-                --far;
-            anchor_ = far;
-        }
+        advanceAnchor(f.x);
         if (anchor_ + 1 == waypoints_.size())
         {
             if (!f.x.isApprox(goal_, 0.0))

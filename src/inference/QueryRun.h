@@ -31,6 +31,8 @@ namespace ompl_hnt
         /** Field: the roadmap's route between where the two ends stopped, walked as a guided query. */
         bool rescue();
 
+        /** Moves the anchor to the furthest subgoal in sight from \e x, if the next one is. */
+        void advanceAnchor(const Eigen::VectorXd& x);
         void requestGuided(RolloutBatch& batch);
         void advanceGuided(const RolloutBatch& batch);
         void requestBidirectional(RolloutBatch& batch);
