@@ -406,8 +406,12 @@ TEST(SphereRoadmap, ARouteEntersByASphereHoldingItsEndElseByTheNearestNodeInSigh
         ++inSight;
         ASSERT_TRUE(scene.isSegmentValid(q, centre));
         for (std::uint32_t i = 0; i < rm->size(); ++i)
+        {
             if ((q - rm->centers().col(i)).norm() < (q - centre).norm())
+            {
                 EXPECT_FALSE(scene.isSegmentValid(q, rm->centers().col(i))) << "a nearer node is in sight";
+            }
+        }
     }
     EXPECT_GT(held, 0u);
     EXPECT_GT(inSight, 0u);
