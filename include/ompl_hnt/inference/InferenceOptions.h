@@ -8,11 +8,11 @@ namespace ompl_hnt
 {
     /** \brief How a path is read from a time field.
         - \c Guided (default): the straight motion when the goal is in sight of the start and the cost is
-          length; else the roadmap's quickest route as a chain of sphere subgoals. The walk goes
-          straight toward the last subgoal in sight (that segment is known free) until within the MPC's
-          reach of it, then MPC on T steers toward the first subgoal not yet in sight while the one in
-          sight stays visible; when T stops improving it falls back to that subgoal, so the route itself
-          is the worst case.
+          length; else the roadmap's quickest route as a chain of sphere subgoals, entered and left by the
+          nodes nearest its ends in sight. The walk goes straight toward the furthest subgoal in sight (up
+          to 8 past the next; that segment is known free) until within the MPC's reach of it, then MPC on T
+          steers toward the first subgoal not yet in sight while the one in sight stays visible; when T
+          stops improving it falls back to that subgoal, so the route itself is the worst case.
         - \c Field: the field carries the plan: MPC on T from both ends toward each other, as \c Mpc; where it
           stalls (neither end's T to the other improved for \c rescuePatience steps, or the steps ran out)
           the roadmap rescues it, its route joining the two ends where they stopped, walked as \c Guided.
