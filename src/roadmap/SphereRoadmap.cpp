@@ -44,6 +44,12 @@ namespace ompl_hnt
         return times;
     }
 
+    namespace
+    {
+        /// The nearest nodes that join() and entry() try to join a state to.
+        constexpr std::size_t kJoinCandidates = 64;
+    }  // namespace
+
     std::vector<std::uint32_t> SphereRoadmap::nearest(const Eigen::Ref<const Eigen::VectorXd>& q,
                                                       std::size_t k) const
     {
@@ -90,7 +96,7 @@ namespace ompl_hnt
         const Scene& scene = field_->scene();
         if (!scene.bounds().contains(q))
             return std::nullopt;
-        for (const std::uint32_t i : nearest(q, 64))
+        for (const std::uint32_t i : nearest(q, kJoinCandidates))
             if (scene.isSegmentValid(q, centers_.col(i)))
                 return i;
         return std::nullopt;
@@ -107,7 +113,7 @@ namespace ompl_hnt
             // so widen by 16 at a time up to 64 while none is reachable. S* <= 1, so a segment takes at
             // least its length: one no shorter than the best time is skipped, and a walk stops once it is
             // slower.
-            const std::vector<std::uint32_t> near = nearest(q, 64);
+            const std::vector<std::uint32_t> near = nearest(q, kJoinCandidates);
             for (std::size_t m = 0; m < near.size() && !(best && m % 16 == 0); ++m)
             {
                 const auto c = centers_.col(near[m]);
