@@ -99,12 +99,19 @@ namespace ompl_hnt::cli
             ->capture_default_str();
     }
 
-    void addRoadmapGrowthOption(CLI::App& cmd, double& growSeconds)
+    void addRoadmapGrowthOptions(CLI::App& cmd, SphereRoadmapOptions& roadmap)
     {
+        cmd.add_option("--grow-seconds", roadmap.growSeconds,
+                       "Seconds the roadmap may spend joining its components: growing past --nodes (a point "
+                       "robot's: doubling it, up to 16 x, while that joins components) and searching for "
+                       "connections between them; 0: a fixed budget, no search")
+            ->capture_default_str()
+            ->check(CLI::Range(0.0, 1e6));
         cmd.add_option(
-               "--grow-seconds", growSeconds,
-               "Seconds the roadmap may spend growing past --nodes (doubling it, up to 16 x) while that "
-               "joins its components; 0: a fixed budget")
+               "--join-search", roadmap.joinSearchFactor,
+               "Where components are left that may join, each but the largest is searched for a "
+               "connection to the others by RRT-Connect from their nodes, for this many times --nodes "
+               "extensions; 0: off")
             ->capture_default_str()
             ->check(CLI::Range(0.0, 1e6));
     }
@@ -119,11 +126,13 @@ namespace ompl_hnt::cli
         if (!roadmap.componentsMayJoin())
             return components + ", believed truly separate: " +
                    (s.freeSpacePieces >= 0 ? "as many as the free space's pieces"
-                                           : "the free space was covered without a connection between them");
+                    : s.joinSearches
+                        ? "searches for a connection between them found none (--join-search sets how long)"
+                        : "the free space was covered without a connection between them");
         const std::string pieces =
-            s.freeSpacePieces >= 0
-                ? "the free space is in " + std::to_string(s.freeSpacePieces) + " piece(s)"
-                : "its free space's pieces were not computed (an arm, or --grow-seconds 0)";
+            s.freeSpacePieces >= 0 ? "the free space is in " + std::to_string(s.freeSpacePieces) + " piece(s)"
+            : s.joinBudgetReached  ? "--grow-seconds ran out before every one was searched for a connection"
+                                  : "its free space's pieces were not computed (an arm, or --grow-seconds 0)";
         return components + " (" + std::to_string(roadmap.size()) + " nodes" +
                (s.growthRounds ? " after growing" : "") + "), perhaps merely unjoined: " + pieces +
                "; the field learns no travel times between them (HNTFields' sampling fallback plans across "

@@ -43,9 +43,10 @@ namespace ompl_hnt::cli
         \e what saying which motions it checks. */
     void addMotionCheckOption(CLI::App& cmd, std::string& motionCheck, const std::string& what);
 
-    /** \brief Adds --grow-seconds: how long the roadmap may grow past its node budget while that joins its
-        components (SphereRoadmapOptions::growSeconds). */
-    void addRoadmapGrowthOption(CLI::App& cmd, double& growSeconds);
+    /** \brief Adds --grow-seconds and --join-search: how long the roadmap may spend joining its components
+        and how long each search for a connection may run (SphereRoadmapOptions::growSeconds,
+        joinSearchFactor). */
+    void addRoadmapGrowthOptions(CLI::App& cmd, SphereRoadmapOptions& roadmap);
 
     /** \brief What a roadmap's components say, for a warning: empty for one component; else whether they are
         believed truly separate or may be merely unjoined (and which options would join them). */

@@ -63,6 +63,10 @@ namespace ompl_hnt::cli
                                    {"bridge_samples", s.bridgeSamples},
                                    {"bridge_budget_reached", s.bridgeBudgetReached},
                                    {"growth_rounds", s.growthRounds},
+                                   {"join_searches", s.joinSearches},
+                                   {"joins", s.joins},
+                                   {"join_nodes", s.joinNodes},
+                                   {"join_budget_reached", s.joinBudgetReached},
                                    {"components_may_join", roadmap->componentsMayJoin()}};
                 if (!o.out.empty())
                     out["out"] = o.out;
@@ -90,6 +94,11 @@ namespace ompl_hnt::cli
                                                   : "");
             if (s.growthRounds)
                 std::printf("growth      %zu doubling(s) of the node budget\n", s.growthRounds);
+            if (s.joinSearches)
+                std::printf(
+                    "joins       %zu of %zu components searched joined to another (%zu nodes)%s\n", s.joins,
+                    s.joinSearches, s.joinNodes,
+                    s.joinBudgetReached ? ", stopped by --grow-seconds before every one was searched" : "");
             if (const std::string note = componentsNote(*roadmap); !note.empty())
                 std::printf("            %s\n", note.c_str());
             if (!o.out.empty())
@@ -109,7 +118,7 @@ namespace ompl_hnt::cli
         cmd->add_option("--nodes", o->build.maxNodes, "Node budget")
             ->capture_default_str()
             ->check(CLI::Range(1, 10000000));
-        addRoadmapGrowthOption(*cmd, o->build.growSeconds);
+        addRoadmapGrowthOptions(*cmd, o->build);
         cmd->add_option("--rejections", o->build.rejectionRun,
                         "Stop after this many consecutive samples that are already covered")
             ->capture_default_str()

@@ -124,7 +124,7 @@ namespace ompl_hnt::cli
         cmd->add_option("--nodes", o->pipeline.roadmap.maxNodes, "Roadmap node budget")
             ->capture_default_str()
             ->check(CLI::Range(1, 10000000));
-        addRoadmapGrowthOption(*cmd, o->pipeline.roadmap.growSeconds);
+        addRoadmapGrowthOptions(*cmd, o->pipeline.roadmap);
         cmd->add_option("--epochs", o->pipeline.trainer.epochs, "Passes over the pairs")
             ->capture_default_str()
             ->check(CLI::Range(1, 1000000));

@@ -29,6 +29,7 @@ add_executable(ompl_hnt_tests
   field/FastMarchingTest.cpp
   roadmap/SphereIndexTest.cpp
   roadmap/SphereRoadmapTest.cpp
+  roadmap/SphereRoadmapJoinTest.cpp
   roadmap/PairGeneratorTest.cpp
   roadmap/PairDatasetTest.cpp
   nn/LayersTest.cpp

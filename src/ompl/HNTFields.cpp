@@ -112,6 +112,8 @@ namespace ompl_hnt
                            &HNTFields::getAllowOtherScene, "0,1");
         declareParam<bool>("anytime", this, &HNTFields::setAnytime, &HNTFields::getAnytime, "0,1");
         declareParam<bool>("fallback", this, &HNTFields::setFallback, &HNTFields::getFallback, "0,1");
+        declareParam<bool>("remember_fallbacks", this, &HNTFields::setRememberFallbacks,
+                           &HNTFields::getRememberFallbacks, "0,1");
     }
 
     void HNTFields::setInference(const std::string& name)
@@ -369,6 +371,8 @@ namespace ompl_hnt
             {
                 lastPath_ = path;
                 exact = sampled_ = true;
+                if (rememberFallbacks_)
+                    remember(*path);
             }
         }
         // An approximate solution only where it ends nearer the goal than its start is.
@@ -401,6 +405,24 @@ namespace ompl_hnt
         if (!complete)
             OMPL_WARN("%s: the path failed re-validation; keeping its valid prefix", getName().c_str());
         return lastResult_.reached && complete;
+    }
+
+    void HNTFields::remember(const og::PathGeometric& path)
+    {
+        if (!roadmap_)
+            return;
+        const ob::StateSpace& space = *si_->getStateSpace();
+        const Scene& scene = roadmap_->field().scene();
+        std::vector<Eigen::VectorXd> states;
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        {
+            states.push_back(stateToVector(space, path.getState(static_cast<unsigned>(i))));
+            // The user's checker passed it; the roadmap's scene may see it otherwise (a scene made from a
+            // SpaceInformation estimates clearance): then the roadmap stays as it is.
+            if (!scene.isValid(states.back()))
+                return;
+        }
+        roadmap_ = roadmap_->withPath(states);
     }
 
     bool HNTFields::endsNearerTheGoal(const og::PathGeometric& path) const

@@ -68,6 +68,8 @@ namespace ompl_hnt
     {
         if (!(options.growSeconds >= 0) || !std::isfinite(options.growSeconds))
             throw ArgumentError("roadmap: the growth time must be finite and >= 0 seconds");
+        if (!(options.joinSearchFactor >= 0) || !std::isfinite(options.joinSearchFactor))
+            throw ArgumentError("roadmap: the join search factor must be finite and >= 0");
         const auto start = std::chrono::steady_clock::now();
         auto elapsed = [&]
         { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
@@ -90,10 +92,13 @@ namespace ompl_hnt
             roadmap = std::move(next);
             stillJoining = joined && roadmap->componentCount() > pieces && stoppedByABudget(roadmap->stats_);
         }
-        roadmap->stats_.growthRounds = rounds;
-        roadmap->stats_.growthBudgetReached = stillJoining;
-        roadmap->stats_.freeSpacePieces = pieces;
-        roadmap->stats_.seconds = elapsed();
+        BuildStats& stats = roadmap->stats_;
+        stats.growthRounds = rounds;
+        stats.growthBudgetReached = stillJoining;
+        stats.freeSpacePieces = pieces;
+        if (options.joinSearchFactor > 0 && roadmap->componentsMayJoin())
+            roadmap->joinComponents(options, std::max(0.0, options.growSeconds - elapsed()), stats);
+        stats.seconds = elapsed();
         return roadmap;
     }
 
@@ -103,6 +108,8 @@ namespace ompl_hnt
             return false;
         if (stats_.freeSpacePieces >= 0)
             return componentCount_ > stats_.freeSpacePieces;
+        if (stats_.joinSearches > 0)
+            return stats_.joinBudgetReached;
         return stats_.budgetReached || stats_.bridgeBudgetReached;
     }
 

@@ -42,40 +42,82 @@ TEST(HNTFields, ReportsItsMpcStepsInPlannerDataAndBenchmarkRuns)
         EXPECT_TRUE(run.count("mpc steps INTEGER"));
 }
 
-// The user's checker blocks the narrowest point of the route the roadmap knows (a door, in the user's world
-// the model was not trained for): the guided walk cannot pass, and HNTFields falls back to RRT-Connect on the
-// user's SpaceInformation, which finds the way through the other doors (issue 48); without the fallback, no
-// path.
+namespace
+{
+    // The trained building's roadmap cut to a few nodes (its rooms in several components) and a query whose
+    // ends it joins in different components.
+    std::pair<std::shared_ptr<const SphereRoadmap>, Query> splitRoadmapAndAQueryAcross()
+    {
+        const Trained& t = Trained::get();
+        SphereRoadmapOptions tiny;
+        tiny.maxNodes = 4;
+        tiny.growSeconds = 0;
+        const auto split = SphereRoadmap::build(t.speed, tiny);
+        EXPECT_GT(split->componentCount(), 1);
+        FreeStateSampler sampler(t.scene, 9, t.speed->dMin());
+        Query across{};
+        for (bool found = false; !found;)
+        {
+            across = {sampler.sample(), sampler.sample()};
+            const auto a = split->join(across.start), b = split->join(across.goal);
+            found = a && b && split->components()[*a] != split->components()[*b];
+        }
+        return {split, across};
+    }
+
+    // Solves \e query with \e p; whether the path came from the sampling fallback.
+    bool solvedBySampling(const ob::SpaceInformationPtr& si, const std::shared_ptr<HNTFields>& p,
+                          const Query& query)
+    {
+        og::SimpleSetup ss(si);
+        ss.setPlanner(p);
+        ss.setStartAndGoalStates(state(si, query.start[0], query.start[1]),
+                                 state(si, query.goal[0], query.goal[1]));
+        EXPECT_EQ(ss.solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_TRUE(ss.getSolutionPath().check());
+        ob::PlannerData data(si);
+        p->getPlannerData(data);
+        return data.properties["sampled INTEGER"] == "1";
+    }
+}  // namespace
+
+// Start and goal in different roadmap components: no walk, the sampling fallback at once (issue 48).
 TEST(HNTFields, EndsThatTheRoadmapDoesNotJoinGoStraightToTheSamplingFallback)
 {
     const Trained& t = Trained::get();
-    SphereRoadmapOptions tiny;
-    tiny.maxNodes = 4;  // the building's rooms in more than one component
-    tiny.growSeconds = 0;
-    const auto split = SphereRoadmap::build(t.speed, tiny);
-    ASSERT_GT(split->componentCount(), 1);
-    FreeStateSampler sampler(t.scene, 9, t.speed->dMin());
-    Query across{};
-    for (bool found = false; !found;)
-    {
-        across = {sampler.sample(), sampler.sample()};
-        const auto a = split->join(across.start), b = split->join(across.goal);
-        found = a && b && split->components()[*a] != split->components()[*b];
-    }
+    const auto [split, across] = splitRoadmapAndAQueryAcross();
     const auto si = makeSpaceInformation(t.scene);
-    og::SimpleSetup ss(si);
     const auto p = std::make_shared<HNTFields>(si, t.field, split);
-    ss.setPlanner(p);
-    ss.setStartAndGoalStates(state(si, across.start[0], across.start[1]),
-                             state(si, across.goal[0], across.goal[1]));
-    ASSERT_EQ(ss.solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
-    EXPECT_TRUE(ss.getSolutionPath().check());
+    p->setRememberFallbacks(false);
+    EXPECT_TRUE(solvedBySampling(si, p, across));
     ob::PlannerData data(si);
     p->getPlannerData(data);
-    EXPECT_EQ(data.properties["sampled INTEGER"], "1");
     EXPECT_EQ(data.properties["mpc steps INTEGER"], "0") << "it walked where the roadmap has no route";
+    EXPECT_EQ(p->roadmap(), split);
+    EXPECT_TRUE(solvedBySampling(si, p, across)) << "nothing remembered";
 }
 
+// What the fallback finds joins the roadmap in memory: the same query is guided the next time.
+TEST(HNTFields, AFallbacksPathJoinsTheRoadmapItHoldsSoTheNextSuchQueryIsGuided)
+{
+    const Trained& t = Trained::get();
+    const auto [split, across] = splitRoadmapAndAQueryAcross();
+    const auto si = makeSpaceInformation(t.scene);
+    const auto p = std::make_shared<HNTFields>(si, t.field, split);
+    EXPECT_TRUE(solvedBySampling(si, p, across));
+    ASSERT_NE(p->roadmap(), split);
+    EXPECT_GT(p->roadmap()->size(), split->size());
+    EXPECT_LT(p->roadmap()->componentCount(), split->componentCount());
+    EXPECT_NO_THROW(p->roadmap()->route(across.start, across.goal));
+    p->clear();  // OMPL's Benchmark clears between runs: the planner keeps what it learned
+    EXPECT_FALSE(solvedBySampling(si, p, across));
+    EXPECT_EQ(split->componentCount(), splitRoadmapAndAQueryAcross().first->componentCount())
+        << "a copy grew";
+}
+
+// The user's checker blocks the narrowest point of the route the roadmap knows (a door, in the user's world
+// the model was not trained for): the guided walk cannot pass, and HNTFields falls back to RRT-Connect on the
+// user's SpaceInformation, which finds the way through the other doors; without the fallback, no path.
 TEST(HNTFields, WhereTheGuidedWalkFailsItFallsBackToSamplingAndSolves)
 {
     const Trained& t = Trained::get();

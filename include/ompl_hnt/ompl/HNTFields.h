@@ -149,6 +149,14 @@ namespace ompl_hnt
         void setFallback(bool fallback) { fallback_ = fallback; }
         /** \brief Whether guided and field inference fall back to RRT-Connect. */
         bool getFallback() const { return fallback_; }
+        /** \brief Add each path the sampling fallback finds to the roadmap this planner holds in memory
+            (SphereRoadmap::withPath: its states become nodes joined to their nearest nodes in sight), so the
+            next query there is guided and the components it crosses are joined; the roadmap's file is left
+            alone, and clear() keeps what was added (it is the planner's learned map, as its field is). On by
+            default (parameter \c remember_fallbacks). */
+        void setRememberFallbacks(bool remember) { rememberFallbacks_ = remember; }
+        /** \brief Whether fallback paths are added to the roadmap in memory. */
+        bool getRememberFallbacks() const { return rememberFallbacks_; }
 
       private:
         void declareParams();
@@ -190,6 +198,8 @@ namespace ompl_hnt
         bool walk(const std::vector<Query>& queries, const ompl::base::PlannerTerminationCondition& ptc);
         /** solve() without its timer. */
         ompl::base::PlannerStatus plan(const ompl::base::PlannerTerminationCondition& ptc);
+        /** Adds a fallback's path to roadmap_ where the roadmap's scene finds its states free. */
+        void remember(const ompl::geometric::PathGeometric& path);
         /** Whether the path's last state is nearer the goal (its distance) than its first. */
         bool endsNearerTheGoal(const ompl::geometric::PathGeometric& path) const;
 
@@ -200,6 +210,7 @@ namespace ompl_hnt
         bool allowOtherScene_ = false;
         bool anytime_ = true;
         bool fallback_ = true;
+        bool rememberFallbacks_ = true;
         bool sampled_ = false;  // the last solve's path came from the sampling fallback
         std::string setupError_;
         std::exception_ptr setupFailure_;

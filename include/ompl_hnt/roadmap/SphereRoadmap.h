@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -33,9 +34,18 @@ namespace ompl_hnt
         /// than its free space has pieces because a budget stopped it (maxNodes, or the bridge phase's
         /// segment checks), it is built again with twice the node budget while that joins components, up to
         /// kGrowthLimit x maxNodes and until this many seconds have gone into it (0: never grows, the pieces
-        /// not computed). An arm's roadmap does not grow: HNTFields' sampling fallback plans across it.
+        /// not computed). An arm's roadmap does not grow; the searches of joinSearchFactor share this time.
         double growSeconds = 60.0;
         static constexpr std::size_t kGrowthLimit = 16;
+        /// Where several components are left that may join (componentsMayJoin(): more than the free space's
+        /// pieces after growing, or, where the pieces are unknown (an arm), a budget stopped the build), each
+        /// but the largest is searched for a connection to the others: RRT-Connect in the scene, one tree
+        /// rooted at the component's nodes and one at every other node, for up to this many times maxNodes
+        /// extensions (0: off), all searches within growSeconds. A connection's states become nodes; a
+        /// component no search joins is believed separate. 200: of the UR5 and Panda roadmaps of 1,000 nodes
+        /// that end split (cage, box, bookshelves; 3 seeds each, 15 roadmaps) 10 left 6 split, 200 none, in
+        /// at most 2.8 s.
+        double joinSearchFactor = 200.0;
         std::uint64_t seed = 1;
     };
 
@@ -44,8 +54,9 @@ namespace ompl_hnt
         earlier sphere. Edges join overlapping spheres (always free) and the k nearest nodes where the
         straight segment is free; an edge's weight is its travel time under S*, so graph distances are
         in the unit of T. Passages too narrow for the minimum radius are bridged afterwards by small nodes
-        that join two components or shortcut a long detour between two nodes. Immutable after build() or
-       load(); const methods are thread-safe. */
+        that join two components or shortcut a long detour between two nodes, and components still apart are
+        searched for connections between them (SphereRoadmapOptions::joinSearchFactor). Immutable after
+       build() or load(); const methods are thread-safe. */
     class SphereRoadmap
     {
       public:
@@ -80,6 +91,11 @@ namespace ompl_hnt
             /// The free space's pieces (FreeSpaceComponents) where the build needed them to grow: a point
             /// robot's roadmap stopped by a budget in several components; else -1 (not saved in the file)
             int freeSpacePieces = -1;
+            std::size_t joinSearches = 0;  ///< components searched for a connection (not saved in the file)
+            std::size_t joins = 0;         ///< searches that found one (not saved in the file)
+            std::size_t joinNodes = 0;     ///< nodes the connections added (not saved in the file)
+            /// growSeconds ran out before every component was searched (not saved in the file)
+            bool joinBudgetReached = false;
             double seconds = 0;
         };
 
@@ -146,6 +162,12 @@ namespace ompl_hnt
         std::vector<std::uint32_t> route(const Eigen::Ref<const Eigen::VectorXd>& start,
                                          const Eigen::Ref<const Eigen::VectorXd>& goal) const;
 
+        /** \brief A copy of this roadmap with \e path added, a path a planner found (a sampling fallback's):
+            its states as nodes, each joined to the node entry() finds for it, and its segments as edges where
+            the scene's motion check passes them too. So the next query there has a route, and components the
+            path crosses are joined. Throws ArgumentError for a state of another dimension or not free. */
+        std::shared_ptr<const SphereRoadmap> withPath(const std::vector<Eigen::VectorXd>& path) const;
+
         /** \brief A hash of the nodes (centres, radii) and edges: which roadmap this is. A model file records
             the fingerprint of the roadmap saved beside it. */
         std::uint64_t fingerprint() const;
@@ -181,6 +203,23 @@ namespace ompl_hnt
         void bridge(FreeStateSampler& draws, const SphereRoadmapOptions& options, double minRadius,
                     BuildStats& stats);
         void addNode(const Eigen::VectorXd& center, double radius);
+        /** A free path between two roadmap nodes of different components, its ends excluded. */
+        struct Connection
+        {
+            std::uint32_t from = 0, to = 0;
+            std::vector<Eigen::VectorXd> states;
+        };
+        /** RRT-Connect from the nodes \e from to the nodes \e to (its trees' roots) with draws from \e draws,
+            for at most \e extensions extensions or until \e stop; the scene's motion check. */
+        std::optional<Connection> connectionSearch(const std::vector<std::uint32_t>& from,
+                                                   const std::vector<std::uint32_t>& to,
+                                                   FreeStateSampler& draws, std::size_t extensions,
+                                                   const std::function<bool()>& stop) const;
+        /** Searches each component but the largest for a connection to the others (joinSearchFactor) within
+            \e seconds, adds what it finds, and finishes the roadmap again. Needs finish()'s components. */
+        void joinComponents(const SphereRoadmapOptions& options, double seconds, BuildStats& stats);
+        /** A connection's states as nodes and its segments as edges. */
+        void addConnection(const Connection& connection, BuildStats& stats);
         /** The quickest centre of a sphere holding \e q, its segment's time in \e time (+inf: none holds q).
          */
         std::optional<std::uint32_t> quickestHolding(const Eigen::Ref<const Eigen::VectorXd>& q,
