@@ -371,6 +371,8 @@ add_refusal_test(cli_train_width_too_big "exceed the limit" ${CLI} train ${SMALL
                  --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
 add_refusal_test(cli_train_negative_threads "--threads: Value -1 not in range" ${CLI} train ${TRAIN_ARGS} --threads -1
                  --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_refusal_test(cli_roadmap_negative_join_search "--join-search: Value -1 not in range" ${CLI} roadmap ${SMALL_SCENE}
+                 --join-search -1)
 add_refusal_test(cli_extra_model_without_label "expected LABEL=PATH" ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL}
                  --planners FMM --extra-model nolabel)
 set_tests_properties(cli_extra_model_without_label PROPERTIES FIXTURES_REQUIRED small_model)
