@@ -29,7 +29,7 @@ def main(folder, command, limit):
         rows.append(f"| {robot} | {family} | {bench['queries']} ({bench['valid_requests']}) | "
                     f"{train['roadmap_nodes']:,} | {train['roadmap_components']} ({train.get('roadmap_joins', '–')}) | "
                     f"{train['roadmap_time_s']:.1f} | {train['wall_s']:.0f} | "
-                    f"{100 * h['success_rate']:.0f} %, {ms(h['time_median_s'])} | {h.get('sampled_by_fallback', '–')} | "
+                    f"{100 * h['success_rate']:.0f} %, {ms(h['time_median_s'])} | {h.get('sampled_by_fallback', 0)} | "
                     f"{100 * r['success_rate']:.0f} %, {ms(r['time_median_s'])} | "
                     f"{h['collisions']} / {r['collisions']} |")
     lines = ["# MotionBenchMaker families: guided HNTFields beside RRTConnect", "",
