@@ -29,7 +29,7 @@ namespace ompl_hnt
     {
         if (!roadmap_)
             return;
-        if (statesOfRoadmap_ != roadmap_.get())  // the node states live until the roadmap changes
+        if (statesOfRoadmap_.lock() != roadmap_)  // the node states live until the roadmap changes
         {
             freeRoadmapStates();
             for (std::size_t i = 0; i < roadmap_->size(); ++i)
@@ -38,7 +38,7 @@ namespace ompl_hnt
                 vectorToState(*si_->getStateSpace(), roadmap_->centers().col(static_cast<Eigen::Index>(i)),
                               roadmapStates_.back());
             }
-            statesOfRoadmap_ = roadmap_.get();
+            statesOfRoadmap_ = roadmap_;
         }
         std::vector<unsigned> index(roadmapStates_.size());
         for (std::size_t i = 0; i < index.size(); ++i)
@@ -52,6 +52,6 @@ namespace ompl_hnt
         for (ob::State* s : roadmapStates_)
             si_->freeState(s);
         roadmapStates_.clear();
-        statesOfRoadmap_ = nullptr;
+        statesOfRoadmap_.reset();
     }
 }  // namespace ompl_hnt

@@ -218,8 +218,10 @@ namespace ompl_hnt
         std::unique_ptr<MotionMemo> motions_;                // the validator's verdicts in this solve
         void addRoadmapToPlannerData(ompl::base::PlannerData& data) const;
         void freeRoadmapStates() const;
-        mutable std::vector<ompl::base::State*> roadmapStates_;   // the roadmap's nodes, for planner data
-        mutable const SphereRoadmap* statesOfRoadmap_ = nullptr;  // the roadmap they were made for
+        mutable std::vector<ompl::base::State*> roadmapStates_;  // the roadmap's nodes, for planner data
+        // The roadmap they were made for (weak: a roadmap that remember() replaced may be freed, and another
+        // may be made at its address).
+        mutable std::weak_ptr<const SphereRoadmap> statesOfRoadmap_;
         std::shared_ptr<ompl::geometric::PathGeometric> lastPath_;
         InferenceResult lastResult_;
         double lastSolveSeconds_ = 0;
