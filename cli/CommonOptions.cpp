@@ -136,8 +136,10 @@ namespace ompl_hnt::cli
         return components + " (" + std::to_string(roadmap.size()) + " nodes" +
                (s.growthRounds ? " after growing" : "") + "), perhaps merely unjoined: " + pieces +
                "; the field learns no travel times between them (HNTFields' sampling fallback plans across "
-               "them), and a larger --nodes" +
-               (s.freeSpacePieces >= 0 ? " or --grow-seconds" : "") + " may join them";
+               "them), and " +
+               (s.freeSpacePieces >= 0 ? "a larger --nodes or --grow-seconds"
+                                       : "a larger --grow-seconds or --join-search") +
+               " may join them";
     }
 
     Query loadRequest(const Scene& scene, const std::string& path)

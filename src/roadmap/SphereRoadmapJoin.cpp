@@ -158,6 +158,11 @@ namespace ompl_hnt
                     .push_back(i);
             ++stats.joinSearches;
             const std::optional<Connection> found = connectionSearch(mine, others, draws, extensions, stop);
+            if (!found && stop())  // the time, not the search's extensions, ran out
+            {
+                stats.joinBudgetReached = true;
+                break;
+            }
             if (!found)
                 continue;
             addConnection(*found, stats);
