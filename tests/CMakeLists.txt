@@ -30,6 +30,7 @@ add_executable(ompl_hnt_tests
   roadmap/SphereIndexTest.cpp
   roadmap/SphereRoadmapTest.cpp
   roadmap/SphereRoadmapJoinTest.cpp
+  roadmap/SphereRoadmapRepairTest.cpp
   roadmap/PairGeneratorTest.cpp
   roadmap/PairDatasetTest.cpp
   nn/LayersTest.cpp

@@ -113,38 +113,25 @@ namespace ompl_hnt
         return stats_.budgetReached || stats_.bridgeBudgetReached;
     }
 
-    std::shared_ptr<SphereRoadmap> SphereRoadmap::buildOnce(std::shared_ptr<const SpeedField> field,
-                                                            const SphereRoadmapOptions& options,
-                                                            Progress* progress)
+    void SphereRoadmap::packSpheres(const Scene& scene, const SphereRoadmapOptions& options,
+                                    const std::function<Eigen::VectorXd()>& draw, SphereIndex& index,
+                                    std::vector<Eigen::VectorXd>& centers, std::vector<double>& radii,
+                                    BuildStats& stats, Progress* progress)
     {
-        if (!field)
-            throw ArgumentError("roadmap: no speed field");
-        if (options.maxNodes == 0)
-            throw ArgumentError("roadmap: the node budget must be at least 1");
-        if (!(options.bridgeSampleFactor >= 0) || !std::isfinite(options.bridgeSampleFactor))
-            throw ArgumentError("roadmap: the bridge sample factor must be finite and >= 0");
-        if (!(options.bridgeDetour >= 1) || !std::isfinite(options.bridgeDetour))
-            throw ArgumentError("roadmap: the bridge detour factor must be finite and >= 1");
-        const auto start = std::chrono::steady_clock::now();
-        const Scene& scene = field->scene();
         const double minRadius = options.minRadiusRelative * scene.bounds().maxExtent();
         // A ball as wide as the bounds' diagonal already holds all of them: in open space (no obstacle near,
         // clearance infinite) one node covers everything instead of every draw becoming an unindexable node.
         const double maxRadius = scene.bounds().extents().norm();
-        FreeStateSampler draws(field->scenePtr(), options.seed);
-        SphereIndex index(scene.bounds(), sphereIndexCells(scene.dimension()));
-        std::vector<Eigen::VectorXd> centers;
-        std::vector<double> radii;
-        BuildStats stats;
         std::size_t run = 0;
         const std::size_t maxSamples = std::max<std::size_t>(2000000, 400 * options.maxNodes);
         std::vector<Eigen::VectorXd> batch(kBatch);
         std::vector<double> clearance(kBatch);
-        bool done = false;
+        bool done = radii.size() >= options.maxNodes;
+        stats.budgetReached = done;
         while (!done && stats.samples < maxSamples)
         {
             for (auto& q : batch)
-                q = draws.uniform();
+                q = draw();
 #pragma omp parallel for schedule(static)
             for (std::size_t i = 0; i < kBatch; ++i)
                 clearance[i] = scene.clearance(batch[i]);
@@ -175,6 +162,30 @@ namespace ompl_hnt
                 break;
         }
         stats.sampleBudgetReached = !done && stats.samples >= maxSamples;
+    }
+
+    std::shared_ptr<SphereRoadmap> SphereRoadmap::buildOnce(std::shared_ptr<const SpeedField> field,
+                                                            const SphereRoadmapOptions& options,
+                                                            Progress* progress)
+    {
+        if (!field)
+            throw ArgumentError("roadmap: no speed field");
+        if (options.maxNodes == 0)
+            throw ArgumentError("roadmap: the node budget must be at least 1");
+        if (!(options.bridgeSampleFactor >= 0) || !std::isfinite(options.bridgeSampleFactor))
+            throw ArgumentError("roadmap: the bridge sample factor must be finite and >= 0");
+        if (!(options.bridgeDetour >= 1) || !std::isfinite(options.bridgeDetour))
+            throw ArgumentError("roadmap: the bridge detour factor must be finite and >= 1");
+        const auto start = std::chrono::steady_clock::now();
+        const Scene& scene = field->scene();
+        const double minRadius = options.minRadiusRelative * scene.bounds().maxExtent();
+        FreeStateSampler draws(field->scenePtr(), options.seed);
+        SphereIndex index(scene.bounds(), sphereIndexCells(scene.dimension()));
+        std::vector<Eigen::VectorXd> centers;
+        std::vector<double> radii;
+        BuildStats stats;
+        packSpheres(
+            scene, options, [&] { return draws.uniform(); }, index, centers, radii, stats, progress);
         if (radii.empty())
             throw ArgumentError("roadmap: scene '" + scene.name() +
                                 "' has no free space with clearance above " + std::to_string(minRadius) +
@@ -194,9 +205,13 @@ namespace ompl_hnt
         return roadmap;
     }
 
-    void SphereRoadmap::connect(std::size_t neighbours)
+    void SphereRoadmap::connect(std::size_t neighbours, const std::vector<bool>& seeking)
     {
         const std::size_t n = size();
+        // Where only some nodes seek (a repair), an overlap with a larger node that does not is found from
+        // the seeker's side, as far as the largest radius reaches; the edges already there are not tried
+        // again.
+        const double largest = radii_.size() ? radii_.maxCoeff() : 0.0;
         std::vector<std::uint32_t> ids(n);
         std::iota(ids.begin(), ids.end(), 0u);
         std::vector<std::vector<std::uint32_t>> candidates(n);
@@ -211,6 +226,8 @@ namespace ompl_hnt
 #pragma omp for schedule(dynamic, 64)
             for (std::size_t i = 0; i < n; ++i)
             {
+                if (!seeking.empty() && !seeking[i])
+                    continue;
                 const auto self = static_cast<std::uint32_t>(i);
                 auto& mine = candidates[i];
                 nn.nearestK(self, neighbours + 1, found);
@@ -218,9 +235,10 @@ namespace ompl_hnt
                     if (j != self)
                         mine.push_back(j);
                 // Overlaps, found from the larger sphere: r_j <= r_i and |c_i - c_j| < r_i + r_j <= 2 r_i.
-                nn.nearestR(self, 2.0 * radii_[self], found);
+                const bool bothSides = !seeking.empty();
+                nn.nearestR(self, bothSides ? radii_[self] + largest : 2.0 * radii_[self], found);
                 for (std::uint32_t j : found)
-                    if (j != self && radii_[j] <= radii_[self] &&
+                    if (j != self && (bothSides || radii_[j] <= radii_[self]) &&
                         (centers_.col(self) - centers_.col(j)).norm() < radii_[self] + radii_[j])
                         mine.push_back(j);
             }
@@ -236,6 +254,19 @@ namespace ompl_hnt
         pairs.erase(std::unique(pairs.begin(), pairs.end(),
                                 [](const Edge& x, const Edge& y) { return x.a == y.a && x.b == y.b; }),
                     pairs.end());
+        if (!edges_.empty())
+        {
+            std::vector<std::pair<std::uint32_t, std::uint32_t>> known;
+            for (const Edge& e : edges_)
+                known.emplace_back(std::min(e.a, e.b), std::max(e.a, e.b));
+            std::sort(known.begin(), known.end());
+            pairs.erase(std::remove_if(pairs.begin(), pairs.end(),
+                                       [&](const Edge& e) {
+                                           return std::binary_search(known.begin(), known.end(),
+                                                                     std::make_pair(e.a, e.b));
+                                       }),
+                        pairs.end());
+        }
         const auto m = static_cast<std::ptrdiff_t>(pairs.size());
 #pragma omp parallel for schedule(dynamic, 32)
         for (std::ptrdiff_t e = 0; e < m; ++e)

@@ -96,6 +96,11 @@ namespace ompl_hnt
             std::size_t joinNodes = 0;     ///< nodes the connections added (not saved in the file)
             /// growSeconds ran out before every component was searched (not saved in the file)
             bool joinBudgetReached = false;
+            std::size_t keptNodes = 0;  ///< repair(): nodes kept from the old roadmap (not saved in the file)
+            std::size_t droppedNodes = 0;   ///< repair(): its nodes the edit made too narrow (not saved)
+            std::size_t repackedNodes = 0;  ///< repair(): new nodes where the edit is (not saved in the file)
+            std::size_t keptEdges = 0;      ///< repair(): its edges between kept nodes still free (not saved)
+            std::size_t droppedEdges = 0;   ///< repair(): its edges dropped (not saved in the file)
             double seconds = 0;
         };
 
@@ -104,6 +109,20 @@ namespace ompl_hnt
         static std::shared_ptr<const SphereRoadmap> build(std::shared_ptr<const SpeedField> field,
                                                           const SphereRoadmapOptions& options = {},
                                                           Progress* progress = nullptr);
+
+        /** \brief The roadmap \e old, built in another scene of the same dimension and bounds, repaired for
+            \e field's scene (an edit: obstacles added, removed or moved): each node's sphere is taken again
+            from its clearance there and the node kept while it is free and as wide as the minimum radius (a
+            bridge's small node while it is free); the edges between kept nodes stay where the new scene's
+            check passes them, their times under the new speed; then the free space not covered (where nodes
+            were dropped, or an obstacle was removed) is packed and connected as build() does, with as many
+            new nodes as were dropped, a tenth of \e options.maxNodes, or up to it, whichever is most, and
+            bridged and searched as build() does (no growth). stats() counts what was kept and dropped.
+            Throws ArgumentError for another dimension or other bounds. */
+        static std::shared_ptr<const SphereRoadmap> repair(const SphereRoadmap& old,
+                                                           std::shared_ptr<const SpeedField> field,
+                                                           const SphereRoadmapOptions& options = {},
+                                                           Progress* progress = nullptr);
 
         /** \brief Reads a file written by save(). Throws FileError when it is truncated, corrupt, of another
             version, or made for another scene: dimension, bounds or speed parameters differ, or, unless
@@ -199,7 +218,16 @@ namespace ompl_hnt
         static std::shared_ptr<SphereRoadmap> buildOnce(std::shared_ptr<const SpeedField> field,
                                                         const SphereRoadmapOptions& options,
                                                         Progress* progress);
-        void connect(std::size_t neighbours);
+        /** Edges from each node to its nearest and overlapping nodes; with \e seeking, from those nodes only
+            (a repair's new and resized ones), besides the edges there are. */
+        void connect(std::size_t neighbours, const std::vector<bool>& seeking = {});
+        /** The main phase: free draws (\e draw: uniform in the bounds, or where a repair looks) outside every
+            sphere of \e index become nodes (appended to \e centers, \e radii and \e index) until maxNodes
+           nodes in all or a rejection run. */
+        static void packSpheres(const Scene& scene, const SphereRoadmapOptions& options,
+                                const std::function<Eigen::VectorXd()>& draw, SphereIndex& index,
+                                std::vector<Eigen::VectorXd>& centers, std::vector<double>& radii,
+                                BuildStats& stats, Progress* progress);
         void bridge(FreeStateSampler& draws, const SphereRoadmapOptions& options, double minRadius,
                     BuildStats& stats);
         void addNode(const Eigen::VectorXd& center, double radius);
@@ -218,6 +246,10 @@ namespace ompl_hnt
         /** Searches each component but the largest for a connection to the others (joinSearchFactor) within
             \e seconds, adds what it finds, and finishes the roadmap again. Needs finish()'s components. */
         void joinComponents(const SphereRoadmapOptions& options, double seconds, BuildStats& stats);
+        /** repair(): the edges of \e old between nodes it kept (\e renumbered: old index -> new, or -1) that
+            the new scene passes. */
+        void keepEdges(const SphereRoadmap& old, const std::vector<std::int64_t>& renumbered,
+                       BuildStats& stats);
         /** A connection's states as nodes and its segments as edges. */
         void addConnection(const Connection& connection, BuildStats& stats);
         /** The quickest centre of a sphere holding \e q, its segment's time in \e time (+inf: none holds q).
