@@ -267,6 +267,11 @@ namespace ompl_hnt
                                        }),
                         pairs.end());
         }
+        addFreeEdges(pairs);
+    }
+
+    void SphereRoadmap::addFreeEdges(std::vector<Edge>& pairs)
+    {
         const auto m = static_cast<std::ptrdiff_t>(pairs.size());
 #pragma omp parallel for schedule(dynamic, 32)
         for (std::ptrdiff_t e = 0; e < m; ++e)

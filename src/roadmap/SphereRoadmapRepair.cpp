@@ -139,24 +139,13 @@ namespace ompl_hnt
                                   BuildStats& stats)
     {
         // An edge between two kept nodes stays if the new scene's check passes it; its time is taken again,
-        // under the new speed. Inside two overlapping spheres the segment is free.
+        // under the new speed.
         std::vector<Edge> kept;
         for (const Edge& e : old.edges_)
             if (renumbered[e.a] != kDropped && renumbered[e.b] != kDropped)
                 kept.push_back({static_cast<std::uint32_t>(renumbered[e.a]),
                                 static_cast<std::uint32_t>(renumbered[e.b]), 0.0});
-        const auto m = static_cast<std::ptrdiff_t>(kept.size());
-#pragma omp parallel for schedule(dynamic, 32)
-        for (std::ptrdiff_t k = 0; k < m; ++k)
-        {
-            Edge& edge = kept[static_cast<std::size_t>(k)];
-            const auto a = centers_.col(edge.a), b = centers_.col(edge.b);
-            const bool overlap = (a - b).norm() < radii_[edge.a] + radii_[edge.b];
-            edge.time = overlap ? field_->segmentTime(a, b) : field_->freeSegmentTime(a, b);
-        }
-        for (const Edge& e : kept)
-            if (std::isfinite(e.time))
-                edges_.push_back(e);
+        addFreeEdges(kept);
         stats.keptEdges = edges_.size();
         stats.droppedEdges = old.edges_.size() - edges_.size();
     }

@@ -218,6 +218,8 @@ namespace ompl_hnt
         static std::shared_ptr<SphereRoadmap> buildOnce(std::shared_ptr<const SpeedField> field,
                                                         const SphereRoadmapOptions& options,
                                                         Progress* progress);
+        /** Times \e pairs (checking those whose spheres do not overlap) and adds the free ones as edges. */
+        void addFreeEdges(std::vector<Edge>& pairs);
         /** Edges from each node to its nearest and overlapping nodes; with \e seeking, from those nodes only
             (a repair's new and resized ones), besides the edges there are. */
         void connect(std::size_t neighbours, const std::vector<bool>& seeking = {});
