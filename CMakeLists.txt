@@ -113,7 +113,8 @@ ompl_hnt_layer(field BELOW util geometry robot scene SOURCES
 ompl_hnt_layer(roadmap BELOW util geometry robot scene field SOURCES
   src/roadmap/SphereIndex.cpp src/roadmap/SphereRoadmapBuilder.cpp src/roadmap/SphereRoadmap.cpp
   src/roadmap/SphereRoadmapFile.cpp src/roadmap/PairDataset.cpp
-  src/roadmap/PairGenerator.cpp src/roadmap/SphereRoadmapJoin.cpp src/roadmap/SphereRoadmapRepair.cpp)
+  src/roadmap/PairGenerator.cpp src/roadmap/SphereRoadmapJoin.cpp src/roadmap/SphereRoadmapRepair.cpp
+  src/roadmap/SpherePacking.cpp)
 ompl_hnt_layer(nn BELOW util geometry robot scene SOURCES
   src/nn/NativeProducts.cpp src/nn/TimeNetwork.cpp src/nn/TimeFieldModel.cpp src/nn/TimeField.cpp)
 ompl_hnt_layer(model BELOW util geometry robot scene field roadmap nn SOURCES

@@ -111,13 +111,7 @@ namespace ompl_hnt
             scene, packing, [&] { return draws.uniform(); }, index, centers, radii, stats, progress);
         if (radii.empty())
             throw ArgumentError("roadmap: the edited scene '" + scene.name() + "' has no free space left");
-        Eigen::MatrixXd c(static_cast<Eigen::Index>(scene.dimension()),
-                          static_cast<Eigen::Index>(centers.size()));
-        for (std::size_t i = 0; i < centers.size(); ++i)
-            c.col(static_cast<Eigen::Index>(i)) = centers[i];
-        std::shared_ptr<SphereRoadmap> roadmap(new SphereRoadmap(
-            field, std::move(c),
-            Eigen::Map<Eigen::VectorXd>(radii.data(), static_cast<Eigen::Index>(radii.size()))));
+        std::shared_ptr<SphereRoadmap> roadmap = fromNodes(field, centers, radii);
         roadmap->keepEdges(old, renumbered, stats);
         // The new nodes and the kept ones the edit resized look for edges.
         std::vector<bool> seeking(roadmap->size(), true);

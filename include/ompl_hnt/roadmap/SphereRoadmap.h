@@ -223,6 +223,10 @@ namespace ompl_hnt
         /** Edges from each node to its nearest and overlapping nodes; with \e seeking, from those nodes only
             (a repair's new and resized ones), besides the edges there are. */
         void connect(std::size_t neighbours, const std::vector<bool>& seeking = {});
+        /** A roadmap of these nodes, without edges yet. */
+        static std::shared_ptr<SphereRoadmap> fromNodes(std::shared_ptr<const SpeedField> field,
+                                                        const std::vector<Eigen::VectorXd>& centers,
+                                                        std::vector<double> radii);
         /** The main phase: free draws (\e draw: uniform in the bounds, or where a repair looks) outside every
             sphere of \e index become nodes (appended to \e centers, \e radii and \e index) until maxNodes
            nodes in all or a rejection run. */
