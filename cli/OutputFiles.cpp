@@ -24,7 +24,7 @@ namespace ompl_hnt::cli
             std::string path = value;
             if (option == "--extra-model")
                 path = value.substr(value.find('=') + 1);
-            if (option == "--model" || option == "--extra-model")
+            if (option == "--model" || option == "--extra-model" || option == "--from")
                 return {path, TimeFieldModel::roadmapPathFor(path)};
             return {path};
         }
@@ -33,7 +33,8 @@ namespace ompl_hnt::cli
     void refuseOutputsThatAreInputs(const CLI::App& cmd)
     {
         const std::vector<std::string> outputs{"--out", "--png", "--arm-png", "--log", "--paths-png"},
-            inputs{"scene", "--model", "--roadmap", "--robot", "--srdf", "--request", "--extra-model"};
+            inputs{"scene",  "--model",   "--roadmap",     "--robot",
+                   "--srdf", "--request", "--extra-model", "--from"};
         std::vector<std::pair<std::string, std::string>> read;  // (option, file)
         for (const CLI::Option* opt : cmd.get_options())
             if (std::find(inputs.begin(), inputs.end(), opt->get_name()) != inputs.end())

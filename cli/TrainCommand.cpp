@@ -21,14 +21,35 @@ namespace ompl_hnt::cli
     {
         struct TrainOptions
         {
-            std::string scene, out, mode = "full", weighting = "mixed", output = "sigmoid", eikonal = "paper",
-                                    tdSpeed = "start";
+            std::string scene, out, from, mode = "full", weighting = "mixed", output = "sigmoid",
+                                          eikonal = "paper", tdSpeed = "start";
             RobotArguments robot;
             std::string motionCheck = "exact";
             PipelineOptions pipeline;
             bool json = false;
             bool checkpoints = true;  // --no-checkpoints: write the model once, at the end
         };
+
+        /** The training of model file \e from (and its roadmap) repaired for \e scene, an edit of its scene.
+         */
+        TrainedField repairFrom(const std::shared_ptr<const Scene>& scene, const PipelineOptions& p,
+                                const std::string& from)
+        {
+            TrainedField old;
+            old.model = TimeFieldModel::load(from);
+            const auto speed = std::make_shared<const SpeedField>(scene);
+            old.roadmap = SphereRoadmap::load(TimeFieldModel::roadmapPathFor(from), speed, true);
+            const TrainedField repaired = trainTimeField(scene, p, old);
+            const auto& s = repaired.roadmap->stats();
+            std::fprintf(
+                stderr,
+                "ompl-hnt: repaired %s for %s: roadmap %zu of %zu nodes kept (%zu dropped, %zu new), "
+                "%zu edges kept (%zu dropped); the network fine-tuned for %zu epochs\n",
+                from.c_str(), scene->name().c_str(), s.keptNodes, s.keptNodes + s.droppedNodes,
+                s.droppedNodes, repaired.roadmap->size() - s.keptNodes, s.keptEdges, s.droppedEdges,
+                repaired.report.epochs);
+            return repaired;
+        }
 
         void runTrain(TrainOptions o)
         {
@@ -54,7 +75,8 @@ namespace ompl_hnt::cli
                                  o.out.c_str(), sofar.report.steps, secondsSince(start));
                 };
             const auto scene = loadCliScene(o.scene, o.robot, o.motionCheck);
-            const TrainedField trained = trainTimeField(scene, p);
+            const TrainedField trained =
+                o.from.empty() ? trainTimeField(scene, p) : repairFrom(scene, p, o.from);
             const TrainingReport& report = trained.report;
             saveModel(trained, o.out);
             for (const TrainingReport* r : {&trained.priorReport, &report})
@@ -106,6 +128,12 @@ namespace ompl_hnt::cli
         addMotionCheckOption(*cmd, o->motionCheck, "the roadmap's edges");
         cmd->add_option("--out", o->out, "Model file to write (.hnt); its roadmap goes beside it (.hntr)")
             ->required();
+        cmd->add_option(
+               "--from", o->from,
+               "Model file (.hnt, its roadmap beside it) of this scene before an edit (obstacles added, "
+               "removed or moved; the same bounds): its roadmap is repaired where the edit touched it and "
+               "its network fine-tuned for a tenth of --epochs, instead of training afresh")
+            ->check(CLI::ExistingFile);
         cmd->add_option("--mode", o->mode, "Losses: full, pde, roadmap or eikonal")->capture_default_str();
         cmd->add_option("--pairs", o->pipeline.pairs.pairs, "Training pairs")
             ->capture_default_str()

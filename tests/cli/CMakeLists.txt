@@ -373,6 +373,17 @@ add_refusal_test(cli_train_negative_threads "--threads: Value -1 not in range" $
                  --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
 add_refusal_test(cli_roadmap_negative_join_search "--join-search: Value -1 not in range" ${CLI} roadmap ${SMALL_SCENE}
                  --join-search -1)
+# A model repaired for an edit of its scene (other rooms of the same bounds), and what a repair refuses.
+add_test(NAME cli_train_from_an_edit COMMAND ${CLI} train "gen:rooms2d?rows=2&cols=2&seed=2" --from ${SMALL_MODEL}
+         --pairs 2000 --epochs 2 --batch 500 --out ${CMAKE_CURRENT_BINARY_DIR}/repaired.hnt)
+set_tests_properties(cli_train_from_an_edit PROPERTIES FIXTURES_REQUIRED small_model
+  PASS_REGULAR_EXPRESSION "repaired .*small.hnt.*nodes kept.*fine-tuned for 1 epochs")
+add_refusal_test(cli_train_from_other_bounds "small.hntr: roadmap file: built for .* whose bounds differ" ${CLI} train
+                 "gen:rooms2d?rows=3&cols=3&seed=1" --from ${SMALL_MODEL} --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_refusal_test(cli_train_from_would_overwrite_it "would overwrite the input --from" ${CLI} train ${SMALL_SCENE}
+                 --from ${SMALL_MODEL} --out ${SMALL_MODEL})
+set_tests_properties(cli_train_from_other_bounds cli_train_from_would_overwrite_it PROPERTIES
+                     FIXTURES_REQUIRED small_model)
 add_refusal_test(cli_extra_model_without_label "expected LABEL=PATH" ${CLI} bench ${SMALL_SCENE} --model ${SMALL_MODEL}
                  --planners FMM --extra-model nolabel)
 set_tests_properties(cli_extra_model_without_label PROPERTIES FIXTURES_REQUIRED small_model)

@@ -72,3 +72,31 @@ TEST(Pipeline, CheckpointsGiveTheFieldSoFarFirstAfterAHundredStepsAndNotTheLastO
     for (const std::uint64_t f : fingerprints)
         EXPECT_EQ(f, trained.roadmap->fingerprint());  // one roadmap: every checkpoint pairs with it
 }
+
+// Two rooms joined by a door, and the same rooms with it closed: a repair keeps what the edit left alone, and
+// the model it gives is the edited scene's.
+TEST(Pipeline, ARepairForAnEditedSceneKeepsTheRoadmapAndFineTunesTheOldNetwork)
+{
+    TempDir dir;
+    const std::string wall = R"({"type": "box", "center": [5,2], "size": [0.5,4]},
+                                {"type": "box", "center": [5,8], "size": [0.5,4]})";
+    const auto open =
+        jsonScene(dir, R"({"dimension": 2, "bounds": [[0,10],[0,10]], "obstacles": [)" + wall + "]}");
+    const auto closed =
+        jsonScene(dir, R"({"dimension": 2, "bounds": [[0,10],[0,10]], "obstacles": [)" + wall +
+                           R"(, {"type": "box", "center": [5,5], "size": [0.5,2.2]}]})");
+    PipelineOptions o = smallPipeline(10);
+    const TrainedField before = trainTimeField(open, o);
+    const TrainedField after = trainTimeField(closed, o, before);
+    EXPECT_EQ(after.report.epochs, 1u);  // a tenth of 10
+    EXPECT_EQ(after.model.sceneFingerprint, closed->fingerprint());
+    EXPECT_EQ(after.roadmap->componentCount(), 2);
+    EXPECT_GT(after.roadmap->stats().keptNodes, after.roadmap->stats().droppedNodes);
+    EXPECT_EQ(after.model.parameters.size(), before.model.parameters.size());
+    EXPECT_GT((after.model.parameters - before.model.parameters).norm(), 0.0) << "not fine-tuned";
+
+    const auto wider = jsonScene(dir, R"({"dimension": 2, "bounds": [[0,12],[0,10]], "obstacles": []})");
+    EXPECT_THROW(trainTimeField(wider, o, before), ArgumentError);
+    o.repairEpochShare = 0;
+    EXPECT_THROW(trainTimeField(closed, o, before), ArgumentError);
+}

@@ -36,6 +36,9 @@ namespace ompl_hnt
         /// (main) network's training, then every checkpointSeconds; null: never.
         std::function<void(const TrainedField&)> onCheckpoint;
         double checkpointSeconds = 60;
+        /// A repair (trainTimeField() from an earlier training) fine-tunes the old network for this share of
+        /// trainer.epochs (at least one), in (0, 1].
+        double repairEpochShare = 0.1;
         static constexpr std::size_t kFirstCheckpointSteps = 100;
     };
 
@@ -64,4 +67,13 @@ namespace ompl_hnt
     /** \brief The whole H-NTFields training pipeline on a scene: sphere roadmap, training pairs with their
         roadmap bounds, then the network. Throws ArgumentError on bad options (see the parts). */
     TrainedField trainTimeField(const std::shared_ptr<const Scene>& scene, PipelineOptions options);
+
+    /** \brief trainTimeField() for an edited scene from \e from, a training in the scene before the edit (the
+        same dimension and bounds; a loaded model and its roadmap will do): the roadmap repaired
+        (SphereRoadmap::repair: what the edit did not touch kept), the pairs drawn again on it, and \e from's
+        network fine-tuned for PipelineOptions::repairEpochShare of the epochs (its architecture and prior
+       kept, options.architecture and priorEpochs not used). The model records the new scene: an ordinary
+       model afterwards. Throws ArgumentError for other bounds or no roadmap. */
+    TrainedField trainTimeField(const std::shared_ptr<const Scene>& scene, PipelineOptions options,
+                                const TrainedField& from);
 }  // namespace ompl_hnt
