@@ -40,6 +40,12 @@ namespace ompl_hnt::cli
             const auto speed = std::make_shared<const SpeedField>(scene);
             old.roadmap = SphereRoadmap::load(TimeFieldModel::roadmapPathFor(from), speed, true);
             const TrainedField repaired = trainTimeField(scene, p, old);
+            if (old.model.sceneFingerprint == scene->fingerprint())
+            {
+                std::fprintf(stderr, "ompl-hnt: %s was trained in this scene: nothing changed, nothing retrained\n",
+                             from.c_str());
+                return repaired;
+            }
             const auto& s = repaired.roadmap->stats();
             std::fprintf(
                 stderr,

@@ -34,6 +34,8 @@ namespace ompl_hnt
                 scene->name() + "'s: a repair needs the same dimension and bounds");
         if (!(options.repairEpochShare > 0 && options.repairEpochShare <= 1))
             throw ArgumentError("pipeline: the repair's share of the epochs must be in (0, 1]");
+        if (from.model.sceneFingerprint == scene->fingerprint())
+            return from;  // nothing changed: nothing to repair
         return runPipeline(scene, std::move(options), &from);
     }
 

@@ -378,6 +378,10 @@ add_test(NAME cli_train_from_an_edit COMMAND ${CLI} train "gen:rooms2d?rows=2&co
          --pairs 2000 --epochs 2 --batch 500 --out ${CMAKE_CURRENT_BINARY_DIR}/repaired.hnt)
 set_tests_properties(cli_train_from_an_edit PROPERTIES FIXTURES_REQUIRED small_model
   PASS_REGULAR_EXPRESSION "repaired .*small.hnt.*nodes kept.*fine-tuned for 1 epochs")
+add_test(NAME cli_train_from_unchanged COMMAND ${CLI} train ${SMALL_SCENE} --from ${SMALL_MODEL}
+         --out ${CMAKE_CURRENT_BINARY_DIR}/unchanged.hnt)
+set_tests_properties(cli_train_from_unchanged PROPERTIES FIXTURES_REQUIRED small_model
+  PASS_REGULAR_EXPRESSION "small.hnt was trained in this scene: nothing changed, nothing retrained")
 add_refusal_test(cli_train_from_other_bounds "small.hntr: roadmap file: built for .* whose bounds differ" ${CLI} train
                  "gen:rooms2d?rows=3&cols=3&seed=1" --from ${SMALL_MODEL} --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
 add_refusal_test(cli_train_from_would_overwrite_it "would overwrite the input --from" ${CLI} train ${SMALL_SCENE}

@@ -95,6 +95,10 @@ TEST(Pipeline, ARepairForAnEditedSceneKeepsTheRoadmapAndFineTunesTheOldNetwork)
     EXPECT_EQ(after.model.parameters.size(), before.model.parameters.size());
     EXPECT_GT((after.model.parameters - before.model.parameters).norm(), 0.0) << "not fine-tuned";
 
+    const TrainedField same = trainTimeField(open, o, before);  // nothing changed: nothing retrained
+    EXPECT_EQ(same.roadmap, before.roadmap);
+    EXPECT_EQ(same.model.parameters, before.model.parameters);
+
     const auto wider = jsonScene(dir, R"({"dimension": 2, "bounds": [[0,12],[0,10]], "obstacles": []})");
     EXPECT_THROW(trainTimeField(wider, o, before), ArgumentError);
     o.repairEpochShare = 0;

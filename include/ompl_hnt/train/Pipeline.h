@@ -73,7 +73,8 @@ namespace ompl_hnt
         (SphereRoadmap::repair: what the edit did not touch kept), the pairs drawn again on it, and \e from's
         network fine-tuned for PipelineOptions::repairEpochShare of the epochs (its architecture and prior
        kept, options.architecture and priorEpochs not used). The model records the new scene: an ordinary
-       model afterwards. Throws ArgumentError for other bounds or no roadmap. */
+       model afterwards. When \e from was trained in this very scene (the same fingerprint), \e from itself is
+       returned: nothing changed, nothing is retrained. Throws ArgumentError for other bounds or no roadmap. */
     TrainedField trainTimeField(const std::shared_ptr<const Scene>& scene, PipelineOptions options,
                                 const TrainedField& from);
 }  // namespace ompl_hnt
