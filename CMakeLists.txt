@@ -158,9 +158,16 @@ target_link_libraries(ompl_hnt
 
 # ---- the ompl-hnt program ---------------------------------------------------------------------
 find_package(CLI11 REQUIRED)
+# What the program shares with the Python module: scenes, training options and planners from options.
+add_library(ompl_hnt_frontend STATIC
+  cli/CommonOptions.cpp cli/TrainingOptions.cpp cli/HNTFieldsFromOptions.cpp cli/NumberChecks.cpp
+  cli/Suggestions.cpp cli/Measures.cpp)
+set_target_properties(ompl_hnt_frontend PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(ompl_hnt_frontend PUBLIC ${PROJECT_SOURCE_DIR}/cli)
+target_compile_options(ompl_hnt_frontend PRIVATE ${OMPL_HNT_WARNINGS})
+target_link_libraries(ompl_hnt_frontend PUBLIC ompl_hnt CLI11::CLI11)
 add_executable(ompl-hnt
-  cli/main.cpp cli/CommonOptions.cpp cli/JsonOutput.cpp cli/OutputFiles.cpp cli/HNTFieldsFromOptions.cpp
-  cli/Measures.cpp cli/NumberChecks.cpp cli/Suggestions.cpp
+  cli/main.cpp cli/JsonOutput.cpp cli/OutputFiles.cpp
   cli/InfoCommand.cpp cli/FmmCommand.cpp cli/RoadmapCommand.cpp cli/TrainCommand.cpp cli/EvalCommand.cpp
   cli/RenderCommand.cpp cli/DemoCommand.cpp cli/PlanCommand.cpp
   cli/bench/BenchCommand.cpp cli/bench/BenchQueries.cpp cli/bench/BenchRun.cpp cli/bench/BenchReport.cpp
@@ -171,7 +178,7 @@ target_compile_options(ompl-hnt PRIVATE ${OMPL_HNT_WARNINGS})
 # CLI11 is header-only and most of each command's compile time: parsed once for all of them.
 target_precompile_headers(ompl-hnt PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <Eigen/Core>
                           <ompl/geometric/SimpleSetup.h>)
-target_link_libraries(ompl-hnt PRIVATE ompl_hnt CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(ompl-hnt PRIVATE ompl_hnt_frontend nlohmann_json::nlohmann_json)
 # The installed program finds the installed library beside it (bin/../lib), wherever the prefix is.
 file(RELATIVE_PATH OMPL_HNT_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
 set_target_properties(ompl-hnt PROPERTIES INSTALL_RPATH "$ORIGIN/${OMPL_HNT_BIN_TO_LIB}")

@@ -73,9 +73,10 @@ namespace ompl_hnt::cli
     }
 
     std::shared_ptr<const Scene> loadCliScene(const std::string& scene, const RobotArguments& robot,
-                                              const std::string& motionCheck)
+                                              const std::string& motionCheck,
+                                              const std::string& motionCheckOption)
     {
-        const MotionCheck check = MotionCheck::parse(motionCheck, "--motion-check");
+        const MotionCheck check = MotionCheck::parse(motionCheck, motionCheckOption);
         if (robot.urdf.empty())
             return loadScene(scene, robot.pointRadius)->withMotionCheck(check);
         UrdfRobotOptions options;

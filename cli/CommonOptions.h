@@ -35,9 +35,10 @@ namespace ompl_hnt::cli
 
     /** \brief loadScene(scene), or with --robot the arm (UrdfRobot, SRDF pairs and default collisions left
        out) among the obstacles of \e scene: a planning-scene YAML, a 3D JSON scene, or "none"; checking
-       motions by \e motionCheck (--motion-check's text). */
+       motions by \e motionCheck (--motion-check's text; errors name \e motionCheckOption). */
     std::shared_ptr<const Scene> loadCliScene(const std::string& scene, const RobotArguments& robot,
-                                              const std::string& motionCheck = "exact");
+                                              const std::string& motionCheck = "exact",
+                                              const std::string& motionCheckOption = "--motion-check");
 
     /** \brief Adds --motion-check exact|discrete[:RESOLUTION] (MotionCheck::parse; loadCliScene applies it),
         \e what saying which motions it checks. */

@@ -8,6 +8,12 @@
 
 namespace ompl_hnt::cli
 {
+    /** \brief Sets the planner's parameters from "param=value" \e settings, each parsed as OMPL's ParamSet
+        parses it; throws ArgumentError naming \e option and the setting for an unknown parameter (with the
+        nearest names) or a malformed or out-of-range value. */
+    void setPlannerParameters(HNTFields& planner, const std::vector<std::string>& settings,
+                              const std::string& option = "--set");
+
     /** \brief An HNTFields planner for \e si from a model file and its roadmap (the one saved beside it when
         \e roadmap is empty), named \e name, with \e inference and the
        "param=value" \e settings, set up (so a mismatch throws here). */

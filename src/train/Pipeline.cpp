@@ -99,6 +99,8 @@ namespace ompl_hnt
                 {
                     if (!final)
                         return;
+                    if (o.onEpoch)
+                        o.onEpoch(r);
                     if (o.validateEvery && r.epochs % o.validateEvery == 0)
                     {
                         const TimeField current(modelOf(net, r));

@@ -234,6 +234,11 @@ namespace ompl_hnt
                     report.stopReason = "time budget";
                     stop = true;
                 }
+                else if (options_.stop && options_.stop())
+                {
+                    report.stopReason = "stopped";
+                    stop = true;
+                }
             }
             report.epochs = epoch + 1;
             if (onEpoch)

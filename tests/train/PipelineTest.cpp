@@ -11,8 +11,11 @@ TEST(Pipeline, ResidualOnTheRoadmapFieldTrainsAndItsFileKeepsThePrior)
 {
     PipelineOptions o = smallPipeline(3);
     o.priorEpochs = 2;
+    std::vector<std::size_t> epochsSeen;  // onEpoch sees the main network's epochs, not the prior's
+    o.onEpoch = [&](const TrainingReport& r) { epochsSeen.push_back(r.epochs); };
     const auto scene = loadScene("gen:rooms2d?rows=2&cols=2&seed=2");
     const TrainedField trained = trainTimeField(scene, o);
+    EXPECT_EQ(epochsSeen, (std::vector<std::size_t>{1, 2, 3}));
     ASSERT_TRUE(trained.model.prior);
     EXPECT_EQ(trained.priorReport.epochs, 2u);
     EXPECT_EQ(trained.priorReport.lastTerms.eikonal, 0.0);  // the prior learns the bounds alone

@@ -76,6 +76,19 @@ TEST(Trainer, DivergenceRollsBackAndTimeBudgetStops)
     EXPECT_LT(q.seconds, 5.0);
 }
 
+TEST(Trainer, AStopRequestEndsTheRunAfterThatStep)
+{
+    Small s;
+    TrainerOptions o = s.options(1000);
+    int asked = 0;
+    o.stop = [&] { return ++asked == 3; };
+    nn::TimeNetwork<float> net(Small::architecture());
+    const TrainingReport r = Trainer(s.data, Normalisation::of(s.scene->bounds()), o).train(net);
+    EXPECT_EQ(r.stopReason, "stopped");
+    EXPECT_EQ(r.steps, 3u);
+    EXPECT_TRUE(net.parameters().allFinite());
+}
+
 TEST(Trainer, BadInputIsRefused)
 {
     Small s;

@@ -24,6 +24,8 @@ namespace ompl_hnt
         TrainerOptions trainer;
         bool progress =
             false;  ///< progress on stderr (roadmap, pairs, training): bars on a terminal, else lines
+        /// Called after every epoch of the (main) network's training with its report so far; null: never.
+        std::function<void(const TrainingReport&)> onEpoch;
         std::size_t validateEvery = 0;      ///< check the field against FMM every K epochs (0: never)
         std::size_t validationPairs = 200;  ///< pairs per check (the same ones each time, 10 goals)
         /// If > 0, a residual field: first a field on the roadmap bounds alone for this many epochs (the
@@ -74,7 +76,8 @@ namespace ompl_hnt
         network fine-tuned for PipelineOptions::repairEpochShare of the epochs (its architecture and prior
        kept, options.architecture and priorEpochs not used). The model records the new scene: an ordinary
        model afterwards. When \e from was trained in this very scene (the same fingerprint), \e from itself is
-       returned: nothing changed, nothing is retrained. Throws ArgumentError for other bounds or no roadmap. */
+       returned: nothing changed, nothing is retrained. Throws ArgumentError for other bounds or no roadmap.
+     */
     TrainedField trainTimeField(const std::shared_ptr<const Scene>& scene, PipelineOptions options,
                                 const TrainedField& from);
 }  // namespace ompl_hnt

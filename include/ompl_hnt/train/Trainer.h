@@ -41,6 +41,9 @@ namespace ompl_hnt
         int threads = 0;              ///< 0 = all OpenMP threads
         double divergenceFactor = 5;  ///< a step whose loss exceeds this x the running mean is rolled back
         double boundsFirst = 0;       ///< share of the epochs trained on the roadmap bounds alone, first
+        /// Asked after every step (null: never): true stops the run cleanly after that step, as the time
+        /// budget does (an interrupt, a caller's own deadline)
+        std::function<bool()> stop;
 
         /** \brief Throws ArgumentError on values that cannot train. */
         void check() const;
@@ -52,7 +55,7 @@ namespace ompl_hnt
         std::size_t epochs = 0, steps = 0, rollbacks = 0;
         double seconds = 0, stepMilliseconds = 0, finalLoss = 0;
         LossTerms lastTerms;
-        std::string stopReason;  ///< "epochs", "time budget", "diverged"
+        std::string stopReason;  ///< "epochs", "time budget", "stopped" (TrainerOptions::stop), "diverged"
     };
 
     /** \brief Mini-batch AdamW training of a TimeNetwork<float> on a PairDataset: epochs of shuffled
