@@ -205,6 +205,18 @@ if(OMPL_HNT_BUILD_TESTS)
   add_subdirectory(tests)
   add_subdirectory(fuzz)
 endif()
+# ---- the Python module ------------------------------------------------------------------------
+option(OMPL_HNT_BUILD_PYTHON "Build the Python module ompl_hnt (pybind11, numpy)" ON)
+if(OMPL_HNT_BUILD_PYTHON)
+  # Debian's python3 (its numpy and pybind11) unless the caller names another interpreter.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG REQUIRED)
+  add_subdirectory(python)
+endif()
+
 if(OMPL_HNT_BUILD_DEMOS)
   add_subdirectory(demos)
 endif()

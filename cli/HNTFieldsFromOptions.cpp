@@ -36,6 +36,18 @@ namespace ompl_hnt::cli
         }
     }
 
+    void setUpOrThrow(HNTFields& planner)
+    {
+        {
+            // What setup() would log, the exception says once, through main().
+            const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+            planner.setup();
+            ompl::msg::setLogLevel(level);
+        }
+        planner.rethrowSetupError();
+    }
+
     std::shared_ptr<HNTFields> makeHNTFields(const ompl::base::SpaceInformationPtr& si,
                                              const std::string& model, const std::string& roadmap,
                                              const std::string& inference,
@@ -44,19 +56,12 @@ namespace ompl_hnt::cli
     {
         auto planner = std::make_shared<HNTFields>(si);
         planner->setName(name);
-        planner->setInference(inference);
-        setPlannerParameters(*planner, settings);
         planner->setModelPath(model);
         if (!roadmap.empty())  // else the one beside the model, which must be the model's own
             planner->setRoadmapPath(roadmap);
-        {
-            // What setup() would log, the exception says once, through main().
-            const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
-            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-            planner->setup();
-            ompl::msg::setLogLevel(level);
-        }
-        planner->rethrowSetupError();
+        planner->setInference(inference);
+        setPlannerParameters(*planner, settings);
+        setUpOrThrow(*planner);
         return planner;
     }
 }  // namespace ompl_hnt::cli

@@ -14,6 +14,9 @@ namespace ompl_hnt::cli
     void setPlannerParameters(HNTFields& planner, const std::vector<std::string>& settings,
                               const std::string& option = "--set");
 
+    /** \brief Sets the planner up, throwing what setup() would log (the model that does not fit, ...). */
+    void setUpOrThrow(HNTFields& planner);
+
     /** \brief An HNTFields planner for \e si from a model file and its roadmap (the one saved beside it when
         \e roadmap is empty), named \e name, with \e inference and the
        "param=value" \e settings, set up (so a mismatch throws here). */

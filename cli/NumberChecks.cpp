@@ -64,16 +64,21 @@ namespace ompl_hnt::cli
         return realWhere([](double v) { return v > 0; }, "a number > 0", "POSITIVE");
     }
 
+    void checkNumbers(CLI::App& cmd)
+    {
+        for (CLI::Option* opt : cmd.get_options([](const CLI::Option*) { return true; }))
+        {
+            const std::string type = opt->get_type_name();
+            if (type.rfind("UINT", 0) == 0)
+                opt->check(unsignedNumber());
+            else if (type.rfind("FLOAT", 0) == 0)
+                opt->check(finiteNumber());
+        }
+    }
+
     void checkEveryNumber(CLI::App& app)
     {
         for (CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
-            for (CLI::Option* opt : sub->get_options([](const CLI::Option*) { return true; }))
-            {
-                const std::string type = opt->get_type_name();
-                if (type.rfind("UINT", 0) == 0)
-                    opt->check(unsignedNumber());
-                else if (type.rfind("FLOAT", 0) == 0)
-                    opt->check(finiteNumber());
-            }
+            checkNumbers(*sub);
     }
 }  // namespace ompl_hnt::cli

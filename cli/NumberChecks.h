@@ -11,8 +11,11 @@ namespace ompl_hnt::cli
     /** \brief A finite number > 0. */
     CLI::Validator positive();
 
-    /** \brief Adds to every option of every subcommand of \e app the check of its type: an unsigned one takes
-        digits only, up to 2^64 - 1 (CLI11 would wrap "-1" and saturate what is larger); a real one a finite
-        value (no nan, inf or 1e400). */
+    /** \brief Adds to every option of \e cmd the check of its type: an unsigned one takes digits only, up to
+        2^64 - 1 (CLI11 would wrap "-1" and saturate what is larger); a real one a finite value (no nan, inf
+        or 1e400). */
+    void checkNumbers(CLI::App& cmd);
+
+    /** \brief checkNumbers() on every subcommand of \e app. */
     void checkEveryNumber(CLI::App& app);
 }  // namespace ompl_hnt::cli

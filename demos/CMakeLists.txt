@@ -28,3 +28,10 @@ if(OMPL_HNT_BUILD_TESTS)
     set_tests_properties(demo_benchmark_statistics PROPERTIES FIXTURES_REQUIRED benchmark_log)
   endif()
 endif()
+
+# The Python demo (a notebook as a script): trains, draws T's contours and a batch of paths into a PNG.
+if(OMPL_HNT_BUILD_PYTHON AND OMPL_HNT_BUILD_TESTS)
+  add_test(NAME demo_notebook COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/notebook.py
+                                      --out ${CMAKE_CURRENT_BINARY_DIR}/notebook.png)
+  set_tests_properties(demo_notebook PROPERTIES LABELS python ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+endif()
