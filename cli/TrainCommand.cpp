@@ -49,11 +49,12 @@ namespace ompl_hnt::cli
             const auto& s = repaired.roadmap->stats();
             std::fprintf(
                 stderr,
-                "ompl-hnt: repaired %s for %s: roadmap %zu of %zu nodes kept (%zu dropped, %zu new), "
-                "%zu edges kept (%zu dropped); the network fine-tuned for %zu epochs\n",
+                "ompl-hnt: repaired %s for %s: roadmap %zu of %zu nodes kept (%zu of them resized by the "
+                "edit; %zu dropped, %zu new), %zu edges kept (%zu dropped); the network fine-tuned for %zu "
+                "epochs\n",
                 from.c_str(), scene->name().c_str(), s.keptNodes, s.keptNodes + s.droppedNodes,
-                s.droppedNodes, repaired.roadmap->size() - s.keptNodes, s.keptEdges, s.droppedEdges,
-                repaired.report.epochs);
+                s.resizedNodes, s.droppedNodes, repaired.roadmap->size() - s.keptNodes, s.keptEdges,
+                s.droppedEdges, repaired.report.epochs);
             return repaired;
         }
 

@@ -11,10 +11,11 @@ target_compile_options(ompl_hnt_python PRIVATE ${OMPL_HNT_WARNINGS})
 target_link_libraries(ompl_hnt_python PRIVATE ompl_hnt_frontend)
 configure_file(ompl_hnt.pyi ${OMPL_HNT_PYTHON_BUILD_DIR}/ompl_hnt.pyi COPYONLY)
 
+# The prefix's site-packages (Python's posix_prefix scheme): on sys.path for the prefix ~/.local (the user's
+# site), by PYTHONPATH elsewhere (Debian's python3 reads /usr/local/lib/python3.X/dist-packages instead).
 set(OMPL_HNT_PYTHON_DIR
-    ${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages
-    CACHE STRING "Where under the prefix the Python module is installed (Debian's python3 searches \
-/usr/local/lib/python3.X/dist-packages)")
+    ${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages
+    CACHE STRING "Where under the prefix the Python module is installed")
 # The installed module finds the installed library: from PREFIX/OMPL_HNT_PYTHON_DIR to PREFIX/lib.
 file(RELATIVE_PATH OMPL_HNT_PYTHON_TO_LIB ${CMAKE_INSTALL_PREFIX}/${OMPL_HNT_PYTHON_DIR} ${CMAKE_INSTALL_FULL_LIBDIR})
 set_target_properties(ompl_hnt_python PROPERTIES INSTALL_RPATH "$ORIGIN/${OMPL_HNT_PYTHON_TO_LIB}")

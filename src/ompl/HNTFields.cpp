@@ -1,5 +1,6 @@
 #include "ompl_hnt/ompl/HNTFields.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -16,6 +17,7 @@
 #include "ompl_hnt/model/ModelLoader.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
 #include "ompl_hnt/ompl/SceneValidityChecker.h"
+#include "ompl_hnt/scene/FreeSpaceComponents.h"
 #include "ompl_hnt/scene/SceneLoader.h"
 
 namespace ompl_hnt
@@ -341,7 +343,7 @@ namespace ompl_hnt
 
     ob::PlannerStatus HNTFields::plan(const ob::PlannerTerminationCondition& ptc)
     {
-        sampled_ = false;
+        sampled_ = apart_ = false;
         checkValidity();
         if (!setupError_.empty())
         {
@@ -361,6 +363,14 @@ namespace ompl_hnt
         const std::vector<Query> queries = queriesOfProblem(ptc, &status);
         if (queries.empty())
             return status;
+        apart_ = provenApart(queries);
+        if (apart_)
+        {
+            // OMPL 1.5 has no INFEASIBLE status: searching would only run out of time.
+            OMPL_INFORM("%s: no path exists: the start and the goal lie in separate pieces of the free space",
+                        getName().c_str());
+            return ob::PlannerStatus::ABORT;
+        }
 
         const bool guidedOrField =
             options_.inference == Inference::Guided || options_.inference == Inference::Field;
@@ -385,6 +395,24 @@ namespace ompl_hnt
         if (solved == ob::PlannerStatus::EXACT_SOLUTION && anytime_ && objective && costsAddUp(*objective))
             lastPath_ = improveSolution(*this, lastPath_, ptc);
         return solved;
+    }
+
+    bool HNTFields::provenApart(const std::vector<Query>& queries)
+    {
+        const Scene* s = scene();
+        if (!s || !FreeSpaceComponents::exactFor(*s))
+            return false;
+        if (!pieces_ || piecesOfScene_ != s->fingerprint())
+        {
+            pieces_ = std::make_shared<const FreeSpaceComponents>(*s);
+            piecesOfScene_ = s->fingerprint();
+        }
+        return std::all_of(queries.begin(), queries.end(),
+                           [&](const Query& q)
+                           {
+                               const int a = pieces_->componentOf(q.start), b = pieces_->componentOf(q.goal);
+                               return a >= 0 && b >= 0 && a != b;
+                           });
     }
 
     bool HNTFields::walk(const std::vector<Query>& queries, const ob::PlannerTerminationCondition& ptc)

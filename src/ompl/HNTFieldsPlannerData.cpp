@@ -16,6 +16,7 @@ namespace ompl_hnt
         data.properties["fallbacks INTEGER"] = std::to_string(lastResult_.fallbacks);
         data.properties["rescues INTEGER"] = std::to_string(lastResult_.rescues);
         data.properties["sampled INTEGER"] = std::to_string(sampled_ ? 1 : 0);
+        data.properties["apart INTEGER"] = std::to_string(apart_ ? 1 : 0);
         data.properties["rejected rollouts INTEGER"] = std::to_string(lastResult_.rejected);
         char seconds[32];
         std::snprintf(seconds, sizeof seconds, "%.9g", lastSolveSeconds_);

@@ -72,35 +72,32 @@ namespace ompl_hnt
         // Where the edit is: the old spheres of the nodes it dropped or resized (an obstacle added or moved
         // in narrows them, one removed or moved away widens them), twice as wide. There first, then
         // everywhere.
-        std::vector<std::pair<Eigen::VectorXd, double>> edited;
+        SphereIndex edited(scene.bounds(), sphereIndexCells(scene.dimension()));
         std::vector<bool> resized(old.size(), false);
+        std::uint32_t editedCount = 0;
         for (std::size_t i = 0; i < old.size(); ++i)
         {
             const double was = old.radii_[static_cast<Eigen::Index>(i)];
             resized[i] = std::abs(radius[i] - was) > 1e-9 * maxRadius;
             if (resized[i])
-                edited.emplace_back(old.centers_.col(static_cast<Eigen::Index>(i)),
-                                    2 * std::max(was, radius[i]));
+                edited.insert(editedCount++, old.centers_.col(static_cast<Eigen::Index>(i)),
+                              2 * std::max(was, radius[i]));
         }
+        stats.resizedNodes = static_cast<std::size_t>(editedCount) - stats.droppedNodes;
         // The free space the dropped spheres leave, or a removed obstacle opens, is packed anew: as many new
         // nodes as were dropped, a tenth of the budget, or up to the budget, whichever is most.
         SphereRoadmapOptions packing = options;
         packing.maxNodes =
             std::max(options.maxNodes, radii.size() + std::max(stats.droppedNodes, options.maxNodes / 10));
         FreeStateSampler draws(field->scenePtr(), options.seed);
-        if (!edited.empty())
+        if (editedCount > 0)
         {
             // Uniform draws that fall where the edit is, so the spheres there are packed as densely as a
             // fresh build packs them (draws aimed at the edit crowd its obstacles' surfaces and never end).
-            const auto inTheEdit = [&](const Eigen::VectorXd& q)
-            {
-                return std::any_of(edited.begin(), edited.end(),
-                                   [&](const auto& e) { return (q - e.first).norm() < e.second; });
-            };
             const auto nearTheEdit = [&]
             {
                 Eigen::VectorXd q = draws.uniform();
-                for (int attempt = 0; attempt < kEditDrawAttempts && !inTheEdit(q); ++attempt)
+                for (int attempt = 0; attempt < kEditDrawAttempts && !edited.contains(q); ++attempt)
                     q = draws.uniform();
                 return q;
             };

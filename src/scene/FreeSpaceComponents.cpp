@@ -16,6 +16,11 @@ namespace ompl_hnt
         }
     }  // namespace
 
+    bool FreeSpaceComponents::exactFor(const Scene& scene)
+    {
+        return isPlainMap(scene);
+    }
+
     bool FreeSpaceComponents::cheapFor(const Scene& scene)
     {
         return scene.dimension() <= 3 && dynamic_cast<const PointRobot*>(&scene.robot()) != nullptr;

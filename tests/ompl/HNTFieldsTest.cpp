@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <numeric>
 
 #include <gtest/gtest.h>
@@ -12,9 +13,12 @@
 #include "ompl/TrainedBuilding.h"
 #include "ompl/UsersOwnSetup.h"
 #include "ompl_hnt/ompl/ClearanceMotionValidator.h"
+#include "ompl_hnt/ompl/SceneSpace.h"
 #include "ompl_hnt/ompl/SceneValidityChecker.h"
 #include "ompl_hnt/ompl/TravelTimeObjective.h"
 #include "ompl_hnt/scene/FreeStateSampler.h"
+#include "ompl_hnt/scene/SceneLoader.h"
+#include "train/SmallTraining.h"
 
 using namespace ompl_hnt;
 using namespace ompl_hnt::test;
@@ -113,6 +117,33 @@ TEST(HNTFields, AFallbacksPathJoinsTheRoadmapItHoldsSoTheNextSuchQueryIsGuided)
     EXPECT_FALSE(solvedBySampling(si, p, across));
     EXPECT_EQ(split->componentCount(), splitRoadmapAndAQueryAcross().first->componentCount())
         << "a copy grew";
+}
+
+// A map whose wall splits it in two: a query across is refused at once, as no path exists (the map's free
+// cells say so), not searched until the limit; one within a half is planned.
+TEST(HNTFields, AQueryAcrossSeparatePiecesOfAMapIsRefusedAtOnce)
+{
+    const auto scene = loadScene(std::string(OMPL_HNT_TEST_DATA) + "/split.map");
+    const TrainedField trained = trainTimeField(scene, smallPipeline(2));
+    const auto si = makeSpaceInformation(scene);
+    const auto p =
+        std::make_shared<HNTFields>(si, std::make_shared<const TimeField>(trained.model), trained.roadmap);
+    og::SimpleSetup ss(si);
+    ss.setPlanner(p);
+    ss.setStartAndGoalStates(state(si, 2, 8), state(si, 14, 8));
+    const auto begin = std::chrono::steady_clock::now();
+    EXPECT_EQ(ss.solve(10.0), ob::PlannerStatus::ABORT);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(), 1.0);
+    EXPECT_FALSE(ss.haveSolutionPath());
+    ob::PlannerData data(si);
+    p->getPlannerData(data);
+    EXPECT_EQ(data.properties["apart INTEGER"], "1");
+
+    ss.setStartAndGoalStates(state(si, 2, 2), state(si, 6, 14));
+    EXPECT_EQ(ss.solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ob::PlannerData again(si);
+    p->getPlannerData(again);
+    EXPECT_EQ(again.properties["apart INTEGER"], "0");
 }
 
 // The user's checker blocks the narrowest point of the route the roadmap knows (a door, in the user's world

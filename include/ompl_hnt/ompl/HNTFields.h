@@ -2,6 +2,7 @@
 
 #include <ompl/base/Planner.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -28,6 +29,7 @@ namespace ompl_hnt
        <a href="https://arxiv.org/abs/2604.13204">[arXiv]</a>
     */
     class MotionMemo;
+    class FreeSpaceComponents;
 
     class HNTFields : public ompl::base::Planner
     {
@@ -202,6 +204,9 @@ namespace ompl_hnt
         void remember(const ompl::geometric::PathGeometric& path);
         /** Whether the path's last state is nearer the goal (its distance) than its first. */
         bool endsNearerTheGoal(const ompl::geometric::PathGeometric& path) const;
+        /** Whether no query can have a path: the space's scene knows its free space's pieces exactly
+            (FreeSpaceComponents::exactFor) and every start lies in another piece than its goal. */
+        bool provenApart(const std::vector<Query>& queries);
 
         std::shared_ptr<const TimeField> field_;
         std::shared_ptr<const SphereRoadmap> roadmap_;
@@ -212,6 +217,9 @@ namespace ompl_hnt
         bool fallback_ = true;
         bool rememberFallbacks_ = true;
         bool sampled_ = false;  // the last solve's path came from the sampling fallback
+        bool apart_ = false;    // the last solve's starts and goals lie in separate pieces of the free space
+        std::shared_ptr<const FreeSpaceComponents> pieces_;  // of the scene of this fingerprint, when exact
+        std::uint64_t piecesOfScene_ = 0;
         std::string setupError_;
         std::exception_ptr setupFailure_;
         ompl::base::State *from_ = nullptr, *to_ = nullptr;  // scratch states for motion checks

@@ -97,7 +97,8 @@ namespace ompl_hnt
             /// growSeconds ran out before every component was searched (not saved in the file)
             bool joinBudgetReached = false;
             std::size_t keptNodes = 0;  ///< repair(): nodes kept from the old roadmap (not saved in the file)
-            std::size_t droppedNodes = 0;   ///< repair(): its nodes the edit made too narrow (not saved)
+            std::size_t droppedNodes = 0;  ///< repair(): its nodes the edit made too narrow (not saved)
+            std::size_t resizedNodes = 0;  ///< repair(): kept nodes whose sphere the edit changed (not saved)
             std::size_t repackedNodes = 0;  ///< repair(): new nodes where the edit is (not saved in the file)
             std::size_t keptEdges = 0;      ///< repair(): its edges between kept nodes still free (not saved)
             std::size_t droppedEdges = 0;   ///< repair(): its edges dropped (not saved in the file)

@@ -24,6 +24,10 @@ namespace ompl_hnt
             (milliseconds); an arm's grid takes a collision check per node (96^3 of them for three joints). */
         static bool cheapFor(const Scene& scene);
 
+        /** \brief Whether the pieces of \e scene are its free space's own, not a grid's guess: a Moving AI
+           map's free cells with a point robot of radius 0. States in two such pieces can never be joined. */
+        static bool exactFor(const Scene& scene);
+
         bool available() const { return !labels_.empty(); }
         /** \brief How many pieces (0 when not available). */
         int count() const { return count_; }
