@@ -216,8 +216,15 @@ namespace ompl_hnt
                     all.cumulative.push_back((all.cumulative.empty() ? 0.0 : all.cumulative.back()) + w);
                 }
             const std::size_t count = std::min(o.sources, roadmap.size());
+            const auto focused =
+                o.focusNodes.empty() || count == roadmap.size()
+                    ? std::size_t{0}
+                    : static_cast<std::size_t>(std::lround(o.focusShare * static_cast<double>(count)));
             for (std::size_t k = 0; k < count; ++k)
-                s.nodes.push_back(count == roadmap.size() ? static_cast<std::uint32_t>(k) : all.draw(rng));
+                s.nodes.push_back(
+                    k < focused ? o.focusNodes[static_cast<std::size_t>(rng.uniform() * o.focusNodes.size())]
+                    : count == roadmap.size() ? static_cast<std::uint32_t>(k)
+                                              : all.draw(rng));
             s.times.resize(count);
             s.nearest.resize(count);
 #pragma omp parallel for schedule(dynamic, 4)
@@ -251,10 +258,15 @@ namespace ompl_hnt
             throw ArgumentError("pair generator: the number of pairs must be at least 1");
         if (!(o.nearShare >= 0 && o.nearShare <= 1) || !(o.freeShare >= 0 && o.freeShare <= 1) ||
             !(o.lowerSlack >= 0) || o.sources == 0 || !(o.lowerStretch >= 1) ||
-            !std::isfinite(o.lowerSlack + o.lowerStretch))
+            !std::isfinite(o.lowerSlack + o.lowerStretch) || !(o.focusShare >= 0 && o.focusShare <= 1))
             throw ArgumentError(
-                "pair generator: nearShare and freeShare must be in [0, 1], lowerSlack finite and >= 0, "
-                "lowerStretch finite and >= 1, sources >= 1");
+                "pair generator: nearShare, freeShare and focusShare must be in [0, 1], lowerSlack finite "
+                "and "
+                ">= 0, lowerStretch finite and >= 1, sources >= 1");
+        for (const std::uint32_t node : o.focusNodes)
+            if (node >= roadmap_->size())
+                throw ArgumentError("pair generator: focus node " + std::to_string(node) +
+                                    " of a roadmap of " + std::to_string(roadmap_->size()) + " nodes");
         const SphereRoadmap& rm = *roadmap_;
         const SpeedField& field = rm.field();
         const Bounds& box = field.scene().bounds();

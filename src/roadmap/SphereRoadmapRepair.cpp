@@ -115,6 +115,9 @@ namespace ompl_hnt
         for (std::size_t i = 0; i < old.size(); ++i)
             if (renumbered[i] != kDropped)
                 seeking[static_cast<std::size_t>(renumbered[i])] = resized[i];
+        for (std::uint32_t i = 0; i < roadmap->size(); ++i)
+            if (seeking[i])
+                roadmap->editedNodes_.push_back(i);
         roadmap->connect(options.neighbours, seeking);
         roadmap->bridge(draws, options, minRadius, stats);
         roadmap->finish();

@@ -66,6 +66,11 @@ namespace ompl_hnt
             {
                 const auto start = std::chrono::steady_clock::now();
                 Progress progress("pairs", o.pairs.pairs, o.progress);
+                if (from)  // most pairs where the field must change, the rest keeping it elsewhere
+                {
+                    o.pairs.focusNodes = out.roadmap->editedNodes();
+                    o.pairs.focusShare = o.repairFocusShare;
+                }
                 const PairGenerator generator(out.roadmap);
                 out.freeEnds = generator.freeEnds(o.pairs);
                 data = std::make_shared<PairDataset>(generator.generate(o.pairs, &progress));

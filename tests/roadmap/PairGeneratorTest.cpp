@@ -90,6 +90,35 @@ TEST(PairGenerator, EndsCarrySpeedAndLieInTheirSpheres)
     }
 }
 
+// Pairs focused on two nodes (as a repair focuses them where the edit is): every node-drawn pair starts in
+// one of their spheres; a share of a half leaves the other sources where they were.
+TEST(PairGenerator, FocusedPairsStartAtTheFocusNodes)
+{
+    const auto rm = rooms();
+    PairOptions o = few(400);
+    o.freeShare = 0;
+    o.focusNodes = {5, 77};
+    o.focusShare = 1;
+    auto startsInFocus = [&](const PairDataset& data)
+    {
+        int n = 0;
+        for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(data.size()); ++i)
+            n += std::any_of(o.focusNodes.begin(), o.focusNodes.end(),
+                             [&](std::uint32_t k) {
+                                 return (data.start.col(i).cast<double>() - rm->centers().col(k)).norm() <=
+                                        rm->radii()[k] + 1e-5;
+                             });
+        return n;
+    };
+    EXPECT_EQ(startsInFocus(PairGenerator(rm).generate(o)), 400);
+    o.focusShare = 0.5;
+    const int half = startsInFocus(PairGenerator(rm).generate(o));
+    EXPECT_GE(half, 190);
+    EXPECT_LT(half, 300);
+    o.focusNodes = {static_cast<std::uint32_t>(rm->size())};
+    EXPECT_THROW(PairGenerator(rm).generate(o), ArgumentError);
+}
+
 TEST(PairGenerator, SameSeedSamePairsOnAnyThreadCount)
 {
     const auto rm = rooms();

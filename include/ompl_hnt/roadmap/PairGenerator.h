@@ -38,6 +38,10 @@ namespace ompl_hnt
         /// (1: the paper's bound; docs/RESULTS.md, "Costs", roadmap)
         double lowerStretch = 1.2;
         std::uint64_t seed = 1;
+        /// Nodes where the pairs are wanted most (a repair: SphereRoadmap::editedNodes()), and the share of
+        /// the start nodes (sources) drawn among them, in [0, 1]; 0 or no nodes: none
+        std::vector<std::uint32_t> focusNodes;
+        double focusShare = 0;
     };
 
     /** \brief Roadmap travel-time bounds of one pair. */

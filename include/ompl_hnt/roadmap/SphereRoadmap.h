@@ -152,6 +152,9 @@ namespace ompl_hnt
             without a connection). */
         bool componentsMayJoin() const;
         const BuildStats& stats() const { return stats_; }
+        /** \brief repair(): the nodes where the edit is, new ones and kept ones it resized (the pairs of a
+           repair are drawn near them); empty for build() and a loaded roadmap. */
+        const std::vector<std::uint32_t>& editedNodes() const { return editedNodes_; }
         const SphereIndex& index() const { return index_; }
 
         /** \brief Neighbours of node i with edge times (symmetric). */
@@ -294,6 +297,7 @@ namespace ompl_hnt
             landmarkTimes_;  // node-major: node v's times from the landmarks (+inf: unreached)
         std::size_t landmarks_ = 0;
         BuildStats stats_;
+        std::vector<std::uint32_t> editedNodes_;
         std::uint64_t sceneFingerprint_ =
             0;  // of the scene it was built in; 0: an old file did not record it
     };

@@ -41,6 +41,9 @@ namespace ompl_hnt
         /// A repair (trainTimeField() from an earlier training) fine-tunes the old network for this share of
         /// trainer.epochs (at least one), in (0, 1].
         double repairEpochShare = 0.1;
+        /// A repair's share of the pairs' start nodes drawn where the edit is (PairOptions::focusShare over
+        /// SphereRoadmap::editedNodes()), in [0, 1]
+        double repairFocusShare = 0.5;
         static constexpr std::size_t kFirstCheckpointSteps = 100;
     };
 
