@@ -78,9 +78,11 @@ def move_can(objects):
     pose["position"] = [pose["position"][0] - 0.08, pose["position"][1] - 0.05, pose["position"][2]]
 
 
-# (name, family, base scene, edit of the base's text); a base named by an earlier edit is that edit's scene
+# (name, family, base scene, edit of the base's text[, a query across what the edit closed]); a base named by an
+# earlier edit is that edit's scene
 EDITS = [
     ("close a door", "room-64-64-8", "room", map_edit([(8, 5)], "@")),
+    ("close a room's doors", "room-64-64-8", "room", map_edit([(8, 5), (1, 8)], "@"), ((4.5, 4.5), (12.5, 4.5))),
     ("open a wall", "room-64-64-8", "room", map_edit([(16, r) for r in range(25, 32)], ".")),
     ("add a box in a room", "room-64-64-8", "room", map_edit(BOX, "@")),
     ("move an obstacle (the box)", "room-64-64-8", "add a box in a room", move_box),
@@ -183,6 +185,12 @@ class Experiment:
                                   "invalid": sum(not s.is_valid(p.states).all() for p in paths if len(p))}
         return {"refused": refusal.stderr.strip().splitlines()[-1], "allowed": outcome}
 
+    def across(self, scene, model, query):
+        """The repaired model's planner on a query across what the edit closed: refused at once, or not."""
+        s = ompl_hnt.load_scene(scene)
+        path = ompl_hnt.plan(ompl_hnt.load_model(model, s), query[0], query[1], time_limit=self.limit)
+        return {"start": query[0], "goal": query[1], "status": path.status, "seconds": path.time}
+
 
 def slug(name):
     return "".join(c if c.isalnum() else "_" for c in name).strip("_")
@@ -202,7 +210,8 @@ def main():
     chosen = [int(i) - 1 for i in args.edits.split(",")] if args.edits else range(len(EDITS))
     results = []
     for i in chosen:
-        name, family, base, edit = EDITS[i]
+        name, family, base, edit = EDITS[i][:4]
+        across = EDITS[i][4] if len(EDITS[i]) > 4 else None
         print("== %s (%s)" % (name, family), file=sys.stderr, flush=True)
         base_scene, robot = x.base(base) if base in ("room", "ur5") else x.scenes[base]
         # the old model: the base's own training (an edit's base that is an earlier edit: its fresh model)
@@ -222,6 +231,7 @@ def main():
                          "repaired": x.accuracy(scene, robot, repaired)},
             "bench": x.bench(scene, robot, repaired, fresh),
             "control": x.control(scene, robot, old),
+            "across": x.across(scene, repaired, across) if across else None,
         })
         print(json.dumps(results[-1], indent=1), file=sys.stderr)
     command = "PYTHONPATH=... python3 benchmarks/scene_edits.py %s %s --epochs %d --queries %d --time-limit %g" % (
@@ -237,8 +247,8 @@ def percent(x):
 
 def write_table(path, results, command):
     rows = ["| edit | repair / fresh wall | median error before, fresh, repaired | direction agreement before, "
-            "fresh, repaired | guided fresh, repaired | mpc fresh, repaired | old model, allowed: guided, mpc |",
-            "|---|---:|---|---|---|---|---|"]
+            "fresh, repaired | guided fresh, repaired | mpc fresh, repaired | old model, allowed: guided, mpc | "
+            "a query across what it closed |", "|---|---:|---|---|---|---|---|---|"]
     for r in results:
         a, b, c = r["accuracy"], r["bench"], r["control"]["allowed"]
         err = ", ".join(percent(a[k]["median_error"] if a[k] else None) for k in ("before", "fresh", "repaired"))
@@ -251,9 +261,10 @@ def write_table(path, results, command):
                                               b["HNTFields-mpc@fresh"]["time_median_ms"],
                                               percent(b["HNTFields-mpc"]["success"]),
                                               b["HNTFields-mpc"]["time_median_ms"])
-        rows.append("| %s (%s) | %.1f / %.1f s = %s | %s | %s | %s | %s | %s, %s |" % (
+        across = "%s in %.1f ms" % (r["across"]["status"], 1000 * r["across"]["seconds"]) if r["across"] else ""
+        rows.append("| %s (%s) | %.1f / %.1f s = %s | %s | %s | %s | %s | %s, %s | %s |" % (
             r["edit"], r["family"], r["repair_wall_s"], r["fresh_wall_s"], percent(r["repair_share"]), err, agree,
-            guided, mpc, percent(c["guided"]["exact"]), percent(c["mpc"]["exact"])))
+            guided, mpc, percent(c["guided"]["exact"]), percent(c["mpc"]["exact"]), across))
     with open(path, "w") as f:
         f.write("\n".join(rows) + "\n\n`%s`\n" % command)
 

@@ -36,6 +36,11 @@ namespace ompl_hnt::cli
         }
     }
 
+    std::string statusText(const HNTFields& planner, const ompl::base::PlannerStatus& status)
+    {
+        return planner.lastProblemInfeasible() ? "Infeasible" : status.asString();
+    }
+
     void setUpOrThrow(HNTFields& planner)
     {
         {

@@ -14,6 +14,10 @@ namespace ompl_hnt::cli
     void setPlannerParameters(HNTFields& planner, const std::vector<std::string>& settings,
                               const std::string& option = "--set");
 
+    /** \brief OMPL's name of \e status, or "Infeasible" where the planner proved that no path exists
+        (HNTFields::lastProblemInfeasible; OMPL 1.5 names that status, ABORT, "Unknown status"). */
+    std::string statusText(const HNTFields& planner, const ompl::base::PlannerStatus& status);
+
     /** \brief Sets the planner up, throwing what setup() would log (the model that does not fit, ...). */
     void setUpOrThrow(HNTFields& planner);
 

@@ -81,7 +81,8 @@ namespace ompl_hnt::cli
                     path.push_back(stateToVector(ss.getSolutionPath().getState(i), scene->dimension()));
             const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
             if (!o.png.empty())
-                drawPlanOverField(o.png, scene, *planner, path, goal, o.inference + ": " + status.asString());
+                drawPlanOverField(o.png, scene, *planner, path, goal,
+                                  o.inference + ": " + statusText(*planner, status));
             if (!o.armPng.empty())
             {
                 const auto* arm = dynamic_cast<const UrdfRobot*>(&scene->robot());
@@ -94,7 +95,7 @@ namespace ompl_hnt::cli
             planner->getPlannerData(data);
             nlohmann::json out{{"solved", bool(status)},
                                {"exact", exact},
-                               {"status", status.asString()},
+                               {"status", statusText(*planner, status)},
                                {"time_s", ss.getLastPlanComputationTime()},
                                {"length", pathLength(path)},
                                {"inference", o.inference},
@@ -111,7 +112,7 @@ namespace ompl_hnt::cli
                 return;
             }
             std::printf("%s in %.4f s: %zu states, length %.3f (%s MPC steps, %s fallbacks, %s rescues)\n",
-                        status.asString().c_str(), ss.getLastPlanComputationTime(), path.size(),
+                        statusText(*planner, status).c_str(), ss.getLastPlanComputationTime(), path.size(),
                         pathLength(path), data.properties["mpc steps INTEGER"].c_str(),
                         data.properties["fallbacks INTEGER"].c_str(),
                         data.properties["rescues INTEGER"].c_str());

@@ -119,7 +119,7 @@ namespace ompl_hnt::python
             PyPath p = pathOf(states, *m.loaded.speed, scene->dimension());
             p.solved = bool(status);
             p.exact = status == ob::PlannerStatus::EXACT_SOLUTION;
-            p.status = status.asString();
+            p.status = cli::statusText(*planner, status);
             p.seconds = ss.getLastPlanComputationTime();
             ob::PlannerData data(si);
             planner->getPlannerData(data);
@@ -179,7 +179,10 @@ namespace ompl_hnt::python
                 "The path's states, an (n, d) array from start to goal (empty when nothing was found).")
             .def_readonly("solved", &PyPath::solved, "Whether a path was found (exact or approximate).")
             .def_readonly("exact", &PyPath::exact, "Whether it reaches the goal.")
-            .def_readonly("status", &PyPath::status, "OMPL's planner status, as a string.")
+            .def_readonly(
+                "status", &PyPath::status,
+                "OMPL's planner status, as a string; 'Infeasible' where the planner proved that no path "
+                "exists (start and goal in separate pieces of a map's free space).")
             .def_readonly("time", &PyPath::seconds,
                           "Seconds of planning (plan_batch: the batch's time over its queries).")
             .def_readonly("length", &PyPath::length, "The path's length in C-space units.")

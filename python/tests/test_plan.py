@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import ompl_hnt
-from conftest import CLI, SMALL_SCENE
+from conftest import CLI, REPO, SMALL_SCENE
 
 
 @pytest.fixture(scope="module")
@@ -70,3 +70,11 @@ def test_a_batch_plans_every_query(small_model, small_scene):
         np.testing.assert_allclose(p.states[-1], b)
         assert small_scene.is_valid(p.states).all()
     assert len(ompl_hnt.plan_batch(small_model, starts[0], goals)) == 12
+
+
+def test_a_query_across_separate_pieces_of_a_map_is_infeasible(tmp_path):
+    scene = ompl_hnt.load_scene(str(REPO / "tests/data/split.map"))  # a wall from top to bottom
+    model = ompl_hnt.train(scene, progress=False, pairs=2000, epochs=1)
+    path = ompl_hnt.plan(model, [2, 8], [14, 8], time_limit=10)
+    assert path.status == "Infeasible" and not path.solved and len(path) == 0 and path.time < 1
+    assert ompl_hnt.plan(model, [2, 2], [6, 14]).exact

@@ -97,6 +97,12 @@ add_test(NAME cli_roadmap_grows_until_its_components_join COMMAND ${CLI} roadmap
   --nodes 20 --json)
 set_tests_properties(cli_roadmap_grows_until_its_components_join PROPERTIES
   PASS_REGULAR_EXPRESSION "\"components\": 1,.*\"growth_rounds\": [1-9]")
+# A query across the wall of a split map: refused as infeasible at once, not searched until the limit.
+add_test(NAME cli_plan_across_a_split_map_is_infeasible COMMAND sh -c
+  "\"$0\" train \"$1\" --pairs 2000 --epochs 1 --out \"$2\" >/dev/null 2>&1 && \"$0\" plan \"$1\" --model \"$2\" --start 2,8 --goal 14,8"
+  ${CLI} ${DATA}/split.map ${CMAKE_CURRENT_BINARY_DIR}/split.hnt)
+set_tests_properties(cli_plan_across_a_split_map_is_infeasible PROPERTIES
+  PASS_REGULAR_EXPRESSION "Infeasible in 0\\.0")
 add_test(NAME cli_roadmap_says_components_are_separate COMMAND ${CLI} roadmap ${DATA}/split.map)
 set_tests_properties(cli_roadmap_says_components_are_separate PROPERTIES
   PASS_REGULAR_EXPRESSION "2 roadmap components, believed truly separate")

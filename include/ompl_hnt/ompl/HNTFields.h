@@ -82,6 +82,10 @@ namespace ompl_hnt
         /** \brief The path the last solve() found, as it found it (null before one): the problem's solution
             is a copy, which a caller may simplify in place, as OMPL's Benchmark and SimpleSetup do. */
         std::shared_ptr<const ompl::geometric::PathGeometric> lastPath() const { return lastPath_; }
+        /** \brief Whether the last solve() refused its problem as infeasible, returning ABORT at once
+           (OMPL 1.5 has no INFEASIBLE status): every start and its goal lie in separate pieces of a free
+           space whose pieces are known exactly (FreeSpaceComponents::exactFor; planner data "apart"). */
+        bool lastProblemInfeasible() const { return apart_; }
         /** \brief The time field (null before setup() when given by \c model_path). */
         const std::shared_ptr<const TimeField>& timeField() const { return field_; }
         /** \brief The roadmap that guides the inference (null when none is needed or loaded yet). */
