@@ -7,8 +7,9 @@ plans on the edited scene, its paths still validated there). Writes OUT/results.
 
     PYTHONPATH=BIN/../lib/python3.11/site-packages python3 benchmarks/scene_edits.py BIN OUT [--epochs E]
 
-BIN: the folder holding ompl-hnt (an installed copy). Edits: room-64-64-8 (close a door, open a wall, add a box
-in a room, move that box) and the UR5's MotionBenchMaker box scene 1 (add a box, move the can).
+BIN: the folder holding ompl-hnt (an installed copy); the models go to BIN/scene-edit-models. Edits:
+room-64-64-8 (close a door, close a room's doors, open a wall, add a box in a room, move that box) and the UR5's
+MotionBenchMaker box scene 1 (add a box, move the can).
 """
 
 import argparse
@@ -103,8 +104,9 @@ class Experiment:
     def __init__(self, bin_dir, out, epochs, queries, limit):
         self.bin, self.out, self.epochs, self.queries, self.limit = bin_dir, out, epochs, queries, limit
         self.scenes = {}  # name -> (path, robot args)
-        os.makedirs(out + "/scenes", exist_ok=True)
-        os.makedirs(out + "/models", exist_ok=True)
+        self.models = os.path.join(bin_dir, "scene-edit-models")  # beside the installed copy, not in OUT
+        for folder in (out + "/scenes", out + "/trainings", self.models):
+            os.makedirs(folder, exist_ok=True)
 
     def base(self, name):
         if name in self.scenes:
@@ -149,8 +151,9 @@ class Experiment:
         result = json.loads(done.stdout)
         result["wall_s"] = wall
         result["summary"] = [l for l in done.stderr.splitlines() if "repaired" in l or "nothing changed" in l]
-        with open(model + ".train.json", "w") as f:
-            json.dump(result, f, indent=1)
+        for path in (model + ".train.json", "%s/trainings/%s.train.json" % (self.out, os.path.basename(model)[:-4])):
+            with open(path, "w") as f:
+                json.dump(result, f, indent=1)
         return wall, result
 
     def accuracy(self, scene, robot, model):
@@ -215,10 +218,10 @@ def main():
         print("== %s (%s)" % (name, family), file=sys.stderr, flush=True)
         base_scene, robot = x.base(base) if base in ("room", "ur5") else x.scenes[base]
         # the old model: the base's own training (an edit's base that is an earlier edit: its fresh model)
-        old = "%s/models/%s%s.hnt" % (args.out, slug(base), "" if base in ("room", "ur5") else "_fresh")
+        old = "%s/%s%s.hnt" % (x.models, slug(base), "" if base in ("room", "ur5") else "_fresh")
         x.train(base_scene, robot, old)
         scene, robot = x.edited(name, base, edit)
-        fresh, repaired = ["%s/models/%s_%s.hnt" % (args.out, slug(name), k) for k in ("fresh", "repaired")]
+        fresh, repaired = ["%s/%s_%s.hnt" % (x.models, slug(name), k) for k in ("fresh", "repaired")]
         fresh_wall, fresh_json = x.train(scene, robot, fresh)
         repair_wall, repair_json = x.train(scene, robot, repaired, start_from=old)
         results.append({

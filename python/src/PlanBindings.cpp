@@ -5,6 +5,7 @@
 #include "Arrays.h"
 #include "Bindings.h"
 #include "HNTFieldsFromOptions.h"
+#include "Interrupt.h"
 #include "Measures.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/ompl/HNTFields.h"
@@ -38,6 +39,14 @@ namespace ompl_hnt::python
             for (std::size_t i = 1; i < states.size(); ++i)
                 p.travelTime += speed.segmentTime(states[i - 1], states[i]);
             return p;
+        }
+
+        /** Stops planning after \e seconds, or at Ctrl-C. */
+        ob::PlannerTerminationCondition interruptibleWithin(double seconds, Interrupt& interrupt)
+        {
+            return ob::plannerOrTerminationCondition(
+                ob::timedPlannerTerminationCondition(seconds),
+                ob::PlannerTerminationCondition([&interrupt] { return interrupt.requested(); }));
         }
 
         /** The "param=value" settings of plan()'s keywords, values written as OMPL's ParamSet reads them. */
@@ -108,10 +117,12 @@ namespace ompl_hnt::python
                 ss.setOptimizationObjective(objectiveFor(m, si, *objective));
             ss.setPlanner(planner);
             ob::PlannerStatus status;
+            Interrupt interrupt;
             {
                 py::gil_scoped_release release;
-                status = ss.solve(timeLimit);
+                status = ss.solve(interruptibleWithin(timeLimit, interrupt));
             }
+            interrupt.rethrow();
             std::vector<Eigen::VectorXd> states;
             if (ss.haveSolutionPath())
                 for (std::size_t i = 0; i < ss.getSolutionPath().getStateCount(); ++i)
@@ -149,10 +160,12 @@ namespace ompl_hnt::python
             const auto planner = plannerFor(m, makeSpaceInformation(scene), parameters, "plan_batch");
             std::vector<InferenceResult> results;
             const auto begin = std::chrono::steady_clock::now();
+            Interrupt interrupt;
             {
                 py::gil_scoped_release release;
-                results = planner->planBatch(queries, ob::timedPlannerTerminationCondition(timeLimit));
+                results = planner->planBatch(queries, interruptibleWithin(timeLimit, interrupt));
             }
+            interrupt.rethrow();
             const double seconds =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
             std::vector<PyPath> paths;
@@ -211,7 +224,7 @@ objective: None (none, as ompl-hnt plan: the planner's path as it finds and shor
     (the travel time under the speed field).
 **parameters: HNTFields' parameters by name, as ompl-hnt plan --set takes them: inference='guided' (the
     default; 'field', 'mpc', 'gradient'), samples=, horizon=, step=, seed=, fallback=, ...
-Returns a Path. The GIL is released while planning.)");
+Returns a Path. The GIL is released while planning; Ctrl-C stops it and raises KeyboardInterrupt.)");
         m.def(
             "plan_batch", &planBatch, py::arg("model"), py::arg("starts"), py::arg("goals"), py::kw_only(),
             py::arg("time_limit") = 10.0,

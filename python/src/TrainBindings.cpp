@@ -1,9 +1,9 @@
 #include <algorithm>
-#include <optional>
 
 #include <pybind11/stl.h>
 
 #include "Bindings.h"
+#include "Interrupt.h"
 #include "NumberChecks.h"
 #include "Suggestions.h"
 #include "TrainingOptions.h"
@@ -60,48 +60,31 @@ namespace ompl_hnt::python
             return o.resolved();
         }
 
-        /** What the training's hooks caught from Python: the first exception a callback raised, or the
-            KeyboardInterrupt of a Ctrl-C, either of which stops the training at its next step. */
-        struct PythonHooks
-        {
-            std::optional<py::error_already_set> raised;
-
-            bool stop()
-            {
-                py::gil_scoped_acquire acquire;
-                if (!raised && PyErr_CheckSignals() != 0)
-                    raised.emplace();
-                return raised.has_value();
-            }
-
-            void report(const py::object& callback, const TrainingReport& r, std::size_t epochs)
-            {
-                py::gil_scoped_acquire acquire;
-                if (raised)
-                    return;
-                try
-                {
-                    callback(py::dict(py::arg("epoch") = r.epochs, py::arg("epochs") = epochs,
-                                      py::arg("steps") = r.steps, py::arg("loss") = r.finalLoss,
-                                      py::arg("seconds") = r.seconds));
-                }
-                catch (py::error_already_set& e)
-                {
-                    raised.emplace(std::move(e));
-                }
-            }
-        };
-
         PyModel train(const PyScene& scene, bool progress, const py::object& callback,
                       const std::optional<PyModel>& from, const py::kwargs& keywords)
         {
             PipelineOptions options = pipelineOptions(keywords);
             options.progress = progress;
-            PythonHooks hooks;
-            options.trainer.stop = [&hooks] { return hooks.stop(); };
+            Interrupt interrupt;
+            options.trainer.stop = [&interrupt] { return interrupt.requested(); };
             const std::size_t epochs = options.trainer.epochs;
             if (!callback.is_none())
-                options.onEpoch = [&](const TrainingReport& r) { hooks.report(callback, r, epochs); };
+                options.onEpoch = [&](const TrainingReport& r)
+                {
+                    py::gil_scoped_acquire acquire;
+                    if (interrupt.pending())
+                        return;
+                    try
+                    {
+                        callback(py::dict(py::arg("epoch") = r.epochs, py::arg("epochs") = epochs,
+                                          py::arg("steps") = r.steps, py::arg("loss") = r.finalLoss,
+                                          py::arg("seconds") = r.seconds));
+                    }
+                    catch (py::error_already_set& e)
+                    {
+                        interrupt.raise(std::move(e));
+                    }
+                };
             TrainedField trained;
             {
                 py::gil_scoped_release release;
@@ -115,8 +98,7 @@ namespace ompl_hnt::python
                     trained = trainTimeField(scene.scene, options, old);
                 }
             }
-            if (hooks.raised)
-                throw std::move(*hooks.raised);  // nothing was written: a model is saved only by save()
+            interrupt.rethrow();  // nothing was written: a model is saved only by save()
             LoadedModel loaded;
             loaded.scene = scene.scene;
             loaded.speed =

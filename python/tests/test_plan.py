@@ -1,7 +1,11 @@
 """Planning: one query, a batch, and agreement with ompl-hnt plan --json."""
 
 import json
+import os
+import signal
 import subprocess
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -78,3 +82,18 @@ def test_a_query_across_separate_pieces_of_a_map_is_infeasible(tmp_path):
     path = ompl_hnt.plan(model, [2, 8], [14, 8], time_limit=10)
     assert path.status == "Infeasible" and not path.solved and len(path) == 0 and path.time < 1
     assert ompl_hnt.plan(model, [2, 2], [6, 14]).exact
+
+
+def test_ctrl_c_stops_a_plan_that_searches_until_its_limit(tmp_path):
+    # A wall across a JSON scene (its pieces not known exactly): the fallback would search for 60 s.
+    walled = tmp_path / "walled.json"
+    walled.write_text('{"dimension": 2, "bounds": [[0, 10], [0, 10]], '
+                      '"obstacles": [{"type": "box", "center": [5, 5], "size": [0.5, 10]}]}')
+    scene = ompl_hnt.load_scene(str(walled))
+    model = ompl_hnt.train(scene, progress=False, pairs=2000, epochs=1)
+    timer = threading.Timer(1.0, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        ompl_hnt.plan(model, [2, 5], [8, 5], time_limit=60)
+    assert time.monotonic() - start < 10
