@@ -8,8 +8,9 @@ plans on the edited scene, its paths still validated there). Writes OUT/results.
     PYTHONPATH=BIN/../lib/python3.11/site-packages python3 benchmarks/scene_edits.py BIN OUT [--epochs E]
 
 BIN: the folder holding ompl-hnt (an installed copy); the models go to BIN/scene-edit-models. Edits:
-room-64-64-8 (close a door, close a room's doors, open a wall, add a box in a room, move that box) and the UR5's
-MotionBenchMaker box scene 1 (add a box, move the can).
+room-64-64-8 (close a door, close a room's doors, open a wall, add a box in a room, move that box), the UR5's
+and the Panda's MotionBenchMaker box scene 1 (add a box, move the can). Edits measured earlier into OUT are
+kept (--edits runs some).
 """
 
 import argparse
@@ -28,8 +29,13 @@ import ompl_hnt
 
 DATA = os.environ.get("OMPL_HNT_DATA", "../shared/data")
 MAP = DATA + "/movingai_hog2/mapf/room-64-64-8.map"
-UR5 = DATA + "/vamp_mbm/ur5"
-UR5_ARGS = ["--robot", UR5 + "/ur5_spherized.urdf", "--srdf", "data/robots/ur5_spherized.srdf"]
+# The arms' bases: their MotionBenchMaker data, robot arguments and box scene 1.
+ARMS = {
+    "ur5": (DATA + "/vamp_mbm/ur5", ["--robot", DATA + "/vamp_mbm/ur5/ur5_spherized.urdf", "--srdf",
+                                     "data/robots/ur5_spherized.srdf"], "problems/box_ur5/scene0001.yaml"),
+    "panda": (DATA + "/vamp_mbm/panda", ["--robot", DATA + "/vamp_mbm/panda/panda_spherized.urdf", "--srdf",
+                                         DATA + "/vamp_mbm/panda/panda.srdf"], "problems/box_panda/scene0001.yaml"),
+}
 ARM_TRAINING = ["--nodes", "1000", "--pairs", "10000"]
 CONTROL_QUERIES = 50  # random ones, some across what the edit closed: the old model's planners on them
 
@@ -89,7 +95,10 @@ EDITS = [
     ("move an obstacle (the box)", "room-64-64-8", "add a box in a room", move_box),
     ("add a box (UR5)", "UR5 box", "ur5", yaml_edit(add_arm_box)),
     ("move an object (UR5 can)", "UR5 box", "ur5", yaml_edit(move_can)),
+    ("add a box (Panda)", "Panda box", "panda", yaml_edit(add_arm_box)),
+    ("move an object (Panda can)", "Panda box", "panda", yaml_edit(move_can)),
 ]
+BASES = ("room",) + tuple(ARMS)
 
 
 # ---- running ompl-hnt --------------------------------------------------------------------------------------
@@ -116,13 +125,14 @@ class Experiment:
             with open(MAP) as f, open(path, "w") as g:
                 g.write(f.read())
             self.scenes[name] = (path, [])
-        elif name == "ur5":
-            path = self.out + "/scenes/ur5_box1.yaml"
-            with tarfile.open(UR5 + "/problems.tar.bz2") as tar:
-                text = tar.extractfile("problems/box_ur5/scene0001.yaml").read().decode()
+        elif name in ARMS:
+            data, robot, member = ARMS[name]
+            path = "%s/scenes/%s_box1.yaml" % (self.out, name)
+            with tarfile.open(data + "/problems.tar.bz2") as tar:
+                text = tar.extractfile(member).read().decode()
             with open(path, "w") as g:
                 g.write(text)
-            self.scenes[name] = (path, UR5_ARGS)
+            self.scenes[name] = (path, robot)
         return self.scenes[name]
 
     def edited(self, name, base, edit):
@@ -216,9 +226,9 @@ def main():
         name, family, base, edit = EDITS[i][:4]
         across = EDITS[i][4] if len(EDITS[i]) > 4 else None
         print("== %s (%s)" % (name, family), file=sys.stderr, flush=True)
-        base_scene, robot = x.base(base) if base in ("room", "ur5") else x.scenes[base]
+        base_scene, robot = x.base(base) if base in BASES else x.scenes[base]
         # the old model: the base's own training (an edit's base that is an earlier edit: its fresh model)
-        old = "%s/%s%s.hnt" % (x.models, slug(base), "" if base in ("room", "ur5") else "_fresh")
+        old = "%s/%s%s.hnt" % (x.models, slug(base), "" if base in BASES else "_fresh")
         x.train(base_scene, robot, old)
         scene, robot = x.edited(name, base, edit)
         fresh, repaired = ["%s/%s_%s.hnt" % (x.models, slug(name), k) for k in ("fresh", "repaired")]
@@ -239,9 +249,20 @@ def main():
         print(json.dumps(results[-1], indent=1), file=sys.stderr)
     command = "PYTHONPATH=... python3 benchmarks/scene_edits.py %s %s --epochs %d --queries %d --time-limit %g" % (
         args.bin, args.out, args.epochs, args.queries, args.time_limit)
+    results = merged(args.out + "/results.json", results)
     with open(args.out + "/results.json", "w") as f:
         json.dump({"command": command, "edits": results}, f, indent=1)
     write_table(args.out + "/results.md", results, command)
+
+
+def merged(path, results):
+    """\e results with the earlier runs' edits in OUT that this run did not measure, in the order of EDITS."""
+    done = {r["edit"]: r for r in results}
+    if os.path.exists(path):
+        with open(path) as f:
+            for r in json.load(f)["edits"]:
+                done.setdefault(r["edit"], r)
+    return [done[e[0]] for e in EDITS if e[0] in done]
 
 
 def percent(x):
