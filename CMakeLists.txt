@@ -128,7 +128,7 @@ ompl_hnt_layer(inference BELOW util geometry robot scene field roadmap nn SOURCE
 ompl_hnt_layer(ompl BELOW util geometry robot scene field roadmap nn model train inference SOURCES
   src/ompl/SceneValidityChecker.cpp src/ompl/ClearanceMotionValidator.cpp src/ompl/SceneSpace.cpp
   src/ompl/FMMPlanner.cpp src/ompl/AnytimeImprovement.cpp src/ompl/SamplingFallback.cpp src/ompl/MotionMemo.cpp src/ompl/HNTFields.cpp
-  src/ompl/HNTFieldsSetup.cpp src/ompl/HNTFieldsPlannerData.cpp src/ompl/TimeFieldObjective.cpp src/ompl/TravelTimeObjective.cpp
+  src/ompl/HNTFieldsSetup.cpp src/ompl/HNTFieldsProblem.cpp src/ompl/HNTFieldsPlannerData.cpp src/ompl/TimeFieldObjective.cpp src/ompl/TravelTimeObjective.cpp
   src/ompl/RoadmapSphereSampler.cpp src/ompl/SpaceInformationRobot.cpp src/ompl/SpaceInformationScene.cpp)
 ompl_hnt_layer(render BELOW util geometry robot scene field roadmap nn SOURCES
   src/render/Picture.cpp src/render/FieldPictures.cpp src/render/Charts.cpp src/render/ArmPictures.cpp)

@@ -6,8 +6,6 @@
 
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
-#include <ompl/base/goals/GoalState.h>
-#include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 
 #include "AnytimeImprovement.h"
@@ -17,7 +15,6 @@
 #include "ompl_hnt/model/ModelLoader.h"
 #include "ompl_hnt/ompl/SceneSpace.h"
 #include "ompl_hnt/ompl/SceneValidityChecker.h"
-#include "ompl_hnt/scene/FreeSpaceComponents.h"
 #include "ompl_hnt/scene/SceneLoader.h"
 
 namespace ompl_hnt
@@ -27,23 +24,6 @@ namespace ompl_hnt
 
     namespace
     {
-        /** A GoalState or GoalStates with no valid state: no goal sample will ever come (nextGoal() would
-           wait until the time is up). */
-        bool everyGoalStateInvalid(const ob::Goal& goal, const ob::SpaceInformation& si)
-        {
-            // Bounds first: the user's checker never sees a state outside them.
-            auto valid = [&](const ob::State* s) { return si.satisfiesBounds(s) && si.isValid(s); };
-            if (const auto* single = dynamic_cast<const ob::GoalState*>(&goal))
-                return !valid(single->getState());
-            const auto* states = dynamic_cast<const ob::GoalStates*>(&goal);
-            if (!states)
-                return false;
-            for (std::size_t i = 0; i < states->getStateCount(); ++i)
-                if (valid(states->getState(i)))
-                    return false;
-            return true;
-        }
-
         /** Whether the objective's costs add up along a path and the lower is the better (length, travel
            time, any state cost integral, mechanical work): what shortcuts, the relaxation and the choice of
            path compare. Maximin (clearance) and minimax objectives combine otherwise. */
@@ -292,47 +272,6 @@ namespace ompl_hnt
         return out;
     }
 
-    std::vector<Query> HNTFields::queriesOfProblem(const ob::PlannerTerminationCondition& ptc,
-                                                   ob::PlannerStatus* status)
-    {
-        const ob::StateSpace& space = *si_->getStateSpace();
-        std::vector<Eigen::VectorXd> starts, goals;
-        while (const ob::State* s = pis_.nextStart())
-            starts.push_back(stateToVector(space, s));
-        if (starts.empty())
-        {
-            *status = ob::PlannerStatus::INVALID_START;
-            return {};
-        }
-        if (everyGoalStateInvalid(*pdef_->getGoal(), *si_))
-        {
-            *status = ob::PlannerStatus::INVALID_GOAL;
-            return {};
-        }
-        // The first goal may take a while (lazy goal samplers); the others are taken as they are available.
-        // nextGoal() reuses one state, so each is copied before the next.
-        const std::size_t maxGoals = std::max<std::size_t>(1, kMaxQueries / starts.size());
-        if (const ob::State* first = pis_.nextGoal(ptc))
-            goals.push_back(stateToVector(space, first));
-        while (!goals.empty() && goals.size() < maxGoals && pis_.haveMoreGoalStates())
-        {
-            const ob::State* g = pis_.nextGoal();
-            if (!g)
-                break;
-            goals.push_back(stateToVector(space, g));
-        }
-        if (goals.empty())
-        {
-            *status = ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::INVALID_GOAL;
-            return {};
-        }
-        std::vector<Query> queries;
-        for (std::size_t i = 0; i < starts.size() && queries.size() < kMaxQueries; ++i)
-            for (const Eigen::VectorXd& goal : goals)
-                queries.push_back({starts[i], goal});
-        return queries;
-    }
-
     ob::PlannerStatus HNTFields::solve(const ob::PlannerTerminationCondition& ptc)
     {
         const auto start = std::chrono::steady_clock::now();
@@ -395,24 +334,6 @@ namespace ompl_hnt
         if (solved == ob::PlannerStatus::EXACT_SOLUTION && anytime_ && objective && costsAddUp(*objective))
             lastPath_ = improveSolution(*this, lastPath_, ptc);
         return solved;
-    }
-
-    bool HNTFields::provenApart(const std::vector<Query>& queries)
-    {
-        const Scene* s = scene();
-        if (!s || !FreeSpaceComponents::exactFor(*s))
-            return false;
-        if (!pieces_ || piecesOfScene_ != s->fingerprint())
-        {
-            pieces_ = std::make_shared<const FreeSpaceComponents>(*s);
-            piecesOfScene_ = s->fingerprint();
-        }
-        return std::all_of(queries.begin(), queries.end(),
-                           [&](const Query& q)
-                           {
-                               const int a = pieces_->componentOf(q.start), b = pieces_->componentOf(q.goal);
-                               return a >= 0 && b >= 0 && a != b;
-                           });
     }
 
     bool HNTFields::walk(const std::vector<Query>& queries, const ob::PlannerTerminationCondition& ptc)
