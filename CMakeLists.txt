@@ -105,6 +105,7 @@ ompl_hnt_layer(robot BELOW util geometry SOURCES
   src/robot/UrdfRobot.cpp)
 ompl_hnt_layer(scene BELOW util geometry robot SOURCES
   src/scene/Scene.cpp src/scene/SceneSegments.cpp src/scene/SceneLoader.cpp src/scene/MovingAIMap.cpp src/scene/SceneFile.cpp
+  src/scene/SceneFileWriter.cpp
   src/scene/PlanningSceneFile.cpp src/scene/Generators.cpp src/scene/SceneStatistics.cpp
   src/scene/FreeSpaceComponents.cpp
   src/scene/FreeStateSampler.cpp src/scene/MotionCheck.cpp src/scene/SdfWorld.cpp)

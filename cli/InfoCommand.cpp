@@ -5,6 +5,7 @@
 #include "CommonOptions.h"
 #include "JsonOutput.h"
 #include "Measures.h"
+#include "OutputFiles.h"
 #include "ompl_hnt/scene/SceneLoader.h"
 #include "ompl_hnt/scene/SceneStatistics.h"
 
@@ -18,12 +19,15 @@ namespace ompl_hnt::cli
             RobotArguments robot;
             int resolution = 0;
             bool json = false;
+            std::string out;
         };
 
         void runInfo(const InfoOptions& o)
         {
             const auto start = std::chrono::steady_clock::now();
             const auto scene = loadCliScene(o.scene, o.robot);
+            if (!o.out.empty())
+                saveSceneFile(*scene, o.out);
             const SceneStatistics stats = computeSceneStatistics(*scene, o.resolution);
             if (o.json)
             {
@@ -37,6 +41,8 @@ namespace ompl_hnt::cli
                                    {"statistics_resolution", stats.resolution},
                                    {"statistics_samples", stats.samples},
                                    {"time_s", secondsSince(start)}};
+                if (!o.out.empty())
+                    out["out"] = o.out;
                 std::cout << jsonText(out) << "\n";
                 return;
             }
@@ -55,6 +61,8 @@ namespace ompl_hnt::cli
                                            : "exact, map cells");
             if (stats.components >= 0)
                 std::printf("components  %d\n", stats.components);
+            if (!o.out.empty())
+                std::printf("written     %s (JSON scene file)\n", o.out.c_str());
         }
     }  // namespace
 
@@ -72,6 +80,15 @@ namespace ompl_hnt::cli
         cmd->add_flag("--json", options->json,
                       "Print JSON (keys: dimension, bounds, free_fraction, obstacles, "
                       "components)");
-        cmd->callback([options] { runInfo(*options); });
+        cmd->add_option("--out", options->out,
+                        "Also write the scene as a JSON scene file (a point robot among boxes, spheres and "
+                        "cylinders: a generated scene, a map's merged rectangles) to edit it as text; it "
+                        "loads into a scene of the same fingerprint, so train --from repairs a model for it");
+        cmd->callback(
+            [cmd, options]
+            {
+                refuseOutputsThatAreInputs(*cmd);
+                runInfo(*options);
+            });
     }
 }  // namespace ompl_hnt::cli

@@ -131,7 +131,7 @@ namespace ompl_hnt::cli
                "--from", o->from,
                "Model file (.hnt, its roadmap beside it) of this scene before an edit (obstacles added, "
                "removed or moved; the same bounds): its roadmap is repaired where the edit touched it and "
-               "its network fine-tuned for a tenth of --epochs, instead of training afresh")
+               "its network fine-tuned for --repair-share of --epochs, instead of training afresh")
             ->check(CLI::ExistingFile);
         addTrainingOptions(*cmd, o->training);
         cmd->add_flag("!--no-checkpoints", o->checkpoints,

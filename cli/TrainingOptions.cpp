@@ -119,5 +119,13 @@ namespace ompl_hnt::cli
         cmd.add_option("--validate-every", o.pipeline.validateEvery,
                        "Check the field against FMM every K epochs (0: never; 200 pairs, 10 FMM solves)")
             ->capture_default_str();
+        cmd.add_option("--repair-share", o.pipeline.repairEpochShare,
+                       "A repair (train --from): the share of --epochs the old network is fine-tuned for")
+            ->capture_default_str()
+            ->check(CLI::Range(1e-6, 1.0));
+        cmd.add_option("--repair-focus", o.pipeline.repairFocusShare,
+                       "A repair (train --from): the share of the pairs' start nodes drawn where the edit is")
+            ->capture_default_str()
+            ->check(CLI::Range(0.0, 1.0));
     }
 }  // namespace ompl_hnt::cli

@@ -19,6 +19,7 @@ add_executable(ompl_hnt_tests
   scene/SceneLoaderTest.cpp
   scene/MovingAIMapTest.cpp
   scene/SceneFileTest.cpp
+  scene/SceneFileWriterTest.cpp
   scene/PlanningSceneFileTest.cpp
   scene/SdfWorldTest.cpp
   scene/GeneratorsTest.cpp

@@ -6,6 +6,7 @@
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/robot/UrdfRobot.h"
 #include "ompl_hnt/scene/FreeStateSampler.h"
+#include "ompl_hnt/scene/SceneLoader.h"
 
 namespace ompl_hnt::python
 {
@@ -112,6 +113,13 @@ namespace ompl_hnt::python
             .def("sample_free", &sampleFree, py::arg("n"), py::arg("seed") = 1,
                  "n free configurations drawn uniformly (rejection), as an (n, d) array; the same seed gives "
                  "the same ones.")
+            .def(
+                "save", [](const PyScene& s, const std::string& path) { saveSceneFile(*s.scene, path); },
+                py::arg("path"), py::call_guard<py::gil_scoped_release>(),
+                "Writes the scene as a JSON scene file (ompl-hnt info --out), one obstacle a line, to be "
+                "edited "
+                "as text: only a point robot among boxes, spheres and cylinders (a generated scene, a map's "
+                "rectangles). load_scene(path) reads it back with the same fingerprint.")
             .def("__repr__",
                  [](const PyScene& s)
                  {

@@ -70,7 +70,10 @@ def run(words):
     positional, named = options(rest, flags=("--json",))
     named.pop("--json", None)
     if command == "info":
-        scene_of(positional, named)
+        path = named.pop("--out", [None])[0]
+        scene = scene_of(positional, named)
+        if path:
+            scene.save(path)
     elif command == "train":
         named.pop("--out", None)
         if "--from" in named:

@@ -65,3 +65,16 @@ def test_a_discrete_motion_check_is_named():
     assert scene.motion_check.startswith("discrete")
     with pytest.raises(ompl_hnt.ArgumentError, match="motion_check"):
         ompl_hnt.load_scene("gen:rooms2d?rows=2&cols=2&seed=1", motion_check="fast")
+
+
+def test_a_scene_saved_as_json_loads_with_its_fingerprint_and_never_over_its_input(small_scene, tmp_path):
+    path = str(tmp_path / "scene.json")
+    small_scene.save(path)
+    again = ompl_hnt.load_scene(path)
+    assert again.fingerprint == small_scene.fingerprint
+    assert again.save.__doc__
+    with pytest.raises(ompl_hnt.ArgumentError, match="would overwrite the input scene"):
+        again.save(path)
+    arm = ompl_hnt.load_scene(str(REPO / "data/robots/planar3_scene.yaml"), robot=str(REPO / "data/robots/planar3.urdf"))
+    with pytest.raises(ompl_hnt.ArgumentError, match="only a point robot"):
+        arm.save(str(tmp_path / "arm.json"))

@@ -25,6 +25,14 @@ foreach(cmd info fmm demo plan bench)
 endforeach()
 add_test(NAME cli_info_generated COMMAND ${CLI} info "gen:rooms2d?rows=2&cols=2&seed=1" --json)
 set_tests_properties(cli_info_generated PROPERTIES PASS_REGULAR_EXPRESSION "\"components\": 1")
+# A generated scene written as a JSON scene file reads back as the same scene.
+add_test(NAME cli_info_out_writes_a_json_scene COMMAND ${CLI} info "gen:rooms2d?rows=2&cols=2&seed=1"
+         --out ${CMAKE_CURRENT_BINARY_DIR}/rooms2x2.json)
+set_tests_properties(cli_info_out_writes_a_json_scene PROPERTIES FIXTURES_SETUP rooms_json
+                     PASS_REGULAR_EXPRESSION "written .*rooms2x2.json")
+add_test(NAME cli_info_of_the_written_scene COMMAND ${CLI} info ${CMAKE_CURRENT_BINARY_DIR}/rooms2x2.json --json)
+set_tests_properties(cli_info_of_the_written_scene PROPERTIES FIXTURES_REQUIRED rooms_json
+                     PASS_REGULAR_EXPRESSION "\"components\": 1,.*\"obstacles\": 1[0-9],")
 add_test(NAME cli_fmm_empty COMMAND ${CLI} fmm ${DATA}/empty10.json --goal 1,1 --query 9,8 --json)
 set_tests_properties(cli_fmm_empty PROPERTIES PASS_REGULAR_EXPRESSION "\"T\": 10\\.6[0-5]")
 add_test(NAME cli_fmm_png COMMAND ${CLI} fmm "gen:rooms2d?rows=2&cols=2&seed=1" --goal 2,2 --png ${CMAKE_CURRENT_BINARY_DIR}/fmm.png)
@@ -357,6 +365,11 @@ set_tests_properties(cli_bench_draws_queries_by_the_free_space PROPERTIES FIXTUR
 configure_file(${DATA}/empty10.json ${CMAKE_CURRENT_BINARY_DIR}/victim.json COPYONLY)
 add_refusal_test(cli_png_would_overwrite_the_scene "would overwrite the input scene" ${CLI} fmm
                  ${CMAKE_CURRENT_BINARY_DIR}/victim.json --goal 1,1 --png ${CMAKE_CURRENT_BINARY_DIR}/victim.json)
+add_refusal_test(cli_info_out_would_overwrite_the_scene "would overwrite the input scene" ${CLI} info
+                 ${CMAKE_CURRENT_BINARY_DIR}/victim.json --out ${CMAKE_CURRENT_BINARY_DIR}/victim.json)
+add_refusal_test(cli_info_out_of_an_arm_scene "only a point robot" ${CLI} info
+                 ${PROJECT_SOURCE_DIR}/data/robots/planar3_scene.yaml --robot ${PROJECT_SOURCE_DIR}/data/robots/planar3.urdf
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/arm.json)
 add_refusal_test(cli_png_would_overwrite_the_roadmap "would overwrite the input --model" ${CLI} plan ${SMALL_SCENE}
                  --model ${SMALL_MODEL} --start 2,2 --goal 18,18 --png ${CMAKE_CURRENT_BINARY_DIR}/small.hntr)
 add_refusal_test(cli_log_would_overwrite_the_model "would overwrite the input --model" ${CLI} bench ${SMALL_SCENE}
@@ -377,6 +390,10 @@ add_refusal_test(cli_train_width_too_big "exceed the limit" ${CLI} train ${SMALL
                  --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
 add_refusal_test(cli_train_negative_threads "--threads: Value -1 not in range" ${CLI} train ${TRAIN_ARGS} --threads -1
                  --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_refusal_test(cli_train_repair_focus_beyond_one "--repair-focus: Value 1.5 not in range" ${CLI} train ${TRAIN_ARGS}
+                 --repair-focus 1.5 --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
+add_refusal_test(cli_train_repair_share_zero "--repair-share: Value 0 not in range" ${CLI} train ${TRAIN_ARGS}
+                 --repair-share 0 --out ${CMAKE_CURRENT_BINARY_DIR}/x.hnt)
 add_refusal_test(cli_roadmap_negative_join_search "--join-search: Value -1 not in range" ${CLI} roadmap ${SMALL_SCENE}
                  --join-search -1)
 # A model repaired for an edit of its scene (other rooms of the same bounds), and what a repair refuses.
@@ -384,6 +401,11 @@ add_test(NAME cli_train_from_an_edit COMMAND ${CLI} train "gen:rooms2d?rows=2&co
          --pairs 2000 --epochs 2 --batch 500 --out ${CMAKE_CURRENT_BINARY_DIR}/repaired.hnt)
 set_tests_properties(cli_train_from_an_edit PROPERTIES FIXTURES_REQUIRED small_model
   PASS_REGULAR_EXPRESSION "repaired .*small.hnt.*nodes kept.*fine-tuned for 1 epochs")
+add_test(NAME cli_train_from_an_edit_for_a_share_of_its_own COMMAND ${CLI} train "gen:rooms2d?rows=2&cols=2&seed=2"
+         --from ${SMALL_MODEL} --pairs 2000 --epochs 4 --batch 500 --repair-share 0.5 --repair-focus 0
+         --out ${CMAKE_CURRENT_BINARY_DIR}/repaired_half.hnt)
+set_tests_properties(cli_train_from_an_edit_for_a_share_of_its_own PROPERTIES FIXTURES_REQUIRED small_model
+  PASS_REGULAR_EXPRESSION "fine-tuned for 2 epochs")
 add_test(NAME cli_train_from_unchanged COMMAND ${CLI} train ${SMALL_SCENE} --from ${SMALL_MODEL}
          --out ${CMAKE_CURRENT_BINARY_DIR}/unchanged.hnt)
 set_tests_properties(cli_train_from_unchanged PROPERTIES FIXTURES_REQUIRED small_model

@@ -24,6 +24,15 @@ namespace ompl_hnt
         relative to the scene file. Errors name the file, line or field. */
     std::shared_ptr<const Scene> loadSceneFile(const std::string& path);
 
+    /** \brief The JSON scene file of \e scene, which loadSceneFile() reads back into a scene of the same
+        fingerprint: how a generated scene or a Moving AI map (its merged rectangles) is edited as text. Only
+        a point robot among boxes, spheres and cylinders that are not rotated; anything else is an
+        ArgumentError naming it. */
+    std::string sceneFileText(const Scene& scene);
+
+    /** \brief sceneFileText() written to \e path atomically (FileError when it cannot be written). */
+    void saveSceneFile(const Scene& scene, const std::string& path);
+
     class UrdfRobot;
 
     /** \brief A robot arm among obstacles: the configuration space is the robot's active joints with their

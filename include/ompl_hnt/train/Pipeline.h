@@ -43,7 +43,7 @@ namespace ompl_hnt
         double repairEpochShare = 0.1;
         /// A repair's share of the pairs' start nodes drawn where the edit is (PairOptions::focusShare over
         /// SphereRoadmap::editedNodes()), in [0, 1]
-        double repairFocusShare = 0.5;
+        double repairFocusShare = 0.1;
         static constexpr std::size_t kFirstCheckpointSteps = 100;
     };
 
