@@ -351,10 +351,16 @@ def main():
             "across": x.across(scene, base, repaired, across) if across else None,
         })
         print(json.dumps(results[-1], indent=1), file=sys.stderr)
-    results = merged(args.out + "/results.json", results)
-    with open(args.out + "/results.json", "w") as f:
+        save(args.out, results[-1])  # after each edit: an edit that fails later loses nothing measured
+
+
+def save(out, result):
+    """OUT/results.json and OUT/results.md with \e result in its place."""
+    results = merged(out + "/results.json", [result])
+    with open(out + "/results.json.tmp", "w") as f:
         json.dump({"edits": results}, f, indent=1)
-    write_table(args.out + "/results.md", results)
+    os.replace(out + "/results.json.tmp", out + "/results.json")
+    write_table(out + "/results.md", results)
 
 
 def merged(path, results):

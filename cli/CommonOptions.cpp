@@ -63,13 +63,18 @@ namespace ompl_hnt::cli
                "SRDF whose disable_collisions pairs skip self-collision checks; a virtual_joint of type "
                "planar on the root link adds a mobile base (x, y, theta first in the configuration)")
             ->needs(cmd.get_option("--robot"));
-        cmd.add_option(
-               "--robot-radius", robot.pointRadius,
-               "Radius of the point robot in a Moving AI map or an SDF world (a ball; in an SDF world "
-               "its centre stays this far above the floor and below the top); JSON scenes and "
-               "generators give it themselves")
-            ->check(nonNegative())
-            ->excludes(cmd.get_option("--robot"));
+        addRobotRadiusOption(cmd, robot.pointRadius)->excludes(cmd.get_option("--robot"));
+    }
+
+    CLI::Option* addRobotRadiusOption(CLI::App& cmd, double& radius)
+    {
+        return cmd
+            .add_option(
+                "--robot-radius", radius,
+                "Radius of the point robot in a Moving AI map or an SDF world (a ball; in an SDF world "
+                "its centre stays this far above the floor and below the top); JSON scenes and "
+                "generators give it themselves")
+            ->check(nonNegative());
     }
 
     std::shared_ptr<const Scene> loadCliScene(const std::string& scene, const RobotArguments& robot,

@@ -33,6 +33,10 @@ namespace ompl_hnt::cli
     /** \brief Adds --robot, --srdf and --robot-radius. */
     void addRobotOptions(CLI::App& cmd, RobotArguments& robot);
 
+    /** \brief Adds --robot-radius alone: the point robot's radius in a map or SDF scene (for the commands
+       whose fast marching has no arm). */
+    CLI::Option* addRobotRadiusOption(CLI::App& cmd, double& radius);
+
     /** \brief loadScene(scene), or with --robot the arm (UrdfRobot, SRDF pairs and default collisions left
        out) among the obstacles of \e scene: a planning-scene YAML, a 3D JSON scene, or "none"; checking
        motions by \e motionCheck (--motion-check's text; errors name \e motionCheckOption). */

@@ -15,6 +15,7 @@ namespace ompl_hnt::cli
         struct EvalOptions
         {
             std::string scene, model;
+            double robotRadius = 0;  ///< --robot-radius
             std::size_t pairs = 200, goals = 20;
             std::uint64_t seed = 7;
             bool json = false;
@@ -33,7 +34,7 @@ namespace ompl_hnt::cli
 
         void runEval(const EvalOptions& o)
         {
-            const auto scene = loadScene(o.scene);
+            const auto scene = loadScene(o.scene, o.robotRadius);
             ModelLoadOptions load;
             load.loadRoadmap = false;
             const LoadedModel model = loadModel(scene, o.model, load);
@@ -63,6 +64,7 @@ namespace ompl_hnt::cli
         auto o = std::make_shared<EvalOptions>();
         CLI::App* cmd = app.add_subcommand("eval", "Accuracy of a trained time field against fast marching");
         addSceneArgument(*cmd, o->scene);
+        addRobotRadiusOption(*cmd, o->robotRadius);
         cmd->add_option("--model", o->model, "Model file (.hnt)")->required();
         cmd->add_option("--pairs", o->pairs, "Random free pairs")
             ->capture_default_str()

@@ -20,6 +20,7 @@ namespace ompl_hnt::cli
         struct FmmOptions
         {
             std::string scene, goal, query, png;
+            double robotRadius = 0;  ///< --robot-radius
             int resolution = 0;
             bool json = false;
         };
@@ -48,7 +49,7 @@ namespace ompl_hnt::cli
 
         void runFmm(const FmmOptions& o)
         {
-            const auto scene = loadScene(o.scene);
+            const auto scene = loadScene(o.scene, o.robotRadius);
             const Eigen::VectorXd goal = parsePoint(o.goal, "--goal");
             scene->checkFreeState(goal, "goal");
             std::optional<Eigen::VectorXd> query;
@@ -126,6 +127,7 @@ namespace ompl_hnt::cli
         CLI::App* cmd =
             app.add_subcommand("fmm", "Ground-truth travel times by fast marching under the speed field S*");
         addSceneArgument(*cmd, options->scene);
+        addRobotRadiusOption(*cmd, options->robotRadius);
         cmd->add_option("--goal", options->goal, "Source of the time field, X,Y[,Z]")->required();
         cmd->add_option("--query", options->query, "Report T at this point, X,Y[,Z]");
         cmd->add_option("--resolution", options->resolution,

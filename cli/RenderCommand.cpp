@@ -17,12 +17,13 @@ namespace ompl_hnt::cli
         struct RenderOptions
         {
             std::string scene, model, goal, png;
+            double robotRadius = 0;  ///< --robot-radius
             int resolution = 256;
         };
 
         void runRender(const RenderOptions& o)
         {
-            const auto scene = loadScene(o.scene);
+            const auto scene = loadScene(o.scene, o.robotRadius);
             ModelLoadOptions load;
             load.loadRoadmap = false;
             const LoadedModel model = loadModel(scene, o.model, load);
@@ -41,6 +42,7 @@ namespace ompl_hnt::cli
             "render",
             "Picture of a learned field (speed 1/|grad T|, T contours) beside FMM's S* and T for one goal");
         addSceneArgument(*cmd, o->scene);
+        addRobotRadiusOption(*cmd, o->robotRadius);
         cmd->add_option("--model", o->model, "Model file (.hnt)")->required();
         cmd->add_option("--goal", o->goal,
                         "Goal X,Y[,Z] (in 3D the picture is the slice at the goal's height)")

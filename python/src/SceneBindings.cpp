@@ -116,10 +116,9 @@ namespace ompl_hnt::python
             .def(
                 "save", [](const PyScene& s, const std::string& path) { saveSceneFile(*s.scene, path); },
                 py::arg("path"), py::call_guard<py::gil_scoped_release>(),
-                "Writes the scene as a JSON scene file (ompl-hnt info --out), one obstacle a line, to be "
-                "edited "
-                "as text: only a point robot among boxes, spheres and cylinders (a generated scene, a map's "
-                "rectangles). load_scene(path) reads it back with the same fingerprint.")
+                "Writes the scene as a JSON scene file (ompl-hnt info --out), one obstacle a line, to edit "
+                "it as text: only a point robot among boxes, spheres and cylinders (a generated scene, a "
+                "map's rectangles). load_scene(path) reads it back with the same fingerprint.")
             .def("__repr__",
                  [](const PyScene& s)
                  {

@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 
+#include "BallSampling.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/util/Progress.h"
 #include "ompl_hnt/util/Random.h"
@@ -57,28 +58,6 @@ namespace ompl_hnt
                 c.cumulative.push_back((c.cumulative.empty() ? 0.0 : c.cumulative.back()) + w);
             }
             return byComponent;
-        }
-
-        // Uniform in the ball, redrawn while outside the bounds (balls are free of obstacles, not of walls
-        // of the box).
-        Eigen::VectorXd sampleBall(const Eigen::VectorXd& center, double radius, const Bounds& bounds,
-                                   SplitMix64& rng)
-        {
-            const auto d = center.size();
-            for (int attempt = 0; attempt < 64; ++attempt)
-            {
-                Eigen::VectorXd dir(d);
-                for (Eigen::Index k = 0; k < d; ++k)
-                    dir[k] = rng.normal();
-                const double norm = dir.norm();
-                if (norm == 0)
-                    continue;
-                const Eigen::VectorXd q =
-                    center + dir * (radius * std::pow(rng.uniform(), 1.0 / static_cast<double>(d)) / norm);
-                if (bounds.contains(q))
-                    return q;
-            }
-            return center;
         }
 
         Eigen::VectorXd uniformPoint(const Bounds& box, SplitMix64& rng)

@@ -6,6 +6,7 @@
 #include <limits>
 #include <vector>
 
+#include "BallSampling.h"
 #include "SphereRoadmapGraph.h"
 #include "ompl_hnt/Error.h"
 #include "ompl_hnt/roadmap/SphereRoadmap.h"
@@ -19,8 +20,9 @@ namespace ompl_hnt
     namespace
     {
         constexpr std::int64_t kDropped = -1;
-        constexpr int kEditDrawAttempts = 10000;  // uniform draws tried per draw where the edit is
-    }                                             // namespace
+        constexpr int kEditDrawAttempts = 100;             // draws in the edit's balls tried per kept one
+        constexpr std::uint64_t kEditDrawStream = 0xED17;  // the edit's draws' stream of the seed
+    }                                                      // namespace
 
     std::shared_ptr<const SphereRoadmap> SphereRoadmap::repair(const SphereRoadmap& old,
                                                                std::shared_ptr<const SpeedField> field,
@@ -73,17 +75,22 @@ namespace ompl_hnt
         // in narrows them, one removed or moved away widens them), twice as wide. There first, then
         // everywhere.
         SphereIndex edited(scene.bounds(), sphereIndexCells(scene.dimension()));
+        std::vector<Eigen::VectorXd> editCenters;
+        std::vector<double> editRadii;
         std::vector<bool> resized(old.size(), false);
-        std::uint32_t editedCount = 0;
         for (std::size_t i = 0; i < old.size(); ++i)
         {
             const double was = old.radii_[static_cast<Eigen::Index>(i)];
             resized[i] = std::abs(radius[i] - was) > 1e-9 * maxRadius;
-            if (resized[i])
-                edited.insert(editedCount++, old.centers_.col(static_cast<Eigen::Index>(i)),
-                              2 * std::max(was, radius[i]));
+            if (!resized[i])
+                continue;
+            editCenters.push_back(old.centers_.col(static_cast<Eigen::Index>(i)));
+            editRadii.push_back(2 * std::max(was, radius[i]));
+            edited.insert(static_cast<std::uint32_t>(editRadii.size() - 1), editCenters.back(),
+                          editRadii.back());
         }
-        stats.resizedNodes = static_cast<std::size_t>(editedCount) - stats.droppedNodes;
+        const auto editedCount = editRadii.size();
+        stats.resizedNodes = editedCount - stats.droppedNodes;
         // The free space the dropped spheres leave, or a removed obstacle opens, is packed anew: as many new
         // nodes as were dropped, a tenth of the budget, or up to the budget, whichever is most.
         SphereRoadmapOptions packing = options;
@@ -92,14 +99,22 @@ namespace ompl_hnt
         FreeStateSampler draws(field->scenePtr(), options.seed);
         if (editedCount > 0)
         {
-            // Uniform draws that fall where the edit is, so the spheres there are packed as densely as a
-            // fresh build packs them (draws aimed at the edit crowd its obstacles' surfaces and never end).
+            // Uniform in the union of the edit's balls, so the spheres there are packed as densely as a fresh
+            // build packs them: a ball drawn, a point uniform in it, kept with probability one over the
+            // number of balls that hold it (an overlap is drawn no more often than the rest). Drawn in the
+            // balls, not by rejection from the bounds: in an arm's joint space the edit is a tiny share of
+            // them.
+            SplitMix64 rng(options.seed, kEditDrawStream);
             const auto nearTheEdit = [&]
             {
-                Eigen::VectorXd q = draws.uniform();
-                for (int attempt = 0; attempt < kEditDrawAttempts && !edited.contains(q); ++attempt)
-                    q = draws.uniform();
-                return q;
+                for (int attempt = 0; attempt < kEditDrawAttempts; ++attempt)
+                {
+                    const auto k = static_cast<std::size_t>(rng.uniform() * static_cast<double>(editedCount));
+                    Eigen::VectorXd q = sampleBall(editCenters[k], editRadii[k], scene.bounds(), rng);
+                    if (rng.uniform() * edited.countContaining(q) < 1)
+                        return q;
+                }
+                return draws.uniform();
             };
             packSpheres(scene, packing, nearTheEdit, index, centers, radii, stats, progress);
             stats.repackedNodes = radii.size() - stats.keptNodes;

@@ -71,6 +71,17 @@ add_refusal_test(cli_info_robot_radius_generator "a generator takes its robot ra
 # A short message, not the largest double's 309 digits.
 add_refusal_test(cli_info_robot_radius_negative "--robot-radius: '-1' is not a number >= 0$" ${CLI} info
                  "gen:rooms2d?rows=2&cols=2&seed=1" --robot-radius -1)
+# fmm, eval and render take the ball's radius too: a point 0.3 from the wall is free for a point, not for a ball of 1.
+add_test(NAME cli_fmm_point_beside_the_wall COMMAND ${CLI} fmm ${DATA}/split.map --goal 7.7,5 --json)
+add_refusal_test(cli_fmm_ball_beside_the_wall "goal" ${CLI} fmm ${DATA}/split.map --robot-radius 1 --goal 7.7,5)
+add_test(NAME cli_train_ball_in_a_map COMMAND ${CLI} train ${DATA}/split.map --robot-radius 0.5 --nodes 200 --pairs 2000
+         --epochs 1 --batch 500 --width 8 --no-checkpoints --out ${CMAKE_CURRENT_BINARY_DIR}/ball.hnt)
+set_tests_properties(cli_train_ball_in_a_map PROPERTIES FIXTURES_SETUP ball_model)
+add_test(NAME cli_eval_ball_in_a_map COMMAND ${CLI} eval ${DATA}/split.map --robot-radius 0.5
+         --model ${CMAKE_CURRENT_BINARY_DIR}/ball.hnt --pairs 20 --goals 2 --json)
+add_refusal_test(cli_eval_ball_model_for_a_point "trained on scene" ${CLI} eval ${DATA}/split.map
+                 --model ${CMAKE_CURRENT_BINARY_DIR}/ball.hnt --pairs 20 --goals 2)
+set_tests_properties(cli_eval_ball_in_a_map cli_eval_ball_model_for_a_point PROPERTIES FIXTURES_REQUIRED ball_model)
 
 add_exit_test(cli_malformed_json 2 ${CLI} info ${DATA}/malformed.json)
 # A box near 1e155 crashed FCL's box tree (its squared distances overflow).

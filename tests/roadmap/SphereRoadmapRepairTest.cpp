@@ -73,6 +73,28 @@ TEST(SphereRoadmapRepair, ClosingADoorSplitsTheRoadmapAndOpeningItJoinsItAgain)
     EXPECT_NO_THROW(reopened->route(Eigen::Vector2d(2, 5), Eigen::Vector2d(8, 5)));
 }
 
+TEST(SphereRoadmapRepair, ItsNewNodesAreWhereTheEditIs)
+{
+    test::TempDir dir;
+    const auto open = rooms(dir, false);
+    const auto closed = rooms(dir, true);
+    const auto before = SphereRoadmap::build(open);
+    const auto shut = SphereRoadmap::repair(*before, closed);
+    ASSERT_GT(shut->stats().repackedNodes, 0u);
+    // Nodes past the kept ones are new; those packed where the edit is come first, in the balls twice as wide
+    // as the old spheres the door narrowed (the rooms' corners, 7 from the door, are not among them).
+    const std::size_t first = shut->stats().keptNodes, count = shut->stats().repackedNodes;
+    std::size_t near = 0, far = 0;
+    for (std::size_t i = first; i < first + count; ++i)
+    {
+        const double d = (shut->centers().col(static_cast<Eigen::Index>(i)) - Eigen::Vector2d(5, 5)).norm();
+        near += d < 3.5;
+        far += d >= 6;
+    }
+    EXPECT_EQ(far, 0u);
+    EXPECT_GE(4 * near, 3 * count);
+}
+
 TEST(SphereRoadmapRepair, OtherBoundsAreRefused)
 {
     test::TempDir dir;
