@@ -75,10 +75,7 @@ namespace ompl_hnt
         { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
         std::shared_ptr<SphereRoadmap> roadmap = buildOnce(field, options, progress);
         auto stoppedByABudget = [](const BuildStats& s) { return s.budgetReached || s.bridgeBudgetReached; };
-        int pieces = -1;
-        if (roadmap->componentCount() > 1 && stoppedByABudget(roadmap->stats_) && options.growSeconds > 0 &&
-            FreeSpaceComponents::cheapFor(field->scene()))
-            pieces = FreeSpaceComponents(field->scene()).count();
+        const int pieces = options.growSeconds > 0 ? roadmap->freeSpacePiecesIfStopped() : -1;
         SphereRoadmapOptions grown = options;
         std::size_t rounds = 0;
         bool stillJoining = pieces >= 0 && roadmap->componentCount() > pieces;
@@ -100,6 +97,14 @@ namespace ompl_hnt
             roadmap->joinComponents(options, std::max(0.0, options.growSeconds - elapsed()), stats);
         stats.seconds = elapsed();
         return roadmap;
+    }
+
+    int SphereRoadmap::freeSpacePiecesIfStopped() const
+    {
+        const bool stopped = stats_.budgetReached || stats_.bridgeBudgetReached;
+        return componentCount() > 1 && stopped && FreeSpaceComponents::cheapFor(field_->scene())
+                   ? FreeSpaceComponents(field_->scene()).count()
+                   : -1;
     }
 
     bool SphereRoadmap::componentsMayJoin() const

@@ -22,7 +22,53 @@ namespace ompl_hnt
         constexpr std::int64_t kDropped = -1;
         constexpr int kEditDrawAttempts = 100;             // draws in the edit's balls tried per kept one
         constexpr std::uint64_t kEditDrawStream = 0xED17;  // the edit's draws' stream of the seed
-    }                                                      // namespace
+
+        /** Where an edit is: balls around the old nodes it dropped or resized, drawn from uniformly in their
+            union (a ball drawn, a point uniform in it, kept with probability one over the number of balls
+           that hold it, so an overlap is drawn no more often than the rest). Drawn in the balls, not by
+           rejection from the bounds: in an arm's joint space the edit is a tiny share of them. */
+        class EditRegion
+        {
+          public:
+            EditRegion(const Bounds& bounds, std::uint64_t seed)
+                : bounds_(bounds),
+                  index_(bounds, sphereIndexCells(bounds.dimension())),
+                  rng_(seed, kEditDrawStream)
+            {
+            }
+
+            void add(const Eigen::VectorXd& center, double radius)
+            {
+                index_.insert(static_cast<std::uint32_t>(radii_.size()), center, radius);
+                centers_.push_back(center);
+                radii_.push_back(radius);
+            }
+
+            std::size_t size() const { return radii_.size(); }
+
+            /** A draw where the edit is; where there is none, or a hundred draws were all turned down, one of
+                \e elsewhere. */
+            Eigen::VectorXd draw(FreeStateSampler& elsewhere)
+            {
+                for (int attempt = 0; attempt < kEditDrawAttempts && !radii_.empty(); ++attempt)
+                {
+                    const auto k =
+                        static_cast<std::size_t>(rng_.uniform() * static_cast<double>(radii_.size()));
+                    Eigen::VectorXd q = sampleBall(centers_[k], radii_[k], bounds_, rng_);
+                    if (rng_.uniform() * index_.countContaining(q) < 1)
+                        return q;
+                }
+                return elsewhere.uniform();
+            }
+
+          private:
+            const Bounds& bounds_;
+            SphereIndex index_;
+            SplitMix64 rng_;
+            std::vector<Eigen::VectorXd> centers_;
+            std::vector<double> radii_;
+        };
+    }  // namespace
 
     std::shared_ptr<const SphereRoadmap> SphereRoadmap::repair(const SphereRoadmap& old,
                                                                std::shared_ptr<const SpeedField> field,
@@ -74,9 +120,7 @@ namespace ompl_hnt
         // Where the edit is: the old spheres of the nodes it dropped or resized (an obstacle added or moved
         // in narrows them, one removed or moved away widens them), twice as wide. There first, then
         // everywhere.
-        SphereIndex edited(scene.bounds(), sphereIndexCells(scene.dimension()));
-        std::vector<Eigen::VectorXd> editCenters;
-        std::vector<double> editRadii;
+        EditRegion edit(scene.bounds(), options.seed);
         std::vector<bool> resized(old.size(), false);
         for (std::size_t i = 0; i < old.size(); ++i)
         {
@@ -84,39 +128,19 @@ namespace ompl_hnt
             resized[i] = std::abs(radius[i] - was) > 1e-9 * maxRadius;
             if (!resized[i])
                 continue;
-            editCenters.push_back(old.centers_.col(static_cast<Eigen::Index>(i)));
-            editRadii.push_back(2 * std::max(was, radius[i]));
-            edited.insert(static_cast<std::uint32_t>(editRadii.size() - 1), editCenters.back(),
-                          editRadii.back());
+            edit.add(old.centers_.col(static_cast<Eigen::Index>(i)), 2 * std::max(was, radius[i]));
         }
-        const auto editedCount = editRadii.size();
-        stats.resizedNodes = editedCount - stats.droppedNodes;
+        stats.resizedNodes = edit.size() - stats.droppedNodes;
         // The free space the dropped spheres leave, or a removed obstacle opens, is packed anew: as many new
         // nodes as were dropped, a tenth of the budget, or up to the budget, whichever is most.
         SphereRoadmapOptions packing = options;
         packing.maxNodes =
             std::max(options.maxNodes, radii.size() + std::max(stats.droppedNodes, options.maxNodes / 10));
         FreeStateSampler draws(field->scenePtr(), options.seed);
-        if (editedCount > 0)
+        if (edit.size() > 0)
         {
-            // Uniform in the union of the edit's balls, so the spheres there are packed as densely as a fresh
-            // build packs them: a ball drawn, a point uniform in it, kept with probability one over the
-            // number of balls that hold it (an overlap is drawn no more often than the rest). Drawn in the
-            // balls, not by rejection from the bounds: in an arm's joint space the edit is a tiny share of
-            // them.
-            SplitMix64 rng(options.seed, kEditDrawStream);
-            const auto nearTheEdit = [&]
-            {
-                for (int attempt = 0; attempt < kEditDrawAttempts; ++attempt)
-                {
-                    const auto k = static_cast<std::size_t>(rng.uniform() * static_cast<double>(editedCount));
-                    Eigen::VectorXd q = sampleBall(editCenters[k], editRadii[k], scene.bounds(), rng);
-                    if (rng.uniform() * edited.countContaining(q) < 1)
-                        return q;
-                }
-                return draws.uniform();
-            };
-            packSpheres(scene, packing, nearTheEdit, index, centers, radii, stats, progress);
+            packSpheres(
+                scene, packing, [&] { return edit.draw(draws); }, index, centers, radii, stats, progress);
             stats.repackedNodes = radii.size() - stats.keptNodes;
         }
         packSpheres(
@@ -134,9 +158,13 @@ namespace ompl_hnt
             if (seeking[i])
                 roadmap->editedNodes_.push_back(i);
         roadmap->connect(options.neighbours, seeking);
+        // Uniform draws (where the edit is, most draws are narrow and each costs visibility traces).
         roadmap->bridge(draws, options, minRadius, stats);
         roadmap->finish();
         roadmap->stats_ = stats;
+        // The packing's cap on new nodes is a budget: where it stopped the repair with several components,
+        // the free space's pieces (where cheap to count) say whether they are apart before a join search.
+        roadmap->stats_.freeSpacePieces = roadmap->freeSpacePiecesIfStopped();
         if (options.joinSearchFactor > 0 && roadmap->componentsMayJoin())
             roadmap->joinComponents(options, options.growSeconds, roadmap->stats_);
         roadmap->stats_.seconds =

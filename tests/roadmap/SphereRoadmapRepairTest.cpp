@@ -73,6 +73,21 @@ TEST(SphereRoadmapRepair, ClosingADoorSplitsTheRoadmapAndOpeningItJoinsItAgain)
     EXPECT_NO_THROW(reopened->route(Eigen::Vector2d(2, 5), Eigen::Vector2d(8, 5)));
 }
 
+TEST(SphereRoadmapRepair, PiecesApartAreNotSearchedForAJoinWhenTheCapOnNewNodesStoppedIt)
+{
+    test::TempDir dir;
+    SphereRoadmapOptions options;
+    options.maxNodes = 40;
+    const auto before = SphereRoadmap::build(rooms(dir, false), options);
+    ASSERT_EQ(before->componentCount(), 1);
+    const auto shut = SphereRoadmap::repair(*before, rooms(dir, true), options);
+    ASSERT_TRUE(shut->stats().budgetReached) << "the cap on new nodes did not stop the repair";
+    EXPECT_EQ(shut->componentCount(), 2);
+    EXPECT_EQ(shut->stats().freeSpacePieces, 2);
+    EXPECT_FALSE(shut->componentsMayJoin());
+    EXPECT_EQ(shut->stats().joinSearches, 0u);
+}
+
 TEST(SphereRoadmapRepair, ItsNewNodesAreWhereTheEditIs)
 {
     test::TempDir dir;
