@@ -218,11 +218,11 @@ namespace ompl_hnt
       private:
         SphereRoadmap(std::shared_ptr<const SpeedField> field, Eigen::MatrixXd centers,
                       Eigen::VectorXd radii);
-        /** One build at options.maxNodes (build() grows it). */
         /** The free space's pieces where a budget stopped a build that left several components and they are
             cheap to count (FreeSpaceComponents::cheapFor), so that componentsMayJoin() compares with them;
             -1 otherwise. */
         int freeSpacePiecesIfStopped() const;
+        /** One build at options.maxNodes (build() grows it). */
         static std::shared_ptr<SphereRoadmap> buildOnce(std::shared_ptr<const SpeedField> field,
                                                         const SphereRoadmapOptions& options,
                                                         Progress* progress);
