@@ -74,7 +74,6 @@ namespace ompl_hnt
         auto elapsed = [&]
         { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
         std::shared_ptr<SphereRoadmap> roadmap = buildOnce(field, options, progress);
-        auto stoppedByABudget = [](const BuildStats& s) { return s.budgetReached || s.bridgeBudgetReached; };
         const int pieces = options.growSeconds > 0 ? roadmap->freeSpacePiecesIfStopped() : -1;
         SphereRoadmapOptions grown = options;
         std::size_t rounds = 0;
@@ -87,7 +86,7 @@ namespace ompl_hnt
             ++rounds;
             const bool joined = next->componentCount() < roadmap->componentCount();
             roadmap = std::move(next);
-            stillJoining = joined && roadmap->componentCount() > pieces && stoppedByABudget(roadmap->stats_);
+            stillJoining = joined && roadmap->componentCount() > pieces && roadmap->stoppedByABudget();
         }
         BuildStats& stats = roadmap->stats_;
         stats.growthRounds = rounds;
@@ -99,10 +98,14 @@ namespace ompl_hnt
         return roadmap;
     }
 
+    bool SphereRoadmap::stoppedByABudget() const
+    {
+        return stats_.budgetReached || stats_.bridgeBudgetReached;
+    }
+
     int SphereRoadmap::freeSpacePiecesIfStopped() const
     {
-        const bool stopped = stats_.budgetReached || stats_.bridgeBudgetReached;
-        return componentCount() > 1 && stopped && FreeSpaceComponents::cheapFor(field_->scene())
+        return componentCount() > 1 && stoppedByABudget() && FreeSpaceComponents::cheapFor(field_->scene())
                    ? FreeSpaceComponents(field_->scene()).count()
                    : -1;
     }
@@ -115,7 +118,7 @@ namespace ompl_hnt
             return componentCount_ > stats_.freeSpacePieces;
         if (stats_.joinSearches > 0)
             return stats_.joinBudgetReached;
-        return stats_.budgetReached || stats_.bridgeBudgetReached;
+        return stoppedByABudget();
     }
 
     std::shared_ptr<SphereRoadmap> SphereRoadmap::buildOnce(std::shared_ptr<const SpeedField> field,

@@ -222,6 +222,8 @@ namespace ompl_hnt
             cheap to count (FreeSpaceComponents::cheapFor), so that componentsMayJoin() compares with them;
             -1 otherwise. */
         int freeSpacePiecesIfStopped() const;
+        /** Whether a node budget or the bridge phase's budget, not a rejection run, ended the build. */
+        bool stoppedByABudget() const;
         /** One build at options.maxNodes (build() grows it). */
         static std::shared_ptr<SphereRoadmap> buildOnce(std::shared_ptr<const SpeedField> field,
                                                         const SphereRoadmapOptions& options,
